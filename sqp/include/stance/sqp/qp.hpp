@@ -1,0 +1,139 @@
+#pragma once
+// Convex QP solver for the SQP subproblems:
+//
+//   min_x  1/2 x'Hx + g'x
+//   s.t.   A_E x  = b_E                   (equality rows)
+//          l_I <= A_I x <= u_I            (inequality rows; +-kInfinity for one-sided)
+//          l_x <=   x   <= u_x            (bounds)
+//
+// Method: the dual active-set method of Goldfarb & Idnani (Math. Prog. 27, 1983),
+// in range-space/Schur-complement form (cf. Bartlett & Biegler's QPSchur): the
+// equality-constrained KKT matrix K = [H A_E'; A_E -dI] is factorised once per
+// solve (KktFactorization: dense LLT or SuiteSparse LDL+AMD), and the active
+// inequalities C enter through the small dense Schur complement G = C M C'
+// (M = the reduced inverse Hessian), kept as a Cholesky factor updated by one row
+// and column per added or dropped constraint. With m >> n only the few active
+// inequalities are ever factorised; the inactive ones cost one sparse dot product
+// per iteration. Iterates are dual feasible; a primal-infeasible QP is detected
+// when a violated constraint can be neither added nor approached (GI step 2(c)).
+//
+// Multiplier convention (the same as the SQP's Lagrangian):
+//   H x + g + A_E' y_E + A_I' y_I + z_x = 0,
+// y_I[i] > 0 when row i is at its upper bound, < 0 at its lower bound; z_x alike.
+#include <stance/sqp/kkt.hpp>
+#include <stance/sqp/problem.hpp>
+
+#include <vector>
+
+namespace stance::sqp {
+
+enum class QpStatus {
+  Solved,
+  Infeasible,        // constraints inconsistent (equalities, inequalities or bounds)
+  NonConvex,         // H not positive definite (on the null space of A_E)
+  IterationLimit,
+  NumericalFailure,  // non-finite data, or a factorisation that lost accuracy
+};
+const char* toString(QpStatus status);
+
+struct QpSettings {
+  int maxIterations = 1000;
+  // A constraint counts as violated when its residual, divided by its row norm,
+  // is below -feasibilityTolerance.
+  double feasibilityTolerance = 1e-9;
+  // A constraint whose Schur pivot n'z is below this fraction of n'z0 (its
+  // curvature before projecting out the active set) is linearly dependent on the
+  // active set. Must stay well above kktRegularization, whose soft equalities
+  // leave O(d) curvature in exactly dependent directions.
+  double dependenceTolerance = 1e-8;
+  // d in the (2,2) block of K (relative to max(1, max diag H)).
+  double kktRegularization = 1e-12;
+  KktBackend kktBackend = KktBackend::Automatic;
+};
+
+// Views of the QP data; the solver never keeps them past solve(). Empty matrices
+// (0 rows) stand for absent constraint groups. H must be symmetric; its lower
+// triangle is read.
+struct QpProblem {
+  Eigen::Ref<const Eigen::MatrixXd> hessian;
+  Eigen::Ref<const Vector> gradient;
+  Eigen::Ref<const RowMatrix> equalityRows;
+  Eigen::Ref<const Vector> equalityValues;
+  Eigen::Ref<const RowMatrix> inequalityRows;
+  Eigen::Ref<const Vector> inequalityLower;
+  Eigen::Ref<const Vector> inequalityUpper;
+  Eigen::Ref<const Vector> lowerBounds;
+  Eigen::Ref<const Vector> upperBounds;
+};
+
+struct QpResult {
+  QpStatus status = QpStatus::NumericalFailure;
+  int iterations = 0;  // active-set changes (adds, drops, dual steps)
+  double objective = 0.0;
+  Vector x;
+  Vector equalityMultipliers;    // y_E
+  Vector inequalityMultipliers;  // y_I
+  Vector boundMultipliers;       // z_x
+  int activeCount = 0;           // active inequality rows and bounds at the solution
+  bool usedSparseKkt = false;
+};
+
+class QpSolver {
+ public:
+  QpSolver() = default;
+  QpSolver(int variables, int equalities, int inequalities, const QpSettings& settings = {}) {
+    setup(variables, equalities, inequalities, settings);
+  }
+
+  // Allocates the workspace; solve() allocates nothing afterwards.
+  void setup(int variables, int equalities, int inequalities, const QpSettings& settings = {});
+  int variables() const { return n_; }
+  int equalities() const { return me_; }
+  int inequalities() const { return mi_; }
+  QpSettings& settings() { return settings_; }
+
+  // warmStart: start from the active set of the previous solve (same sizes);
+  // constraints of it that are now dependent or have negative multipliers are dropped.
+  const QpResult& solve(const QpProblem& problem, bool warmStart = false);
+  const QpResult& result() const { return result_; }
+  const KktFactorization& kkt() const { return kkt_; }
+
+ private:
+  // Inequality constraints in ">= form" n_j'x >= b_j: index 2i / 2i+1 are the
+  // lower / upper side of row i, 2*mi + 2k / +1 those of bound k.
+  double normalDot(int constraint, const Eigen::Ref<const Vector>& v) const;
+  void addNormal(int constraint, double scale, Eigen::Ref<Vector> v) const;
+  double constraintRhs(int constraint) const;
+  void loadRows(const QpProblem& problem);
+  bool computeStep(int constraint, bool reuseBase);
+  bool appendActive(int constraint);
+  void dropActive(int position);
+  void restoreFromActiveSet(const QpProblem& problem);
+  void finish(const QpProblem& problem, QpStatus status);
+
+  QpSettings settings_;
+  int n_ = 0, me_ = 0, mi_ = 0, maxActive_ = 0;
+  KktFactorization kkt_;
+  QpResult result_;
+
+  // A_I in compressed rows, rebuilt from the dense rows each solve.
+  std::vector<int> rowStart_, rowColumn_;
+  std::vector<double> rowValue_, rowNorm_;
+  Vector rowLower_, rowUpper_, boundLower_, boundUpper_;
+
+  // Active set: ids, multipliers, V = [M C'; ...] split into its x and y_E parts,
+  // and the Cholesky factor of G = C M C'.
+  std::vector<int> active_, previousActive_;
+  std::vector<char> isActive_;
+  int activeSize_ = 0, previousActiveSize_ = 0;
+  Vector activeMultipliers_;
+  Eigen::MatrixXd directionsX_, directionsY_, schurFactor_;
+
+  // Current iterate and step.
+  Vector x_, equalityWeights_;  // w with K [x; w] = [-g; b_E] plus the active part
+  Vector stepX_, stepY_, stepDual_, schurRhs_, scratchX_, scratchY_, unconstrainedX_,
+      unconstrainedY_;
+  double stepCurvature_ = 0.0, baseCurvature_ = 0.0;
+};
+
+}  // namespace stance::sqp

@@ -1,0 +1,43 @@
+// Chooses between the dense and the sparse KKT path (rule measured in sqp/README.md).
+#include <stance/sqp/kkt.hpp>
+
+namespace stance::sqp {
+
+void KktFactorization::reserve(int variables, int equalities, KktBackend backend) {
+  backend_ = backend;
+  // Only the paths that may be chosen get storage.
+  if (backend != KktBackend::Sparse) dense_.reserve(variables, equalities);
+  if (backend != KktBackend::Dense && (backend == KktBackend::Sparse ||
+                                       variables + equalities >= kSparseFromRows))
+    sparse_.reserve(variables, equalities);
+  useSparse_ = backend == KktBackend::Sparse;
+}
+
+static double lowerDensity(const Eigen::Ref<const Eigen::MatrixXd>& hessian) {
+  const Eigen::Index n = hessian.rows();
+  if (n == 0) return 0.0;
+  Eigen::Index nonzeros = 0;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j; i < n; ++i) nonzeros += hessian(i, j) != 0.0;
+  return static_cast<double>(nonzeros) / static_cast<double>(n * (n + 1) / 2);
+}
+
+bool KktFactorization::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
+                                 const Eigen::Ref<const RowMatrix>& equalityRows,
+                                 double regularization) {
+  if (backend_ == KktBackend::Automatic) {
+    useSparse_ = hessian.rows() + equalityRows.rows() >= kSparseFromRows &&
+                 lowerDensity(hessian) <= kSparseMaxHessianDensity;
+  }
+  return useSparse_ ? sparse_.factorize(hessian, equalityRows, regularization)
+                    : dense_.factorize(hessian, equalityRows, regularization);
+}
+
+void KktFactorization::solve(Eigen::Ref<Vector> top, Eigen::Ref<Vector> bottom) {
+  if (useSparse_)
+    sparse_.solve(top, bottom);
+  else
+    dense_.solve(top, bottom);
+}
+
+}  // namespace stance::sqp

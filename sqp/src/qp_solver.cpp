@@ -1,0 +1,393 @@
+// Goldfarb-Idnani dual active-set QP in Schur-complement form (see qp.hpp).
+//
+// State, for the active inequalities C (rows n_j' in ">= form", rhs b_j):
+//   x = x_E + V u,   w = w_E + V_E u,   [V; V_E] = K^-1 [C'; 0],   G = C V = LL',
+// with x_E, w_E from K [x_E; w_E] = [-g; b_E], u >= 0 the active multipliers.
+// A step towards a violated constraint p (GI step 2): K [z0; w0] = [n_p; 0],
+// r = G^-1 V' n_p, z = z0 - V r (primal direction), w-step w0 - V_E r, and the
+// multipliers move as u(t) = u - t r, u_p(t) = t. The Schur pivot of p is n_p'z.
+#include <stance/sqp/qp.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace stance::sqp {
+
+const char* toString(QpStatus status) {
+  switch (status) {
+    case QpStatus::Solved: return "solved";
+    case QpStatus::Infeasible: return "infeasible";
+    case QpStatus::NonConvex: return "non-convex";
+    case QpStatus::IterationLimit: return "iteration limit";
+    case QpStatus::NumericalFailure: return "numerical failure";
+  }
+  return "unknown";
+}
+
+void QpSolver::setup(int variables, int equalities, int inequalities, const QpSettings& settings) {
+  settings_ = settings;
+  n_ = variables;
+  me_ = equalities;
+  mi_ = inequalities;
+  maxActive_ = n_;
+  const std::size_t rows = static_cast<std::size_t>(mi_);
+  kkt_.reserve(n_, me_, settings_.kktBackend);
+  rowStart_.assign(rows + 1, 0);
+  rowColumn_.assign(rows * static_cast<std::size_t>(n_), 0);
+  rowValue_.assign(rows * static_cast<std::size_t>(n_), 0.0);
+  rowNorm_.assign(rows, 1.0);
+  rowLower_.setZero(mi_);
+  rowUpper_.setZero(mi_);
+  boundLower_.setZero(n_);
+  boundUpper_.setZero(n_);
+  active_.assign(static_cast<std::size_t>(maxActive_), -1);
+  previousActive_.assign(static_cast<std::size_t>(maxActive_), -1);
+  isActive_.assign(static_cast<std::size_t>(2 * mi_ + 2 * n_), 0);
+  activeSize_ = previousActiveSize_ = 0;
+  activeMultipliers_.setZero(maxActive_);
+  directionsX_.setZero(n_, maxActive_);
+  directionsY_.setZero(me_, maxActive_);
+  schurFactor_.setZero(maxActive_, maxActive_);
+  x_.setZero(n_);
+  equalityWeights_.setZero(me_);
+  stepX_.setZero(n_);
+  stepY_.setZero(me_);
+  stepDual_.setZero(maxActive_);
+  schurRhs_.setZero(maxActive_);
+  scratchX_.setZero(n_);
+  scratchY_.setZero(me_);
+  unconstrainedX_.setZero(n_);
+  unconstrainedY_.setZero(me_);
+  result_ = QpResult{};
+  result_.x.setZero(n_);
+  result_.equalityMultipliers.setZero(me_);
+  result_.inequalityMultipliers.setZero(mi_);
+  result_.boundMultipliers.setZero(n_);
+}
+
+double QpSolver::normalDot(int constraint, const Eigen::Ref<const Vector>& v) const {
+  const double sign = (constraint & 1) ? -1.0 : 1.0;
+  if (constraint < 2 * mi_) {
+    const int row = constraint / 2;
+    double sum = 0.0;
+    for (int p = rowStart_[row]; p < rowStart_[row + 1]; ++p) sum += rowValue_[p] * v[rowColumn_[p]];
+    return sign * sum;
+  }
+  return sign * v[(constraint - 2 * mi_) / 2];
+}
+
+void QpSolver::addNormal(int constraint, double scale, Eigen::Ref<Vector> v) const {
+  const double signedScale = (constraint & 1) ? -scale : scale;
+  if (constraint < 2 * mi_) {
+    const int row = constraint / 2;
+    for (int p = rowStart_[row]; p < rowStart_[row + 1]; ++p)
+      v[rowColumn_[p]] += signedScale * rowValue_[p];
+  } else {
+    v[(constraint - 2 * mi_) / 2] += signedScale;
+  }
+}
+
+double QpSolver::constraintRhs(int constraint) const {
+  if (constraint < 2 * mi_) {
+    const int row = constraint / 2;
+    return (constraint & 1) ? -rowUpper_[row] : rowLower_[row];
+  }
+  const int k = (constraint - 2 * mi_) / 2;
+  return (constraint & 1) ? -boundUpper_[k] : boundLower_[k];
+}
+
+void QpSolver::loadRows(const QpProblem& problem) {
+  int count = 0;
+  for (int i = 0; i < mi_; ++i) {
+    rowStart_[i] = count;
+    double squares = 0.0;
+    for (int j = 0; j < n_; ++j) {
+      const double value = problem.inequalityRows(i, j);
+      if (value != 0.0) {
+        rowColumn_[count] = j;
+        rowValue_[count++] = value;
+        squares += value * value;
+      }
+    }
+    rowNorm_[i] = squares > 0.0 ? std::sqrt(squares) : 1.0;
+  }
+  rowStart_[mi_] = count;
+  rowLower_ = problem.inequalityLower;
+  rowUpper_ = problem.inequalityUpper;
+  boundLower_ = problem.lowerBounds;
+  boundUpper_ = problem.upperBounds;
+}
+
+// GI step direction towards constraint p; leaves z0, w0 in scratchX_/scratchY_,
+// L^-1 V'n_p in schurRhs_, z, w-step, r and n_p'z in stepX_, stepY_, stepDual_,
+// stepCurvature_. Returns the unprojected curvature n_p'z0 > 0 test.
+bool QpSolver::computeStep(int constraint, bool reuseBase) {
+  // K [z0; w0] = [n_p; 0] depends on p only: after a drop the same p reuses it.
+  if (!reuseBase) {
+    scratchX_.setZero();
+    addNormal(constraint, 1.0, scratchX_);
+    scratchY_.setZero();
+    kkt_.solve(scratchX_, scratchY_);
+    baseCurvature_ = normalDot(constraint, scratchX_);
+  }
+  const double unprojected = baseCurvature_;
+  const int q = activeSize_;
+  for (int i = 0; i < q; ++i) schurRhs_[i] = normalDot(constraint, directionsX_.col(i));
+  auto lower = schurFactor_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
+  lower.solveInPlace(schurRhs_.head(q));
+  stepDual_.head(q) = schurRhs_.head(q);
+  lower.transpose().solveInPlace(stepDual_.head(q));
+  stepX_ = scratchX_;
+  stepX_.noalias() -= directionsX_.leftCols(q) * stepDual_.head(q);
+  stepY_ = scratchY_;
+  stepY_.noalias() -= directionsY_.leftCols(q) * stepDual_.head(q);
+  stepCurvature_ = normalDot(constraint, stepX_);
+  // Linearly dependent on the equalities and the active set: nothing left of n_p.
+  return std::isfinite(stepCurvature_) &&
+         stepCurvature_ > settings_.dependenceTolerance * std::max(unprojected, 0.0) &&
+         unprojected > 0.0;
+}
+
+// Appends the constraint of the last computeStep() to the active set.
+bool QpSolver::appendActive(int constraint) {
+  const int q = activeSize_;
+  if (q >= maxActive_ || stepCurvature_ <= 0.0) return false;
+  directionsX_.col(q) = scratchX_;
+  directionsY_.col(q) = scratchY_;
+  schurFactor_.row(q).head(q) = schurRhs_.head(q).transpose();
+  schurFactor_(q, q) = std::sqrt(stepCurvature_);
+  active_[q] = constraint;
+  activeMultipliers_[q] = 0.0;
+  isActive_[constraint] = 1;
+  ++activeSize_;
+  return true;
+}
+
+// Removes active position `position`: shift the columns and delete row/column
+// `position` of the Cholesky factor of G by a rank-1 update of its trailing block.
+void QpSolver::dropActive(int position) {
+  const int q = activeSize_;
+  isActive_[active_[position]] = 0;
+  const int trailing = q - 1 - position;
+  // The column below the deleted pivot, kept in schurRhs_ (free at this point).
+  for (int i = 0; i < trailing; ++i) schurRhs_[i] = schurFactor_(position + 1 + i, position);
+  for (int i = position; i < q - 1; ++i) {
+    active_[i] = active_[i + 1];
+    activeMultipliers_[i] = activeMultipliers_[i + 1];
+    directionsX_.col(i) = directionsX_.col(i + 1);
+    directionsY_.col(i) = directionsY_.col(i + 1);
+  }
+  for (int i = position + 1; i < q; ++i) {
+    for (int c = 0; c < position; ++c) schurFactor_(i - 1, c) = schurFactor_(i, c);
+    for (int c = position + 1; c <= i; ++c) schurFactor_(i - 1, c - 1) = schurFactor_(i, c);
+  }
+  schurFactor_.row(q - 1).setZero();
+  schurFactor_.col(q - 1).setZero();
+  // L33 L33' + s s'  (s = the deleted column's trailing part).
+  for (int k = 0; k < trailing; ++k) {
+    const int kk = position + k;
+    const double diagonal = schurFactor_(kk, kk);
+    const double radius = std::hypot(diagonal, schurRhs_[k]);
+    const double c = radius / diagonal, s = schurRhs_[k] / diagonal;
+    schurFactor_(kk, kk) = radius;
+    for (int i = k + 1; i < trailing; ++i) {
+      double& entry = schurFactor_(position + i, kk);
+      entry = (entry + s * schurRhs_[i]) / c;
+      schurRhs_[i] = c * schurRhs_[i] - s * entry;
+    }
+  }
+  --activeSize_;
+}
+
+// Multipliers and iterate of a given active set: u = G^-1 (b_W - C x_E), dropping
+// negative ones until the state is dual feasible (for warm starts).
+void QpSolver::restoreFromActiveSet(const QpProblem& /*problem*/) {
+  for (;;) {
+    const int q = activeSize_;
+    for (int i = 0; i < q; ++i)
+      activeMultipliers_[i] = constraintRhs(active_[i]) - normalDot(active_[i], unconstrainedX_);
+    auto lower = schurFactor_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
+    lower.solveInPlace(activeMultipliers_.head(q));
+    lower.transpose().solveInPlace(activeMultipliers_.head(q));
+    int worst = -1;
+    double worstValue = 0.0;
+    for (int i = 0; i < q; ++i) {
+      if (activeMultipliers_[i] < worstValue) {
+        worstValue = activeMultipliers_[i];
+        worst = i;
+      }
+    }
+    if (worst < 0) break;
+    dropActive(worst);
+  }
+  const int q = activeSize_;
+  x_ = unconstrainedX_;
+  x_.noalias() += directionsX_.leftCols(q) * activeMultipliers_.head(q);
+  equalityWeights_ = unconstrainedY_;
+  equalityWeights_.noalias() += directionsY_.leftCols(q) * activeMultipliers_.head(q);
+}
+
+void QpSolver::finish(const QpProblem& problem, QpStatus status) {
+  QpResult& r = result_;
+  r.status = status;
+  r.usedSparseKkt = kkt_.usesSparse();
+  if (!x_.allFinite() || !equalityWeights_.allFinite()) {
+    r.status = QpStatus::NumericalFailure;
+    x_.setZero();
+    equalityWeights_.setZero();
+    activeSize_ = 0;
+  }
+  r.x = x_;
+  r.equalityMultipliers = equalityWeights_;
+  r.inequalityMultipliers.setZero();
+  r.boundMultipliers.setZero();
+  for (int i = 0; i < activeSize_; ++i) {
+    const int c = active_[i];
+    const double signedValue = (c & 1) ? activeMultipliers_[i] : -activeMultipliers_[i];
+    if (c < 2 * mi_)
+      r.inequalityMultipliers[c / 2] += signedValue;
+    else
+      r.boundMultipliers[(c - 2 * mi_) / 2] += signedValue;
+  }
+  r.activeCount = activeSize_;
+  scratchX_.noalias() = problem.hessian * x_;
+  r.objective = 0.5 * x_.dot(scratchX_) + problem.gradient.dot(x_);
+  if (r.status == QpStatus::Solved) {
+    std::copy(active_.begin(), active_.begin() + activeSize_, previousActive_.begin());
+    previousActiveSize_ = activeSize_;
+  }
+}
+
+const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
+  result_.iterations = 0;
+  activeSize_ = 0;
+  std::fill(isActive_.begin(), isActive_.end(), 0);
+  x_.setZero();
+  equalityWeights_.setZero();
+  if (problem.hessian.rows() != n_ || problem.hessian.cols() != n_ ||
+      problem.equalityRows.rows() != me_ || problem.inequalityRows.rows() != mi_ ||
+      problem.gradient.size() != n_ || problem.lowerBounds.size() != n_ ||
+      problem.upperBounds.size() != n_ || problem.equalityValues.size() != me_ ||
+      problem.inequalityLower.size() != mi_ || problem.inequalityUpper.size() != mi_ ||
+      (me_ > 0 && problem.equalityRows.cols() != n_) ||
+      (mi_ > 0 && problem.inequalityRows.cols() != n_)) {
+    finish(problem, QpStatus::NumericalFailure);
+    return result_;
+  }
+  loadRows(problem);
+  if (!std::isfinite(std::accumulate(rowValue_.begin(), rowValue_.begin() + rowStart_[mi_], 0.0)) ||
+      rowLower_.hasNaN() || rowUpper_.hasNaN() || boundLower_.hasNaN() || boundUpper_.hasNaN()) {
+    finish(problem, QpStatus::NumericalFailure);
+    return result_;
+  }
+  const double scale = std::max(1.0, problem.hessian.diagonal().cwiseAbs().maxCoeff());
+  if (!kkt_.factorize(problem.hessian, problem.equalityRows, settings_.kktRegularization * scale)) {
+    finish(problem, problem.hessian.allFinite() && problem.equalityRows.allFinite()
+                        ? QpStatus::NonConvex
+                        : QpStatus::NumericalFailure);
+    return result_;
+  }
+  unconstrainedX_ = -problem.gradient;
+  unconstrainedY_ = problem.equalityValues;
+  kkt_.solve(unconstrainedX_, unconstrainedY_);
+  if (!unconstrainedX_.allFinite() || !unconstrainedY_.allFinite()) {
+    finish(problem, QpStatus::NumericalFailure);
+    return result_;
+  }
+  x_ = unconstrainedX_;
+  equalityWeights_ = unconstrainedY_;
+  if (me_ > 0) {
+    const double bScale = 1.0 + problem.equalityValues.cwiseAbs().maxCoeff();
+    scratchY_.noalias() = problem.equalityRows * x_;
+    scratchY_ -= problem.equalityValues;
+    if (scratchY_.cwiseAbs().maxCoeff() > 1e-6 * bScale) {
+      finish(problem, QpStatus::Infeasible);
+      return result_;
+    }
+  }
+
+  if (warmStart) {
+    for (int i = 0; i < previousActiveSize_; ++i) {
+      const int c = previousActive_[i];
+      if (isActive_[c] || !std::isfinite(constraintRhs(c))) continue;
+      if (computeStep(c, false)) appendActive(c);
+    }
+    restoreFromActiveSet(problem);
+  }
+
+  const double tolerance = settings_.feasibilityTolerance;
+  for (;;) {
+    // Most violated constraint (scaled by its row norm), GI step 1.
+    int violated = -1;
+    double worst = -tolerance;
+    for (int i = 0; i < mi_; ++i) {
+      double ax = 0.0;
+      for (int p = rowStart_[i]; p < rowStart_[i + 1]; ++p) ax += rowValue_[p] * x_[rowColumn_[p]];
+      const double inverseNorm = 1.0 / rowNorm_[i];
+      const double lowerSlack = (ax - rowLower_[i]) * inverseNorm;
+      const double upperSlack = (rowUpper_[i] - ax) * inverseNorm;
+      if (lowerSlack < worst && !isActive_[2 * i]) { worst = lowerSlack; violated = 2 * i; }
+      if (upperSlack < worst && !isActive_[2 * i + 1]) { worst = upperSlack; violated = 2 * i + 1; }
+    }
+    for (int k = 0; k < n_; ++k) {
+      const int c = 2 * mi_ + 2 * k;
+      const double lowerSlack = x_[k] - boundLower_[k];
+      const double upperSlack = boundUpper_[k] - x_[k];
+      if (lowerSlack < worst && !isActive_[c]) { worst = lowerSlack; violated = c; }
+      if (upperSlack < worst && !isActive_[c + 1]) { worst = upperSlack; violated = c + 1; }
+    }
+    if (violated < 0) {
+      finish(problem, QpStatus::Solved);
+      return result_;
+    }
+
+    // GI step 2: move along (z, -r) until p is satisfied or an active multiplier hits 0.
+    double violatedMultiplier = 0.0;
+    const int stepsBefore = result_.iterations;
+    for (;;) {
+      if (result_.iterations >= settings_.maxIterations) {
+        finish(problem, QpStatus::IterationLimit);
+        return result_;
+      }
+      const bool primalStep = computeStep(violated, /*reuseBase=*/violatedMultiplier > 0.0 ||
+                                                                  result_.iterations > stepsBefore);
+      const int q = activeSize_;
+      const double slack = normalDot(violated, x_) - constraintRhs(violated);
+      const double fullStep = primalStep ? -slack / stepCurvature_ : kInfinity;
+      double partialStep = kInfinity;
+      int blocking = -1;
+      for (int i = 0; i < q; ++i) {
+        if (stepDual_[i] > 0.0) {
+          const double ratio = activeMultipliers_[i] / stepDual_[i];
+          if (ratio < partialStep) {
+            partialStep = ratio;
+            blocking = i;
+          }
+        }
+      }
+      const double step = std::min(fullStep, partialStep);
+      ++result_.iterations;
+      if (!std::isfinite(step)) {
+        finish(problem, QpStatus::Infeasible);  // GI step 2(c)(i)
+        return result_;
+      }
+      activeMultipliers_.head(q) -= step * stepDual_.head(q);
+      violatedMultiplier += step;
+      equalityWeights_ += step * stepY_;
+      if (primalStep) x_ += step * stepX_;
+      if (primalStep && fullStep <= partialStep) {
+        if (!appendActive(violated)) {
+          finish(problem, QpStatus::NumericalFailure);
+          return result_;
+        }
+        activeMultipliers_[activeSize_ - 1] = violatedMultiplier;
+        break;
+      }
+      activeMultipliers_[blocking] = 0.0;
+      dropActive(blocking);
+    }
+  }
+}
+
+}  // namespace stance::sqp

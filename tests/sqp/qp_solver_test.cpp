@@ -1,0 +1,256 @@
+// QP solver against dense references: brute force on small QPs, KKT conditions on
+// QP36, special structures, infeasibility, warm starts, and both KKT paths.
+#include "qp_reference.hpp"
+
+#include <gtest/gtest.h>
+#include <stance/sqp/qp.hpp>
+#include <stance/sqp/test_problems.hpp>
+
+namespace stance::sqp {
+namespace {
+
+using testing::bruteForce;
+using testing::kktErrors;
+using testing::randomSmallQp;
+
+QpSolver solverFor(const OwnedQp& qp, KktBackend backend = KktBackend::Automatic) {
+  QpSettings settings;
+  settings.kktBackend = backend;
+  return QpSolver(static_cast<int>(qp.gradient.size()), static_cast<int>(qp.equalityRows.rows()),
+                  static_cast<int>(qp.inequalityRows.rows()), settings);
+}
+
+TEST(QpSolver, MatchesBruteForceOnRandomSmallQps) {
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const OwnedQp qp = randomSmallQp(4, static_cast<int>(seed % 2), 4, seed);
+    QpSolver solver = solverFor(qp);
+    const QpResult& r = solver.solve(qp.view());
+    const auto reference = bruteForce(qp);
+    ASSERT_EQ(reference.feasible, r.status == QpStatus::Solved) << "seed " << seed;
+    if (!reference.feasible) continue;
+    ++solved;
+    EXPECT_NEAR(r.objective, reference.objective, 1e-8 * (1 + std::abs(reference.objective)))
+        << "seed " << seed;
+    EXPECT_LT((r.x - reference.x).cwiseAbs().maxCoeff(), 1e-6) << "seed " << seed;
+    EXPECT_LT(kktErrors(qp, r).worst(), 1e-8) << "seed " << seed;
+  }
+  EXPECT_GT(solved, 40);
+}
+
+TEST(QpSolver, ReportsInfeasibilityLikeBruteForce) {
+  int infeasible = 0;
+  for (std::uint64_t seed = 100; seed < 160; ++seed) {
+    const OwnedQp qp = randomSmallQp(3, 0, 5, seed, /*allowInfeasible=*/true);
+    QpSolver solver = solverFor(qp);
+    const QpResult& r = solver.solve(qp.view());
+    const auto reference = bruteForce(qp);
+    infeasible += !reference.feasible;
+    if (reference.feasible) {
+      ASSERT_EQ(r.status, QpStatus::Solved) << "seed " << seed;
+      EXPECT_NEAR(r.objective, reference.objective, 1e-8 * (1 + std::abs(reference.objective)));
+    } else {
+      EXPECT_EQ(r.status, QpStatus::Infeasible) << "seed " << seed;
+    }
+    EXPECT_TRUE(r.x.allFinite());
+  }
+  EXPECT_GT(infeasible, 5);
+}
+
+TEST(QpSolver, SatisfiesKktOnHumanoidLikeQpsWithBothKktPaths) {
+  for (int inequalities : {100, 300}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const OwnedQp qp = makeHumanoidLikeQp(36, 30, inequalities, seed);
+      QpSolver dense = solverFor(qp, KktBackend::Dense);
+      QpSolver sparse = solverFor(qp, KktBackend::Sparse);
+      const QpResult& a = dense.solve(qp.view());
+      const QpResult& b = sparse.solve(qp.view());
+      ASSERT_EQ(a.status, QpStatus::Solved);
+      ASSERT_EQ(b.status, QpStatus::Solved);
+      EXPECT_FALSE(a.usedSparseKkt);
+      EXPECT_TRUE(b.usedSparseKkt);
+      EXPECT_GT(a.activeCount, 0);
+      EXPECT_LT(kktErrors(qp, a).worst(), 1e-7);
+      EXPECT_LT(kktErrors(qp, b).worst(), 1e-7);
+      EXPECT_LT((a.x - b.x).cwiseAbs().maxCoeff(), 1e-8);
+      EXPECT_NEAR(a.objective, b.objective, 1e-9 * (1 + std::abs(a.objective)));
+    }
+  }
+}
+
+TEST(QpSolver, DenseHessianHumanoidLikeQp) {
+  HumanoidLikeQpOptions options;
+  options.denseHessian = true;
+  options.inequalities = 200;
+  const OwnedQp qp = makeHumanoidLikeQp(options);
+  for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+    QpSolver solver = solverFor(qp, backend);
+    const QpResult& r = solver.solve(qp.view());
+    ASSERT_EQ(r.status, QpStatus::Solved);
+    EXPECT_LT(kktErrors(qp, r).worst(), 1e-7);
+  }
+}
+
+TEST(QpSolver, EqualityOnlyMatchesDirectKktSolve) {
+  OwnedQp qp = randomSmallQp(6, 3, 0, 7);
+  qp.lowerBounds.setConstant(-kInfinity);
+  qp.upperBounds.setConstant(kInfinity);
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(9, 9);
+  kkt.topLeftCorner(6, 6) = qp.hessian;
+  kkt.topRightCorner(6, 3) = qp.equalityRows.transpose();
+  kkt.bottomLeftCorner(3, 6) = qp.equalityRows;
+  Vector rhs(9);
+  rhs << -qp.gradient, qp.equalityValues;
+  const Vector reference = kkt.fullPivLu().solve(rhs);
+  QpSolver solver = solverFor(qp);
+  const QpResult& r = solver.solve(qp.view());
+  ASSERT_EQ(r.status, QpStatus::Solved);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_LT((r.x - reference.head(6)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((r.equalityMultipliers - reference.tail(3)).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(QpSolver, BoundsOnlyWithDiagonalHessianIsAClamp) {
+  const int n = 8;
+  OwnedQp qp;
+  qp.hessian = Eigen::MatrixXd::Zero(n, n);
+  qp.gradient.resize(n);
+  qp.lowerBounds.setConstant(n, -1.0);
+  qp.upperBounds.setConstant(n, 2.0);
+  for (int j = 0; j < n; ++j) {
+    qp.hessian(j, j) = 1.0 + j;
+    qp.gradient[j] = 4.0 * (j % 3 - 1) * (1.0 + j);  // unconstrained minimiser -4, 0, 4
+  }
+  qp.equalityRows.resize(0, n);
+  qp.equalityValues.resize(0);
+  qp.inequalityRows.resize(0, n);
+  qp.inequalityLower.resize(0);
+  qp.inequalityUpper.resize(0);
+  QpSolver solver = solverFor(qp);
+  const QpResult& r = solver.solve(qp.view());
+  ASSERT_EQ(r.status, QpStatus::Solved);
+  for (int j = 0; j < n; ++j) {
+    const double unconstrained = -qp.gradient[j] / qp.hessian(j, j);
+    EXPECT_NEAR(r.x[j], std::clamp(unconstrained, -1.0, 2.0), 1e-12);
+  }
+  EXPECT_LT(kktErrors(qp, r).worst(), 1e-10);
+}
+
+TEST(QpSolver, DegenerateAndRedundantConstraints) {
+  OwnedQp qp = randomSmallQp(5, 2, 3, 11);
+  // A duplicated equality row, a duplicated inequality row, an equality row also
+  // written as a two-sided inequality with l = u, and a zero row.
+  const int me = 3, mi = 6;
+  RowMatrix equalityRows(me, 5);
+  equalityRows << qp.equalityRows, qp.equalityRows.row(0);
+  Vector equalityValues(me);
+  equalityValues << qp.equalityValues, qp.equalityValues[0];
+  RowMatrix inequalityRows(mi, 5);
+  inequalityRows << qp.inequalityRows, qp.inequalityRows.row(0), qp.equalityRows.row(1),
+      RowMatrix::Zero(1, 5);
+  Vector lower(mi), upper(mi);
+  lower << qp.inequalityLower, qp.inequalityLower[0], qp.equalityValues[1], -1.0;
+  upper << qp.inequalityUpper, qp.inequalityUpper[0], qp.equalityValues[1], 1.0;
+  OwnedQp reduced = qp;
+  OwnedQp degenerate = qp;
+  degenerate.equalityRows = equalityRows;
+  degenerate.equalityValues = equalityValues;
+  degenerate.inequalityRows = inequalityRows;
+  degenerate.inequalityLower = lower;
+  degenerate.inequalityUpper = upper;
+  for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+    QpSolver a = solverFor(reduced, backend);
+    QpSolver b = solverFor(degenerate, backend);
+    const QpResult& ra = a.solve(reduced.view());
+    const QpResult& rb = b.solve(degenerate.view());
+    ASSERT_EQ(ra.status, QpStatus::Solved);
+    ASSERT_EQ(rb.status, QpStatus::Solved);
+    EXPECT_LT((ra.x - rb.x).cwiseAbs().maxCoeff(), 1e-7);
+    EXPECT_LT(kktErrors(degenerate, rb).worst(), 1e-6);
+  }
+}
+
+TEST(QpSolver, InfeasibleConstraintSetsAreReported) {
+  const int n = 3;
+  auto base = [&] {
+    OwnedQp qp;
+    qp.hessian = Eigen::MatrixXd::Identity(n, n);
+    qp.gradient = Vector::Ones(n);
+    qp.equalityRows.resize(0, n);
+    qp.equalityValues.resize(0);
+    qp.inequalityRows.resize(0, n);
+    qp.inequalityLower.resize(0);
+    qp.inequalityUpper.resize(0);
+    qp.lowerBounds.setConstant(n, -kInfinity);
+    qp.upperBounds.setConstant(n, kInfinity);
+    return qp;
+  };
+  OwnedQp crossingBounds = base();
+  crossingBounds.lowerBounds[1] = 1.0;
+  crossingBounds.upperBounds[1] = 0.0;
+  OwnedQp inconsistentEqualities = base();
+  inconsistentEqualities.equalityRows = RowMatrix::Ones(2, n);
+  inconsistentEqualities.equalityValues = Vector::LinSpaced(2, 1.0, 2.0);
+  OwnedQp conflictingRows = base();
+  conflictingRows.inequalityRows = RowMatrix::Ones(2, n);
+  conflictingRows.inequalityLower = Vector::Constant(2, -kInfinity);
+  conflictingRows.inequalityUpper = Vector::Constant(2, kInfinity);
+  conflictingRows.inequalityLower[0] = 2.0;
+  conflictingRows.inequalityUpper[1] = 1.0;
+  OwnedQp equalityAgainstBounds = base();
+  equalityAgainstBounds.equalityRows = RowMatrix::Ones(1, n);
+  equalityAgainstBounds.equalityValues = Vector::Constant(1, 5.0);
+  equalityAgainstBounds.upperBounds.setConstant(1.0);
+  for (const OwnedQp* qp : {&crossingBounds, &inconsistentEqualities, &conflictingRows,
+                            &equalityAgainstBounds}) {
+    for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+      QpSolver solver = solverFor(*qp, backend);
+      const QpResult& r = solver.solve(qp->view());
+      EXPECT_EQ(r.status, QpStatus::Infeasible);
+      EXPECT_TRUE(r.x.allFinite());
+    }
+  }
+}
+
+TEST(QpSolver, WarmStartGivesTheColdSolution) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const OwnedQp qp = makeHumanoidLikeQp(36, 30, 100, seed);
+    QpSolver solver = solverFor(qp);
+    const QpResult cold = solver.solve(qp.view());
+    ASSERT_EQ(cold.status, QpStatus::Solved);
+    const QpResult& warm = solver.solve(qp.view(), /*warmStart=*/true);
+    ASSERT_EQ(warm.status, QpStatus::Solved);
+    EXPECT_EQ(warm.iterations, 0);  // the active set is already optimal
+    EXPECT_LT((warm.x - cold.x).cwiseAbs().maxCoeff(), 1e-9);
+
+    // A perturbed problem: warm from the old active set = cold on the new problem.
+    OwnedQp moved = qp;
+    moved.gradient += 0.3 * Vector::Ones(36);
+    moved.inequalityUpper.array() += 0.05;
+    QpSolver reference = solverFor(moved);
+    const QpResult coldMoved = reference.solve(moved.view());
+    const QpResult& warmMoved = solver.solve(moved.view(), true);
+    ASSERT_EQ(warmMoved.status, QpStatus::Solved);
+    EXPECT_LT((warmMoved.x - coldMoved.x).cwiseAbs().maxCoeff(), 1e-8);
+    EXPECT_LT(kktErrors(moved, warmMoved).worst(), 1e-7);
+  }
+}
+
+TEST(QpSolver, NonConvexAndNonFiniteDataGiveAStatus) {
+  OwnedQp qp = randomSmallQp(4, 1, 2, 3);
+  OwnedQp indefinite = qp;
+  indefinite.hessian = -Eigen::MatrixXd::Identity(4, 4);
+  QpSolver solver = solverFor(qp);
+  EXPECT_EQ(solver.solve(indefinite.view()).status, QpStatus::NonConvex);
+  OwnedQp nan = qp;
+  nan.gradient[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solver.solve(nan.view()).status, QpStatus::NumericalFailure);
+  EXPECT_TRUE(solver.result().x.allFinite());
+  OwnedQp nanRow = qp;
+  nanRow.inequalityRows(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solver.solve(nanRow.view()).status, QpStatus::NumericalFailure);
+  EXPECT_EQ(solver.solve(qp.view()).status, QpStatus::Solved);
+}
+
+}  // namespace
+}  // namespace stance::sqp
