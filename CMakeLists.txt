@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(stance VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: stance is used for timing, and its tests are fast in Release.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STANCE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(STANCE_BUILD_BENCHMARKS "Build the Google Benchmark programs and their peers" ON)
+option(STANCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Target CPU. x86-64-v3 (AVX2 + FMA) runs on every x86 robot computer of the last
+# decade; "native" tunes for the build machine; empty leaves the compiler default.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(STANCE_ARCH "x86-64-v3" CACHE STRING "Value for -march (empty: compiler default)")
+else()
+  set(STANCE_ARCH "" CACHE STRING "Value for -march (empty: compiler default)")
+endif()
+option(STANCE_WERROR "Treat warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(StanceModule)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# One library per module folder, in dependency order; a folder that does not
+# exist yet is skipped so the tree builds at every stage of the project.
+set(STANCE_MODULES kinematics collision sqp planner)
+set(STANCE_BUILT_MODULES "")
+foreach(module IN LISTS STANCE_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+    list(APPEND STANCE_BUILT_MODULES ${module})
+  endif()
+endforeach()
+
+if(STANCE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STANCE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+stance_install_package()

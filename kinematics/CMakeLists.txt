@@ -1,0 +1,13 @@
+find_package(urdfdom REQUIRED)
+
+stance_add_module(kinematics
+  SOURCES
+    src/spatial.cpp
+    src/model.cpp
+    src/forward_kinematics.cpp
+    src/jacobians.cpp
+    src/center_of_mass.cpp
+    src/configuration.cpp
+    src/urdf_loader.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS urdfdom::urdfdom_model)

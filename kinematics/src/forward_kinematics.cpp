@@ -1,0 +1,73 @@
+#include "stance/kinematics/forward_kinematics.hpp"
+
+#include <cmath>
+
+namespace stance::kinematics {
+namespace {
+
+// R <- R * Rot_axis(angle) for a coordinate axis: only two columns change.
+// Axis X rotates columns (1, 2), Y (2, 0), Z (0, 1).
+inline void rotateColumns(Matrix3& r, AxisKind kind, double c, double s) {
+  const int i = kind == AxisKind::X ? 1 : (kind == AxisKind::Y ? 2 : 0);
+  const int j = kind == AxisKind::X ? 2 : (kind == AxisKind::Y ? 0 : 1);
+  const Vector3 ci = r.col(i);
+  const Vector3 cj = r.col(j);
+  r.col(i) = c * ci + s * cj;
+  r.col(j) = c * cj - s * ci;
+}
+
+}  // namespace
+
+Matrix3 jointRotation(AxisKind kind, const Vector3& axis, double c, double s) {
+  Matrix3 r = Matrix3::Identity();
+  if (kind != AxisKind::General) {
+    rotateColumns(r, kind, c, s);
+    return r;
+  }
+  const Matrix3 k = skew(axis);
+  return r + s * k + (1.0 - c) * k * k;
+}
+
+void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const int n = model.bodyCount();
+  Transform& root = data.worldFromBody[0];
+  if (model.hasFreeFlyer()) {
+    root.translation = q.head<3>();
+    root.rotation = Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix();
+  } else {
+    root = Transform::Identity();
+  }
+  // Sines and cosines first, in one tight loop the compiler can keep in registers.
+  double* sines = data.jointSin.data();
+  double* cosines = data.jointCos.data();
+  for (int b = 1; b < n; ++b) {
+    if (model.jointType[b] == JointType::Prismatic) continue;
+    const double angle = q[model.qIndex[b]];
+    sines[b] = std::sin(angle);
+    cosines[b] = std::cos(angle);
+  }
+  for (int b = 1; b < n; ++b) {
+    const Transform& parent = data.worldFromBody[model.parent[b]];
+    const Transform& placement = model.parentFromJointFrame[b];
+    Transform& out = data.worldFromBody[b];
+    if (model.jointType[b] == JointType::Prismatic) {
+      const Vector3 slide = placement.translation +
+                            placement.rotation * (model.jointAxis[b] * q[model.qIndex[b]]);
+      out.translation = parent.rotation * slide + parent.translation;
+      out.rotation = model.placementRotationIsIdentity[b] ? parent.rotation
+                                                          : Matrix3(parent.rotation * placement.rotation);
+      continue;
+    }
+    out.translation = parent.rotation * placement.translation + parent.translation;
+    const AxisKind kind = model.axisKind[b];
+    if (kind != AxisKind::General && model.placementRotationIsIdentity[b]) {
+      out.rotation = parent.rotation;
+      rotateColumns(out.rotation, kind, cosines[b], sines[b]);
+    } else {
+      const Matrix3 local = placement.rotation * jointRotation(kind, model.jointAxis[b], cosines[b], sines[b]);
+      out.rotation.noalias() = parent.rotation * local;
+    }
+  }
+}
+
+}  // namespace stance::kinematics

@@ -1,0 +1,208 @@
+#include "stance/kinematics/urdf_loader.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+
+namespace stance::kinematics {
+namespace {
+
+// Collects urdfdom's error messages (sent through console_bridge) so that the
+// exception can say why urdfdom refused a file instead of printing to stderr.
+class CapturingOutput : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    // urdfdom reports some bad elements (a mass that is not a number, say) as errors
+    // and then drops the element instead of failing: every error is fatal here.
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (!messages.empty()) messages += "; ";
+      messages += text;
+    }
+  }
+  std::string messages;  // error-level messages only
+};
+
+std::mutex& consoleMutex() {
+  static std::mutex m;
+  return m;
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& element, const std::string& problem) {
+  throw ModelError(source + ": " + element + ": " + problem);
+}
+
+Vector3 toVector(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+Transform toTransform(const urdf::Pose& pose) {
+  const urdf::Rotation& r = pose.rotation;
+  return {Quaternion(r.w, r.x, r.y, r.z).normalized().toRotationMatrix(), toVector(pose.position)};
+}
+
+bool finitePose(const urdf::Pose& p) {
+  const urdf::Rotation& r = p.rotation;
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
+         std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
+}
+
+class TreeBuilder {
+ public:
+  TreeBuilder(const urdf::ModelInterface& urdf, std::string source, const UrdfOptions& options)
+      : urdf_(urdf), source_(std::move(source)), options_(options) {}
+
+  Model build() {
+    const urdf::LinkConstSharedPtr root = urdf_.getRoot();
+    if (!root) fail(source_, "robot '" + urdf_.getName() + "'", "no root link");
+    builder_.emplace(options_.root, root->name, linkInertia(*root));
+    addChildren(*root, 0, Transform::Identity());
+    return builder_->build();
+  }
+
+ private:
+  Inertia linkInertia(const urdf::Link& link) const {
+    Inertia inertia;
+    if (!link.inertial) return inertia;
+    const urdf::Inertial& in = *link.inertial;
+    const std::string element = "link '" + link.name + "' <inertial>";
+    const double values[] = {in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
+    for (double v : values) {
+      if (!std::isfinite(v)) fail(source_, element, "mass and inertia must be finite numbers");
+    }
+    if (!finitePose(in.origin)) fail(source_, element, "<origin> must hold finite numbers");
+    if (in.mass < 0.0) fail(source_, element, "mass must be >= 0, got " + std::to_string(in.mass));
+    Matrix3 tensor;
+    tensor << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const double minEigen = Eigen::SelfAdjointEigenSolver<Matrix3>(tensor).eigenvalues().minCoeff();
+    if (minEigen < -1e-9 * (1.0 + tensor.norm())) {
+      fail(source_, element, "inertia tensor must be positive semidefinite");
+    }
+    const Transform linkFromInertial = toTransform(in.origin);
+    inertia.mass = in.mass;
+    inertia.centerOfMass = linkFromInertial.translation;
+    inertia.rotational = linkFromInertial.rotation * tensor * linkFromInertial.rotation.transpose();
+    return inertia;
+  }
+
+  // Walks the children of `link`, which is rigidly attached to `body` with
+  // bodyFromLink, merging fixed joints and creating a body for every other joint.
+  void addChildren(const urdf::Link& link, Index body, const Transform& bodyFromLink) {
+    for (const urdf::JointSharedPtr& joint : link.child_joints) {
+      const std::string element = "joint '" + joint->name + "'";
+      const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
+      if (!child) fail(source_, element, "child link '" + joint->child_link_name + "' not found");
+      if (!finitePose(joint->parent_to_joint_origin_transform)) {
+        fail(source_, element, "<origin> must hold finite numbers");
+      }
+      if (joint->mimic) fail(source_, element, "mimic joints are not supported");
+      const Transform bodyFromJoint = bodyFromLink * toTransform(joint->parent_to_joint_origin_transform);
+      if (joint->type == urdf::Joint::FIXED) {
+        builder_->addInertia(body, bodyFromJoint, linkInertia(*child));
+        builder_->addFrame(child->name, body, bodyFromJoint);
+        addChildren(*child, body, bodyFromJoint);
+        continue;
+      }
+      // Validated in this order so the first problem reported is the most basic one.
+      const JointType type = jointType(*joint, element);
+      const Vector3 axis = jointAxis(*joint, element);
+      const JointLimits limits = jointLimits(*joint, element);
+      const Index childBody = builder_->addBody(body, child->name, joint->name, type, axis, bodyFromJoint,
+                                                limits, linkInertia(*child));
+      addChildren(*child, childBody, Transform::Identity());
+    }
+  }
+
+  JointType jointType(const urdf::Joint& joint, const std::string& element) const {
+    switch (joint.type) {
+      case urdf::Joint::REVOLUTE: return JointType::Revolute;
+      case urdf::Joint::CONTINUOUS: return JointType::Continuous;
+      case urdf::Joint::PRISMATIC: return JointType::Prismatic;
+      case urdf::Joint::FLOATING:
+        fail(source_, element, "type 'floating' is only supported as the root (the free-flyer)");
+      case urdf::Joint::PLANAR: fail(source_, element, "type 'planar' is not supported");
+      default: fail(source_, element, "unknown joint type");
+    }
+  }
+
+  Vector3 jointAxis(const urdf::Joint& joint, const std::string& element) const {
+    const Vector3 axis = toVector(joint.axis);
+    if (!axis.allFinite()) fail(source_, element + " <axis>", "xyz must be finite numbers");
+    const double norm = axis.norm();
+    if (norm < 1e-9) fail(source_, element + " <axis>", "xyz must be a non-zero vector");
+    if (std::abs(norm - 1.0) > options_.axisNormTolerance) {
+      std::ostringstream s;
+      s << "xyz must be a unit vector, got norm " << norm;
+      fail(source_, element + " <axis>", s.str());
+    }
+    return axis / norm;
+  }
+
+  JointLimits jointLimits(const urdf::Joint& joint, const std::string& element) const {
+    JointLimits limits;
+    if (!joint.limits) {
+      if (joint.type != urdf::Joint::CONTINUOUS) fail(source_, element, "<limit> is required");
+      return limits;
+    }
+    const urdf::JointLimits& l = *joint.limits;
+    if (!std::isfinite(l.velocity) || !std::isfinite(l.effort) || l.velocity < 0.0 || l.effort < 0.0) {
+      fail(source_, element + " <limit>", "velocity and effort must be finite and >= 0");
+    }
+    limits.velocity = l.velocity > 0.0 ? l.velocity : kInfinity;
+    limits.effort = l.effort > 0.0 ? l.effort : kInfinity;
+    if (joint.type == urdf::Joint::CONTINUOUS) return limits;
+    if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) {
+      fail(source_, element + " <limit>", "lower and upper must be finite numbers");
+    }
+    if (l.lower > l.upper) {
+      std::ostringstream s;
+      s << "lower (" << l.lower << ") must not exceed upper (" << l.upper << ")";
+      fail(source_, element + " <limit>", s.str());
+    }
+    limits.lower = l.lower;
+    limits.upper = l.upper;
+    return limits;
+  }
+
+  const urdf::ModelInterface& urdf_;
+  std::string source_;
+  UrdfOptions options_;
+  std::optional<ModelBuilder> builder_;
+};
+
+}  // namespace
+
+Model loadUrdfString(const std::string& xml, const std::string& sourceName, const UrdfOptions& options) {
+  urdf::ModelInterfaceSharedPtr urdf;
+  std::string messages;
+  {
+    std::lock_guard<std::mutex> lock(consoleMutex());
+    CapturingOutput output;
+    console_bridge::useOutputHandler(&output);
+    try {
+      urdf = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      output.messages += std::string(output.messages.empty() ? "" : "; ") + e.what();
+      urdf.reset();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    messages = output.messages;
+  }
+  if (!urdf || !messages.empty()) {
+    fail(sourceName, "<robot>", "urdfdom could not parse the file" + (messages.empty() ? "" : ": " + messages));
+  }
+  return TreeBuilder(*urdf, sourceName, options).build();
+}
+
+Model loadUrdfFile(const std::string& path, const UrdfOptions& options) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw ModelError(path + ": cannot open the file for reading");
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  return loadUrdfString(contents.str(), path, options);
+}
+
+}  // namespace stance::kinematics

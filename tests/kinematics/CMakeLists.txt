@@ -1,0 +1,12 @@
+find_package(urdfdom REQUIRED)
+
+stance_add_test(kinematics_tests LABEL kinematics
+  SOURCES
+    spatial_test.cpp
+    forward_kinematics_test.cpp
+    jacobian_test.cpp
+    center_of_mass_test.cpp
+    configuration_test.cpp
+    urdf_loader_test.cpp
+    allocation_test.cpp
+  DEPS stance::kinematics urdfdom::urdfdom_model)
