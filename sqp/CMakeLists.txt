@@ -7,5 +7,8 @@ stance_add_module(sqp
     src/kkt_factorization.cpp
     src/qp_solver.cpp
     src/test_problems.cpp
+    src/damped_bfgs.cpp
+    src/solver.cpp
+    src/report.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS SuiteSparse::ldl SuiteSparse::camd SuiteSparse::suitesparseconfig)

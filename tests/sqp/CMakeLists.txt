@@ -4,6 +4,8 @@ set(SQP_TEST_SOURCES
   kkt_factorization_test.cpp
   qp_solver_test.cpp
   qp_allocation_test.cpp
+  sqp_solver_test.cpp
+  sqp_solver_allocation_test.cpp
 )
 
 # === Hock-Schittkowski problem set (tests/sqp/hs_*): add its files here ===

@@ -1,0 +1,122 @@
+#pragma once
+// stance::sqp::Solver — the SQP driver, the entry point of sqp/:
+//
+//   Solver solver;                          // Settings{} or your own
+//   const Result& r = solver.solve(problem, x0);
+//   if (r.status == Status::Converged) use(r.x);
+//   std::cout << r.briefReport() << "\n";
+//
+// Algorithm (sqp/README.md): SQP with a damped-BFGS (Powell) or limited-memory
+// damped-BFGS Hessian model, QP subproblems by QpSolver (warm-started from the
+// previous active set), an l1 exact-penalty merit line search with a
+// second-order correction against the Maratos effect, and Powell's relaxed
+// subproblem as feasibility restoration when the linearised constraints are
+// inconsistent. Every iterate satisfies the variable bounds exactly.
+// The workspace is allocated when the problem's dimensions change; a solve with
+// the same dimensions allocates nothing.
+#include <stance/sqp/problem.hpp>
+#include <stance/sqp/qp.hpp>
+
+#include <string>
+
+namespace stance::sqp {
+
+enum class Status {
+  NotRun,
+  Converged,         // scaled KKT residuals below the tolerances
+  Infeasible,        // stationary point of the constraint violation that is not feasible
+  IterationLimit,
+  NumericalFailure,  // non-finite start, QP failure, or no descent possible
+  EvaluationError,   // the problem threw, returned false or non-finite values
+};
+const char* toString(Status status);
+
+struct Settings {
+  int maxIterations = 200;
+  // Stationarity ||grad L||_inf / max(1, ||grad f||_inf).
+  double optimalityTolerance = 1e-6;
+  // Max violation of the equalities and inequalities (bounds always hold).
+  double feasibilityTolerance = 1e-7;
+  // max |lambda_i c_i| over inequalities and bounds, scaled like stationarity.
+  double complementarityTolerance = 1e-6;
+  // 0: dense damped BFGS; k > 0: limited memory, the model rebuilt from the last
+  // k damped pairs (cheaper to keep, same QP cost).
+  int limitedMemory = 0;
+  double armijo = 1e-4;
+  int maxBacktracks = 40;
+  bool secondOrderCorrection = true;
+  double initialPenalty = 1.0;
+  // Restoration iterations without a 0.1% decrease of the violation before the
+  // problem is declared (locally) infeasible.
+  int restorationPatience = 15;
+  QpSettings qp;
+};
+
+struct Result {
+  Status status = Status::NotRun;
+  int iterations = 0;
+  int functionEvaluations = 0;  // calls of Problem::evaluate (values and derivatives)
+  int qpIterations = 0;
+  int secondOrderCorrections = 0;
+  int restorationIterations = 0;
+  double objective = 0.0;
+  double stationarity = 0.0;  // scaled, as in Settings
+  double feasibility = 0.0;
+  double complementarity = 0.0;
+  double seconds = 0.0;
+  Vector x;
+  Vector equalityMultipliers;    // L = f + lambdaE' c_E + lambdaI' c_I + z' x
+  Vector inequalityMultipliers;  // >= 0
+  Vector boundMultipliers;       // > 0 at upper bounds, < 0 at lower bounds
+  std::string message;           // set on evaluation errors (exception text); empty otherwise
+
+  // One paragraph in the spirit of Ceres' Summary::BriefReport().
+  std::string briefReport() const;
+};
+
+class Solver {
+ public:
+  explicit Solver(const Settings& settings = {}) : settings_(settings) {}
+
+  const Result& solve(Problem& problem, const Eigen::Ref<const Vector>& x0);
+  Settings& settings() { return settings_; }
+  const Result& result() const { return result_; }
+
+ private:
+  enum class Evaluated { Ok, Failed, Threw };
+
+  void setup(const Dimensions& dimensions);
+  Evaluated evaluate(Problem& problem, const Vector& x, Evaluation& out);
+  double violation(const Evaluation& e) const;
+  double linearizedViolation(const Evaluation& e, const Vector& step);
+  const QpResult* solveSubproblem(const Evaluation& e, bool secondOrder, const Evaluation* trial,
+                                  bool& relaxed, double& relaxation);
+  void measureKkt(const Evaluation& e, const QpResult& qp);
+  void updateHessian(const Evaluation& from, const Evaluation& to);
+  void resetHessian(double scale);
+  void rebuildLimitedMemory();
+  Status finish(Status status);
+
+  Settings settings_;
+  Result result_;
+  Dimensions dims_{-1, -1, -1};
+  // Storage (sized in setup).
+  Vector lower_, upper_, x_, trialX_, step_, socStep_, bs_, sVec_, yVec_, scratchE_, scratchI_;
+  Evaluation current_, trial_;
+  Eigen::MatrixXd hessian_;
+  QpSolver qp_, relaxedQp_;
+  // QP data: the regular subproblem and Powell's relaxed one (one more variable).
+  Vector qpEqualityValues_, qpInequalityLower_, qpInequalityUpper_, qpLower_, qpUpper_;
+  Eigen::MatrixXd relaxedHessian_;
+  Vector relaxedGradient_, relaxedEqualityValues_, relaxedInequalityLower_,
+      relaxedInequalityUpper_, relaxedLower_, relaxedUpper_;
+  RowMatrix relaxedEqualityRows_, relaxedInequalityRows_;
+  // Limited-memory pairs (ring buffer).
+  Eigen::MatrixXd memoryS_, memoryY_;
+  int memoryCount_ = 0, memoryNext_ = 0;
+  double memoryScale_ = 1.0;
+  bool hessianScaled_ = false;
+  bool qpWarm_ = false;
+};
+
+}  // namespace stance::sqp

@@ -1,0 +1,458 @@
+// SQP driver (see solver.hpp and sqp/README.md for the algorithm and its
+// departures from FSQP).
+#include <stance/sqp/solver.hpp>
+
+#include "damped_bfgs.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+namespace stance::sqp {
+
+const char* toString(Status status) {
+  switch (status) {
+    case Status::NotRun: return "not run";
+    case Status::Converged: return "converged";
+    case Status::Infeasible: return "infeasible";
+    case Status::IterationLimit: return "iteration limit";
+    case Status::NumericalFailure: return "numerical failure";
+    case Status::EvaluationError: return "evaluation error";
+  }
+  return "unknown";
+}
+
+namespace {
+double maxAbs(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+}  // namespace
+
+void Solver::setup(const Dimensions& d) {
+  dims_ = d;
+  const int n = d.variables, me = d.equalities, mi = d.inequalities;
+  for (Vector* v : {&lower_, &upper_, &x_, &trialX_, &step_, &socStep_, &bs_, &sVec_, &yVec_})
+    v->setZero(n);
+  scratchE_.setZero(me);
+  scratchI_.setZero(mi);
+  current_.resize(d);
+  trial_.resize(d);
+  hessian_.setIdentity(n, n);
+  qp_.setup(n, me, mi, settings_.qp);
+  relaxedQp_.setup(n + 1, me, mi, settings_.qp);
+  qpEqualityValues_.setZero(me);
+  qpInequalityLower_.setConstant(mi, -kInfinity);
+  qpInequalityUpper_.setZero(mi);
+  qpLower_.setZero(n);
+  qpUpper_.setZero(n);
+  relaxedHessian_.setZero(n + 1, n + 1);
+  relaxedGradient_.setZero(n + 1);
+  relaxedEqualityValues_.setZero(me);
+  relaxedInequalityLower_.setConstant(mi, -kInfinity);
+  relaxedInequalityUpper_.setZero(mi);
+  relaxedLower_.setZero(n + 1);
+  relaxedUpper_.setZero(n + 1);
+  relaxedEqualityRows_.setZero(me, n + 1);
+  relaxedInequalityRows_.setZero(mi, n + 1);
+  const int memory = std::max(settings_.limitedMemory, 0);
+  memoryS_.setZero(n, memory);
+  memoryY_.setZero(n, memory);
+  result_.x.setZero(n);
+  result_.equalityMultipliers.setZero(me);
+  result_.inequalityMultipliers.setZero(mi);
+  result_.boundMultipliers.setZero(n);
+  result_.message.reserve(256);
+}
+
+Solver::Evaluated Solver::evaluate(Problem& problem, const Vector& x, Evaluation& out) {
+  ++result_.functionEvaluations;
+  bool ok = false;
+  try {
+    ok = problem.evaluate(x, true, out);
+  } catch (const std::exception& error) {
+    result_.message.assign("Problem::evaluate threw: ");
+    result_.message.append(error.what());
+    return Evaluated::Threw;
+  } catch (...) {
+    result_.message.assign("Problem::evaluate threw a non-standard exception");
+    return Evaluated::Threw;
+  }
+  const int n = dims_.variables, me = dims_.equalities, mi = dims_.inequalities;
+  if (out.objectiveGradient.size() != n || out.equalities.size() != me ||
+      out.inequalities.size() != mi || out.equalityJacobian.rows() != me ||
+      out.inequalityJacobian.rows() != mi ||
+      (me > 0 && out.equalityJacobian.cols() != n) ||
+      (mi > 0 && out.inequalityJacobian.cols() != n)) {
+    result_.message.assign("Problem::evaluate resized its output");
+    return Evaluated::Threw;
+  }
+  if (!ok || !std::isfinite(out.objective) || !out.objectiveGradient.allFinite() ||
+      !out.equalities.allFinite() || !out.inequalities.allFinite() ||
+      !out.equalityJacobian.allFinite() || !out.inequalityJacobian.allFinite())
+    return Evaluated::Failed;
+  return Evaluated::Ok;
+}
+
+double Solver::violation(const Evaluation& e) const {
+  return e.equalities.cwiseAbs().sum() + e.inequalities.cwiseMax(0.0).sum();
+}
+
+double Solver::linearizedViolation(const Evaluation& e, const Vector& step) {
+  scratchE_ = e.equalities;
+  scratchE_.noalias() += e.equalityJacobian * step;
+  scratchI_ = e.inequalities;
+  scratchI_.noalias() += e.inequalityJacobian * step;
+  return scratchE_.cwiseAbs().sum() + scratchI_.cwiseMax(0.0).sum();
+}
+
+// The QP subproblem at `e`:  min 1/2 d'Bd + grad f'd  s.t.  J_E d = -c_E,
+// J_I d <= -c_I, lower - x <= d <= upper - x. With `secondOrder`, the constraint
+// values are those at the trial point minus J d (second-order correction, Nocedal
+// & Wright 18.51). If the linearisation is inconsistent, Powell's relaxation
+// (1978): violated rows scaled by theta in [0, 1], with rho/2 (1-theta)^2 added.
+const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
+                                        const Evaluation* trial, bool& relaxed,
+                                        double& relaxation) {
+  const int n = dims_.variables;
+  relaxed = false;
+  relaxation = 1.0;
+  if (secondOrder) {
+    qpEqualityValues_ = -trial->equalities;
+    qpEqualityValues_.noalias() += e.equalityJacobian * step_;
+    qpInequalityUpper_ = -trial->inequalities;
+    qpInequalityUpper_.noalias() += e.inequalityJacobian * step_;
+  } else {
+    qpEqualityValues_ = -e.equalities;
+    qpInequalityUpper_ = -e.inequalities;
+  }
+  qpLower_ = lower_ - x_;
+  qpUpper_ = upper_ - x_;
+  const QpProblem problem{hessian_,           e.objectiveGradient, e.equalityJacobian,
+                          qpEqualityValues_,  e.inequalityJacobian, qpInequalityLower_,
+                          qpInequalityUpper_, qpLower_,             qpUpper_};
+  const QpResult& regular = qp_.solve(problem, qpWarm_);
+  result_.qpIterations += regular.iterations;
+  if (regular.status == QpStatus::Solved) {
+    qpWarm_ = true;
+    return &regular;
+  }
+  if (regular.status != QpStatus::Infeasible || secondOrder) return &regular;
+
+  // Powell's relaxed subproblem in (d, theta).
+  const double rho = 1e6 * std::max(1.0, hessian_.diagonal().maxCoeff());
+  relaxedHessian_.topLeftCorner(n, n) = hessian_;
+  relaxedHessian_(n, n) = rho;
+  relaxedGradient_.head(n) = e.objectiveGradient;
+  relaxedGradient_[n] = -rho;
+  relaxedEqualityRows_.leftCols(n) = e.equalityJacobian;
+  relaxedEqualityRows_.col(n) = e.equalities;
+  relaxedEqualityValues_.setZero();
+  relaxedInequalityRows_.leftCols(n) = e.inequalityJacobian;
+  for (int i = 0; i < dims_.inequalities; ++i) {
+    const bool violated = e.inequalities[i] > 0.0;
+    relaxedInequalityRows_(i, n) = violated ? e.inequalities[i] : 0.0;
+    relaxedInequalityUpper_[i] = violated ? 0.0 : -e.inequalities[i];
+  }
+  relaxedLower_.head(n) = qpLower_;
+  relaxedUpper_.head(n) = qpUpper_;
+  relaxedLower_[n] = 0.0;
+  relaxedUpper_[n] = 1.0;
+  const QpProblem relaxedProblem{relaxedHessian_,         relaxedGradient_,
+                                 relaxedEqualityRows_,    relaxedEqualityValues_,
+                                 relaxedInequalityRows_,  relaxedInequalityLower_,
+                                 relaxedInequalityUpper_, relaxedLower_,
+                                 relaxedUpper_};
+  const QpResult& r = relaxedQp_.solve(relaxedProblem, false);
+  result_.qpIterations += r.iterations;
+  relaxed = true;
+  relaxation = r.status == QpStatus::Solved ? std::clamp(r.x[n], 0.0, 1.0) : 0.0;
+  return &r;
+}
+
+void Solver::measureKkt(const Evaluation& e, const QpResult& qp) {
+  const int n = dims_.variables;
+  result_.equalityMultipliers = qp.equalityMultipliers;
+  result_.inequalityMultipliers = qp.inequalityMultipliers;
+  result_.boundMultipliers = qp.boundMultipliers.head(n);
+  bs_ = e.objectiveGradient + result_.boundMultipliers;
+  bs_.noalias() += e.equalityJacobian.transpose() * result_.equalityMultipliers;
+  bs_.noalias() += e.inequalityJacobian.transpose() * result_.inequalityMultipliers;
+  const double scale = std::max(1.0, maxAbs(e.objectiveGradient));
+  result_.stationarity = maxAbs(bs_) / scale;
+  result_.feasibility = std::max(maxAbs(e.equalities),
+                                 dims_.inequalities ? std::max(0.0, e.inequalities.maxCoeff()) : 0.0);
+  double complementarity = 0.0;
+  for (int i = 0; i < dims_.inequalities; ++i)
+    complementarity = std::max(complementarity,
+                               std::abs(result_.inequalityMultipliers[i] * e.inequalities[i]));
+  for (int k = 0; k < n; ++k) {
+    const double z = result_.boundMultipliers[k];
+    const double gap = z > 0.0 ? upper_[k] - x_[k] : x_[k] - lower_[k];
+    if (z != 0.0 && std::isfinite(gap)) complementarity = std::max(complementarity, std::abs(z) * gap);
+  }
+  result_.complementarity = complementarity / scale;
+}
+
+void Solver::resetHessian(double scale) {
+  hessian_.setIdentity();
+  hessian_ *= scale;
+  memoryCount_ = memoryNext_ = 0;
+  memoryScale_ = scale;
+  hessianScaled_ = false;
+}
+
+void Solver::rebuildLimitedMemory() {
+  hessian_.setIdentity();
+  hessian_ *= memoryScale_;
+  const int memory = static_cast<int>(memoryS_.cols());
+  for (int k = 0; k < memoryCount_; ++k) {
+    const int slot = (memoryNext_ - memoryCount_ + k + memory) % memory;
+    sVec_ = memoryS_.col(slot);
+    yVec_ = memoryY_.col(slot);
+    dampedBfgsUpdate(hessian_, sVec_, yVec_, bs_);
+  }
+}
+
+// y = grad L(x+, lambda) - grad L(x, lambda) with the newest multipliers.
+void Solver::updateHessian(const Evaluation& from, const Evaluation& to) {
+  sVec_ = trialX_ - x_;
+  yVec_ = to.objectiveGradient - from.objectiveGradient;
+  yVec_.noalias() += (to.equalityJacobian - from.equalityJacobian).transpose() *
+                     result_.equalityMultipliers;
+  yVec_.noalias() += (to.inequalityJacobian - from.inequalityJacobian).transpose() *
+                     result_.inequalityMultipliers;
+  const double sy = sVec_.dot(yVec_);
+  if (!hessianScaled_ && sy > 0.0) {
+    // Shanno-Phua initial scaling before the first update.
+    memoryScale_ = std::clamp(yVec_.squaredNorm() / sy, 1e-6, 1e6);
+    hessian_.setIdentity();
+    hessian_ *= memoryScale_;
+    hessianScaled_ = true;
+  }
+  if (settings_.limitedMemory > 0) {
+    const int memory = static_cast<int>(memoryS_.cols());
+    memoryS_.col(memoryNext_) = sVec_;
+    memoryY_.col(memoryNext_) = yVec_;
+    memoryNext_ = (memoryNext_ + 1) % memory;
+    memoryCount_ = std::min(memoryCount_ + 1, memory);
+    rebuildLimitedMemory();
+  } else if (!dampedBfgsUpdate(hessian_, sVec_, yVec_, bs_)) {
+    resetHessian(memoryScale_);
+  }
+}
+
+Status Solver::finish(Status status) {
+  result_.status = status;
+  result_.x = x_;
+  result_.objective = current_.objective;
+  if (!std::isfinite(result_.objective)) result_.objective = 0.0;
+  return status;
+}
+
+const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0) {
+  const auto start = std::chrono::steady_clock::now();
+  const Dimensions d = problem.dimensions();
+  if (d.variables != dims_.variables || d.equalities != dims_.equalities ||
+      d.inequalities != dims_.inequalities || settings_.limitedMemory != memoryS_.cols())
+    setup(d);
+  Result& r = result_;
+  r.status = Status::NotRun;
+  r.iterations = r.functionEvaluations = r.qpIterations = 0;
+  r.secondOrderCorrections = r.restorationIterations = 0;
+  r.stationarity = r.feasibility = r.complementarity = kInfinity;
+  r.message.clear();
+  r.equalityMultipliers.setZero();
+  r.inequalityMultipliers.setZero();
+  r.boundMultipliers.setZero();
+  qpWarm_ = false;
+  resetHessian(1.0);
+  auto elapsed = [&] {
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+
+  problem.bounds(lower_, upper_);
+  if (x0.size() != d.variables || !x0.allFinite() || lower_.hasNaN() || upper_.hasNaN() ||
+      (lower_.array() > upper_.array()).any()) {
+    x_.setZero();
+    current_.objective = 0.0;
+    r.message.assign("start point or bounds invalid (size, NaN or lower > upper)");
+    finish(Status::NumericalFailure);
+    elapsed();
+    return r;
+  }
+  x_ = x0.cwiseMax(lower_).cwiseMin(upper_);  // every iterate honours the bounds
+  if (evaluate(problem, x_, current_) != Evaluated::Ok) {
+    if (r.message.empty()) r.message.assign("not evaluable at the start point");
+    current_.objective = 0.0;
+    finish(Status::EvaluationError);
+    elapsed();
+    return r;
+  }
+
+  double penalty = settings_.initialPenalty;
+  int stalledRestoration = 0;
+  bool freshHessian = true;
+  Status status = Status::IterationLimit;
+  for (r.iterations = 0; r.iterations < settings_.maxIterations; ++r.iterations) {
+    bool relaxed = false;
+    double relaxation = 1.0;
+    const QpResult* qp = solveSubproblem(current_, false, nullptr, relaxed, relaxation);
+    if (qp->status != QpStatus::Solved) {
+      if (!freshHessian) {  // a worn model can make the QP fail: retry once from identity
+        resetHessian(1.0);
+        freshHessian = true;
+        qpWarm_ = false;
+        --r.iterations;
+        continue;
+      }
+      status = Status::NumericalFailure;
+      break;
+    }
+    step_ = qp->x.head(d.variables);
+    const double currentViolation = violation(current_);
+    if (!relaxed) {
+      measureKkt(current_, *qp);
+      if (r.stationarity <= settings_.optimalityTolerance &&
+          r.feasibility <= settings_.feasibilityTolerance &&
+          r.complementarity <= settings_.complementarityTolerance) {
+        status = Status::Converged;
+        break;
+      }
+    } else {
+      ++r.restorationIterations;
+      r.feasibility = std::max(maxAbs(current_.equalities),
+                               d.inequalities ? std::max(0.0, current_.inequalities.maxCoeff()) : 0.0);
+      // Powell's relaxation finds no linearised progress: a stationary point of the violation.
+      if (relaxation <= 1e-8 && maxAbs(step_) <= 1e-10 * (1.0 + maxAbs(x_))) {
+        status = Status::Infeasible;
+        break;
+      }
+    }
+    const double stepNorm = maxAbs(step_);
+    if (stepNorm <= 1e-14 * (1.0 + maxAbs(x_))) {
+      status = r.feasibility <= settings_.feasibilityTolerance ? Status::Converged
+                                                               : Status::Infeasible;
+      break;
+    }
+
+    // l1 merit: phi = f + nu (|c_E|_1 + |max(0, c_I)|_1); its directional derivative
+    // along d is at most D = grad f'd + nu (Vlin(d) - V) (Nocedal & Wright 18.29).
+    const double linearViolation = linearizedViolation(current_, step_);
+    bs_.noalias() = hessian_ * step_;
+    const double curvature = step_.dot(bs_);
+    const double gradientStep = current_.objectiveGradient.dot(step_);
+    if (!relaxed) {
+      const double multiplierBound = std::max(maxAbs(qp->equalityMultipliers),
+                                              maxAbs(qp->inequalityMultipliers));
+      penalty = std::max(penalty, 1.01 * multiplierBound);
+    }
+    const double predictedDecrease = currentViolation - linearViolation;
+    if (predictedDecrease > 1e-12 * (1.0 + currentViolation))
+      penalty = std::max(penalty, (gradientStep + 0.5 * curvature) / (0.9 * predictedDecrease));
+    const double meritSlope = gradientStep - penalty * predictedDecrease;
+    const double merit = current_.objective + penalty * currentViolation;
+
+    // Backtracking line search with a second-order correction on the full step.
+    double alpha = 1.0;
+    bool accepted = false;
+    int trials = 0, unevaluable = 0;
+    bool triedCorrection = !settings_.secondOrderCorrection;
+    for (int backtrack = 0; backtrack <= settings_.maxBacktracks && !accepted; ++backtrack) {
+      trialX_ = (x_ + alpha * step_).cwiseMax(lower_).cwiseMin(upper_);
+      const Evaluated outcome = evaluate(problem, trialX_, trial_);
+      ++trials;
+      unevaluable += outcome == Evaluated::Failed;
+      if (outcome == Evaluated::Threw) {
+        status = Status::EvaluationError;
+        break;
+      }
+      const double slack = 1e-13 * std::abs(merit);
+      if (outcome == Evaluated::Ok) {
+        const double trialMerit = trial_.objective + penalty * violation(trial_);
+        if (trialMerit <= merit + settings_.armijo * alpha * meritSlope + slack) {
+          accepted = true;
+          break;
+        }
+        if (!triedCorrection && alpha == 1.0 && !relaxed) {
+          triedCorrection = true;
+          // Maratos effect: correct the full step for the constraints' curvature.
+          socStep_ = step_;
+          bool socRelaxed = false;
+          double socRelaxation = 1.0;
+          const QpResult* soc = solveSubproblem(current_, true, &trial_, socRelaxed, socRelaxation);
+          if (soc->status == QpStatus::Solved) {
+            ++r.secondOrderCorrections;
+            trialX_ = (x_ + soc->x).cwiseMax(lower_).cwiseMin(upper_);
+            const Evaluated socOutcome = evaluate(problem, trialX_, trial_);
+            if (socOutcome == Evaluated::Threw) {
+              status = Status::EvaluationError;
+              break;
+            }
+            if (socOutcome == Evaluated::Ok &&
+                trial_.objective + penalty * violation(trial_) <=
+                    merit + settings_.armijo * meritSlope + slack) {
+              accepted = true;
+              break;
+            }
+          }
+          step_ = socStep_;
+        }
+        // Safeguarded quadratic interpolation of the merit along d.
+        const double denominator = 2.0 * (trialMerit - merit - alpha * meritSlope);
+        double next = denominator > 0.0 ? -meritSlope * alpha * alpha / denominator : 0.5 * alpha;
+        alpha = std::clamp(next, 0.1 * alpha, 0.5 * alpha);
+      } else {
+        alpha *= 0.5;  // not evaluable there: step back
+      }
+    }
+    if (status == Status::EvaluationError) break;
+    if (!accepted && unevaluable == trials) {
+      r.message.assign("Problem::evaluate failed (false or non-finite) at every trial point");
+      status = Status::EvaluationError;
+      break;
+    }
+    if (!accepted) {
+      if (!freshHessian) {
+        resetHessian(1.0);
+        freshHessian = true;
+        continue;
+      }
+      status = r.feasibility <= settings_.feasibilityTolerance &&
+                       r.stationarity <= 1e3 * settings_.optimalityTolerance
+                   ? Status::Converged  // at the precision limit of the merit function
+                   : Status::NumericalFailure;
+      break;
+    }
+
+    if (relaxed) {
+      const double newViolation = violation(trial_);
+      stalledRestoration = newViolation < 0.999 * currentViolation ? 0 : stalledRestoration + 1;
+      if (stalledRestoration >= settings_.restorationPatience) {
+        status = Status::Infeasible;
+        std::swap(current_, trial_);
+        x_ = trialX_;
+        break;
+      }
+    } else {
+      stalledRestoration = 0;
+    }
+    if (relaxed) {
+      // Relaxed multipliers mix in theta's: keep the previous estimate for BFGS.
+    } else {
+      result_.equalityMultipliers = qp->equalityMultipliers;
+      result_.inequalityMultipliers = qp->inequalityMultipliers;
+    }
+    updateHessian(current_, trial_);
+    freshHessian = false;
+    std::swap(current_, trial_);
+    x_ = trialX_;
+  }
+  if (status == Status::IterationLimit || status == Status::Infeasible) {
+    r.feasibility = std::max(maxAbs(current_.equalities),
+                             d.inequalities ? std::max(0.0, current_.inequalities.maxCoeff()) : 0.0);
+  }
+  finish(status);
+  elapsed();
+  return r;
+}
+
+}  // namespace stance::sqp

@@ -1,0 +1,237 @@
+// The SQP driver on small NLPs with known optima, infeasible problems and bad
+// callbacks.
+#include <gtest/gtest.h>
+#include <stance/sqp/solver.hpp>
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+namespace stance::sqp {
+namespace {
+
+// A problem from lambdas, recording whether every evaluated point kept the bounds.
+struct LambdaProblem : Problem {
+  Dimensions dims;
+  Vector lower, upper;
+  std::function<bool(const Vector&, Evaluation&)> body;
+  bool boundsKept = true;
+  int calls = 0;
+
+  Dimensions dimensions() const override { return dims; }
+  void bounds(Eigen::Ref<Vector> l, Eigen::Ref<Vector> u) const override {
+    l = lower;
+    u = upper;
+  }
+  bool evaluate(const Eigen::Ref<const Vector>& x, bool, Evaluation& out) override {
+    ++calls;
+    boundsKept = boundsKept && (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
+    return body(x, out);
+  }
+};
+
+LambdaProblem rosenbrock(double lowerX, double upperX) {
+  LambdaProblem p;
+  p.dims = {2, 0, 0};
+  p.lower = Vector::Constant(2, -kInfinity);
+  p.upper = Vector::Constant(2, kInfinity);
+  p.lower[0] = lowerX;
+  p.upper[0] = upperX;
+  p.body = [](const Vector& x, Evaluation& e) {
+    const double a = x[1] - x[0] * x[0], b = 1.0 - x[0];
+    e.objective = 100.0 * a * a + b * b;
+    e.objectiveGradient << -400.0 * a * x[0] - 2.0 * b, 200.0 * a;
+    return true;
+  };
+  return p;
+}
+
+// min x1 + x2  s.t.  x1^2 + x2^2 = 2: optimum (-1, -1), lambda = 1/2.
+LambdaProblem circleEquality() {
+  LambdaProblem p;
+  p.dims = {2, 1, 0};
+  p.lower = Vector::Constant(2, -kInfinity);
+  p.upper = Vector::Constant(2, kInfinity);
+  p.body = [](const Vector& x, Evaluation& e) {
+    e.objective = x[0] + x[1];
+    e.objectiveGradient << 1.0, 1.0;
+    e.equalities[0] = x.squaredNorm() - 2.0;
+    e.equalityJacobian << 2.0 * x[0], 2.0 * x[1];
+    return true;
+  };
+  return p;
+}
+
+// min (x-2)^2 + (y-1)^2  s.t.  x^2 - y <= 0,  x + y <= 2: optimum (1, 1), lambda = (2/3, 2/3).
+LambdaProblem parabolaInequalities() {
+  LambdaProblem p;
+  p.dims = {2, 0, 2};
+  p.lower = Vector::Constant(2, -kInfinity);
+  p.upper = Vector::Constant(2, kInfinity);
+  p.body = [](const Vector& x, Evaluation& e) {
+    e.objective = std::pow(x[0] - 2.0, 2) + std::pow(x[1] - 1.0, 2);
+    e.objectiveGradient << 2.0 * (x[0] - 2.0), 2.0 * (x[1] - 1.0);
+    e.inequalities << x[0] * x[0] - x[1], x[0] + x[1] - 2.0;
+    e.inequalityJacobian << 2.0 * x[0], -1.0, 1.0, 1.0;
+    return true;
+  };
+  return p;
+}
+
+// x^2 + y^2 <= 1 and x + y >= 3 have no common point.
+LambdaProblem infeasibleDiscAndHalfPlane() {
+  LambdaProblem p;
+  p.dims = {2, 0, 2};
+  p.lower = Vector::Constant(2, -10.0);
+  p.upper = Vector::Constant(2, 10.0);
+  p.body = [](const Vector& x, Evaluation& e) {
+    e.objective = x[0] * x[0] + 2.0 * x[1];
+    e.objectiveGradient << 2.0 * x[0], 2.0;
+    e.inequalities << x.squaredNorm() - 1.0, 3.0 - x[0] - x[1];
+    e.inequalityJacobian << 2.0 * x[0], 2.0 * x[1], -1.0, -1.0;
+    return true;
+  };
+  return p;
+}
+
+TEST(SqpSolver, UnconstrainedRosenbrock) {
+  LambdaProblem p = rosenbrock(-kInfinity, kInfinity);
+  Solver solver;
+  const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{-1.2, 1.0}.data(), 2));
+  ASSERT_EQ(r.status, Status::Converged) << r.briefReport();
+  EXPECT_NEAR(r.x[0], 1.0, 1e-5);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-5);
+  EXPECT_EQ(r.functionEvaluations, p.calls);
+}
+
+TEST(SqpSolver, RosenbrockWithBoundsKeepsEveryIterateInside) {
+  for (int memory : {0, 5}) {
+    LambdaProblem p = rosenbrock(-1.5, 0.5);
+    Settings settings;
+    settings.limitedMemory = memory;
+    Solver solver(settings);
+    const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{-1.2, 1.0}.data(), 2));
+    ASSERT_EQ(r.status, Status::Converged) << r.briefReport();
+    EXPECT_NEAR(r.x[0], 0.5, 1e-7);
+    EXPECT_NEAR(r.x[1], 0.25, 1e-5);
+    EXPECT_NEAR(r.objective, 0.25, 1e-7);
+    EXPECT_GT(r.boundMultipliers[0], 0.0);  // upper bound active
+    EXPECT_TRUE(p.boundsKept);
+  }
+}
+
+TEST(SqpSolver, NonlinearEquality) {
+  LambdaProblem p = circleEquality();
+  Solver solver;
+  const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{0.5, -1.5}.data(), 2));
+  ASSERT_EQ(r.status, Status::Converged) << r.briefReport();
+  EXPECT_NEAR(r.x[0], -1.0, 1e-6);
+  EXPECT_NEAR(r.x[1], -1.0, 1e-6);
+  EXPECT_NEAR(r.equalityMultipliers[0], 0.5, 1e-5);
+  EXPECT_LE(r.feasibility, 1e-7);
+}
+
+TEST(SqpSolver, NonlinearInequalitiesFromInfeasibleStart) {
+  for (int memory : {0, 3}) {
+    LambdaProblem p = parabolaInequalities();
+    Settings settings;
+    settings.limitedMemory = memory;
+    Solver solver(settings);
+    const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{3.0, -1.0}.data(), 2));
+    ASSERT_EQ(r.status, Status::Converged) << r.briefReport();
+    EXPECT_NEAR(r.x[0], 1.0, 1e-6);
+    EXPECT_NEAR(r.x[1], 1.0, 1e-6);
+    EXPECT_NEAR(r.inequalityMultipliers[0], 2.0 / 3.0, 1e-5);
+    EXPECT_NEAR(r.inequalityMultipliers[1], 2.0 / 3.0, 1e-5);
+    EXPECT_LT(r.stationarity, 1e-6);
+  }
+}
+
+TEST(SqpSolver, InfeasibleProblemIsReportedInfeasible) {
+  LambdaProblem p = infeasibleDiscAndHalfPlane();
+  Solver solver;
+  const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{-2.0, 0.5}.data(), 2));
+  EXPECT_EQ(r.status, Status::Infeasible) << r.briefReport();
+  EXPECT_TRUE(r.x.allFinite());
+  EXPECT_GT(r.feasibility, 0.5);
+  EXPECT_TRUE(p.boundsKept);
+}
+
+TEST(SqpSolver, NanAtTheStartIsAnEvaluationError) {
+  LambdaProblem p = parabolaInequalities();
+  p.body = [](const Vector&, Evaluation& e) {
+    e.objective = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  };
+  Solver solver;
+  const Result& r = solver.solve(p, Vector::Zero(2));
+  EXPECT_EQ(r.status, Status::EvaluationError);
+  EXPECT_TRUE(r.x.allFinite());
+  EXPECT_TRUE(std::isfinite(r.objective));
+}
+
+TEST(SqpSolver, NanAlongTheWayBacktracksThenReports) {
+  // Finite only for x0 < 0.5 while the optimum of the parabola problem is at x0 = 1:
+  // the solver must stop with a status and a finite iterate, not a NaN.
+  LambdaProblem p = parabolaInequalities();
+  auto inner = p.body;
+  p.body = [inner](const Vector& x, Evaluation& e) {
+    const bool ok = inner(x, e);
+    if (x[0] >= 0.5) e.objective = std::numeric_limits<double>::quiet_NaN();
+    return ok;
+  };
+  Solver solver;
+  const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{-1.0, 2.0}.data(), 2));
+  EXPECT_NE(r.status, Status::Converged);
+  EXPECT_TRUE(r.x.allFinite());
+  EXPECT_LT(r.x[0], 0.5);
+  EXPECT_TRUE(std::isfinite(r.objective));
+}
+
+TEST(SqpSolver, ExceptionIsAnEvaluationErrorWithItsMessage) {
+  LambdaProblem p = circleEquality();
+  auto inner = p.body;
+  int calls = 0;
+  p.body = [inner, &calls](const Vector& x, Evaluation& e) {
+    if (++calls == 3) throw std::runtime_error("contact model exploded");
+    return inner(x, e);
+  };
+  Solver solver;
+  const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{0.5, -1.5}.data(), 2));
+  EXPECT_EQ(r.status, Status::EvaluationError);
+  EXPECT_NE(r.message.find("contact model exploded"), std::string::npos);
+  EXPECT_NE(r.briefReport().find("evaluation error"), std::string::npos);
+  EXPECT_TRUE(r.x.allFinite());
+}
+
+TEST(SqpSolver, FalseFromEvaluateAtTheStart) {
+  LambdaProblem p = circleEquality();
+  p.body = [](const Vector&, Evaluation&) { return false; };
+  Solver solver;
+  EXPECT_EQ(solver.solve(p, Vector::Zero(2)).status, Status::EvaluationError);
+}
+
+TEST(SqpSolver, IterationLimitAndBriefReport) {
+  LambdaProblem p = rosenbrock(-kInfinity, kInfinity);
+  Settings settings;
+  settings.maxIterations = 3;
+  Solver solver(settings);
+  const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{-1.2, 1.0}.data(), 2));
+  EXPECT_EQ(r.status, Status::IterationLimit);
+  EXPECT_EQ(r.iterations, 3);
+  const std::string report = r.briefReport();
+  EXPECT_NE(report.find("iteration limit"), std::string::npos) << report;
+  EXPECT_NE(report.find("3 iterations"), std::string::npos) << report;
+}
+
+TEST(SqpSolver, InvalidStartIsReported) {
+  LambdaProblem p = circleEquality();
+  Solver solver;
+  Vector x0(2);
+  x0 << std::numeric_limits<double>::quiet_NaN(), 0.0;
+  EXPECT_EQ(solver.solve(p, x0).status, Status::NumericalFailure);
+  EXPECT_TRUE(solver.result().x.allFinite());
+}
+
+}  // namespace
+}  // namespace stance::sqp
