@@ -11,6 +11,8 @@ namespace stance::testing {
 inline std::vector<std::string> kinematicsTestModels() {
   const std::string root = STANCE_SOURCE_DIR;
   return {
+      root + "/robots/hrp2c/hrp2c.urdf",
+      root + "/robots/wide3/wide3.urdf",
       root + "/tests/kinematics/data/test_humanoid.urdf",
   };
 }
