@@ -1,0 +1,12 @@
+find_package(ccd REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED)
+
+stance_add_module(collision
+  SOURCES
+    src/shape.cpp
+    src/closed_forms.cpp
+    src/gjk.cpp
+    src/penetration.cpp
+    src/distance.cpp
+  PUBLIC_DEPS stance::kinematics
+  PRIVATE_DEPS ccd yaml-cpp)

@@ -1,0 +1,46 @@
+#pragma once
+// Signed distances between shape cores (no rounding radius), in world coordinates.
+// Internal to the collision module; distance.cpp adds radii and dispatches.
+#include "stance/collision/distance.hpp"
+
+namespace stance::collision::detail {
+
+// Same conventions as DistanceResult, for the cores.
+struct CoreDistance {
+  double distance = 0.0;
+  Vector3 pointA = Vector3::Zero();
+  Vector3 pointB = Vector3::Zero();
+  Vector3 normal = Vector3::UnitZ();
+};
+
+// A unit vector orthogonal to `axis` (|axis| > 0), used when a normal is undefined.
+Vector3 anyOrthogonal(const Vector3& axis);
+
+void pointPoint(const Vector3& a, const Vector3& b, CoreDistance& out);
+void pointSegment(const Vector3& p, const Vector3& s0, const Vector3& s1, CoreDistance& out);
+void segmentSegment(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1,
+                    CoreDistance& out);
+// Point A against box B (half extents e, placed by worldFromBox).
+void pointBox(const Vector3& p, const Transform& worldFromBox, const Vector3& e, CoreDistance& out);
+// Segment A against box B.
+void segmentBox(const Vector3& s0, const Vector3& s1, const Transform& worldFromBox,
+                const Vector3& e, CoreDistance& out);
+// Bounded core A against half-space B.
+void coreHalfSpace(const Shape& a, const Transform& worldFromA, const Transform& worldFromPlane,
+                   CoreDistance& out);
+
+// GJK on the cores; returns false when they intersect (then only out.normal is set:
+// a guess of the penetration normal, or zero).
+// iterations/status are reported through the last two arguments.
+bool gjkCores(const Shape& a, const Transform& worldFromA, const Shape& b,
+              const Transform& worldFromB, DistanceCache* cache, const DistanceOptions& options,
+              CoreDistance& out, int& iterations, QueryStatus& status);
+
+// Penetration of intersecting cores through libccd; false if libccd reports no
+// intersection or fails (then `out` holds the best of the guessed directions).
+// `guess` (unit or zero) is a candidate normal, e.g. GJK's last direction.
+bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
+                      const Transform& worldFromB, const DistanceOptions& options,
+                      const Vector3& guess, CoreDistance& out);
+
+}  // namespace stance::collision::detail

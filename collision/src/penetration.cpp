@@ -1,0 +1,120 @@
+// Penetration depth and direction of intersecting cores through libccd 2.1
+// (GJK+EPA, or MPR), on the same support functions as GJK.
+#include <ccd/ccd.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core_distance.hpp"
+
+namespace stance::collision::detail {
+namespace {
+
+struct CcdObject {
+  const Shape* shape;
+  const Transform* worldFromShape;
+};
+
+void ccdSupport(const void* object, const ccd_vec3_t* direction, ccd_vec3_t* result) {
+  const auto* o = static_cast<const CcdObject*>(object);
+  const Vector3 d(direction->v[0], direction->v[1], direction->v[2]);
+  Vector3 local;
+  supportOfCore(*o->shape, o->worldFromShape->rotation.transpose() * d, local);
+  const Vector3 p = o->worldFromShape->act(local);
+  ccdVec3Set(result, p.x(), p.y(), p.z());
+}
+
+void ccdCentre(const void* object, ccd_vec3_t* centre) {
+  const auto* o = static_cast<const CcdObject*>(object);
+  const Vector3 c = o->worldFromShape->act(o->shape->centre());
+  ccdVec3Set(centre, c.x(), c.y(), c.z());
+}
+
+// Signed distance certified by the direction n (from A to B): -(h_A(n) + h_B(-n)),
+// a lower bound of the true signed distance that equals it for the optimal n.
+double distanceAlong(const Shape& a, const Transform& worldFromA, const Shape& b,
+                     const Transform& worldFromB, const Vector3& n, CoreDistance& out) {
+  Vector3 local;
+  supportOfCore(a, worldFromA.rotation.transpose() * n, local);
+  const Vector3 pa = worldFromA.act(local);
+  supportOfCore(b, worldFromB.rotation.transpose() * (-n), local);
+  const Vector3 pb = worldFromB.act(local);
+  const double d = n.dot(pb - pa);
+  if (d > out.distance) {
+    out.distance = d;
+    out.normal = n;
+    out.pointA = pa;
+    out.pointB = pb;
+  }
+  return d;
+}
+
+// Runs libccd; on success returns the unit direction from A to B in `n` and the depth.
+bool runCcd(const Shape& a, const Transform& worldFromA, const Shape& b, const Transform& worldFromB,
+            PenetrationMethod method, Vector3& n, double& depthOut) {
+  const CcdObject objectA{&a, &worldFromA};
+  const CcdObject objectB{&b, &worldFromB};
+  ccd_t ccd;
+  CCD_INIT(&ccd);
+  ccd.support1 = ccdSupport;
+  ccd.support2 = ccdSupport;
+  ccd.center1 = ccdCentre;
+  ccd.center2 = ccdCentre;
+  ccd.max_iterations = 100;
+  ccd.epa_tolerance = 1e-8;
+  ccd.mpr_tolerance = 1e-8;
+  ccd_real_t depth = 0.0;
+  ccd_vec3_t direction, position;
+  const int rc = method == PenetrationMethod::Epa
+                     ? ccdGJKPenetration(&objectA, &objectB, &ccd, &depth, &direction, &position)
+                     : ccdMPRPenetration(&objectA, &objectB, &ccd, &depth, &direction, &position);
+  // libccd: translating B by depth along `direction` separates, so it points from A to B.
+  n = Vector3(direction.v[0], direction.v[1], direction.v[2]);
+  const double norm = n.norm();
+  if (rc != 0 || !std::isfinite(depth) || !(norm > 0.5) || !std::isfinite(norm)) return false;
+  n /= norm;
+  depthOut = depth;
+  return true;
+}
+
+}  // namespace
+
+bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
+                      const Transform& worldFromB, const DistanceOptions& options,
+                      const Vector3& guess, CoreDistance& out) {
+  // Every candidate direction certifies a lower bound of the signed distance; keep
+  // the best. The witnesses are the support points along the chosen direction,
+  // whose motion gives the depth's derivative (Danskin's theorem).
+  out.distance = -std::numeric_limits<double>::infinity();
+  const Vector3 centreLine = worldFromB.act(b.centre()) - worldFromA.act(a.centre());
+  distanceAlong(a, worldFromA, b, worldFromB,
+                centreLine.squaredNorm() > 0.0 ? Vector3(centreLine.normalized()) : Vector3::UnitZ(), out);
+  if (guess.squaredNorm() > 0.5) distanceAlong(a, worldFromA, b, worldFromB, guess, out);
+  Vector3 n;
+  double depth = 0.0;  // libccd's; the certified depth comes from distanceAlong
+  bool ok = runCcd(a, worldFromA, b, worldFromB, options.penetration, n, depth);
+  if (ok) distanceAlong(a, worldFromA, b, worldFromB, n, out);
+  if (!ok && options.penetration == PenetrationMethod::Epa &&
+      runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::Mpr, n, depth)) {
+    ok = true;
+    distanceAlong(a, worldFromA, b, worldFromB, n, out);
+  }
+  // Refine: move B out along the best direction so far (by its certified depth plus
+  // a slack, so the shapes are apart), where GJK is exact, and try GJK's normal
+  // there. This fixes EPA near touching contact and for flat Minkowski differences
+  // (degenerate polytopes), where its direction is unreliable.
+  const double slack = 1e-7 + 1e-6 * std::abs(out.distance);
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    Transform shifted = worldFromB;
+    shifted.translation += (slack - out.distance) * out.normal;
+    CoreDistance apart;
+    int iterations = 0;
+    QueryStatus status;
+    if (!gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, status)) break;
+    const double before = out.distance;
+    if (distanceAlong(a, worldFromA, b, worldFromB, apart.normal, out) <= before + 1e-12) break;
+  }
+  return ok;
+}
+
+}  // namespace stance::collision::detail
