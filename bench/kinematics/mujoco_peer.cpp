@@ -62,11 +62,17 @@ MujocoPeer::MujocoPeer(const BenchSetup& setup) {
   mjModel* urdfModel = mj_loadXML(setup.urdfPath.c_str(), nullptr, error, kErrorLength);
   if (!urdfModel) throw std::runtime_error(setup.urdfPath + ": MuJoCo: " + error);
 
-  // Frame offset of the foot in its moving parent, at full precision.
-  const int frameBody = mj_name2id(urdfModel, mjOBJ_BODY, kFootFrame);
-  if (frameBody < 0) throw std::runtime_error(setup.urdfPath + ": MuJoCo has no body " + kFootFrame);
-  const std::string footParent = mj_id2name(urdfModel, mjOBJ_BODY, urdfModel->body_parentid[frameBody]);
-  mju_copy3(footOffset_, urdfModel->body_pos + 3 * frameBody);
+  // Offset of the foot frame in the nearest body that keeps its identity after fusing
+  // (one with a joint, or the root), composed up the chain of fixed links at full precision.
+  int body = mj_name2id(urdfModel, mjOBJ_BODY, kFootFrame);
+  if (body < 0) throw std::runtime_error(setup.urdfPath + ": MuJoCo has no body " + kFootFrame);
+  while (urdfModel->body_jntnum[body] == 0 && urdfModel->body_parentid[body] != 0) {
+    mjtNum inParent[3];
+    mju_rotVecQuat(inParent, footOffset_, urdfModel->body_quat + 4 * body);
+    mju_add3(footOffset_, inParent, urdfModel->body_pos + 3 * body);
+    body = urdfModel->body_parentid[body];
+  }
+  const std::string footParent = mj_id2name(urdfModel, mjOBJ_BODY, body);
 
   std::string xml = urdfAsMjcf(urdfModel, setup.urdfPath);
   mj_deleteModel(urdfModel);

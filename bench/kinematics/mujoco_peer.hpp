@@ -7,9 +7,11 @@
 // precision; (2) that model saved as MJCF, with <freejoint/> added to the root body
 // and fusestatic="true", is the benchmarked model: massless frame bodies are fused
 // into their parents, so MuJoCo places the same 31 bodies that stance does (stance
-// merges fixed joints too). The saved MJCF rounds numbers to 6 digits; every value
-// the compared operations read (body offsets, masses, CoM offsets) is short enough to
-// survive that exactly, and the peer check at start-up proves it.
+// merges fixed joints too). The saved MJCF rounds numbers to 6 digits; on hrp2c every
+// value the compared operations read (body offsets, masses, CoM offsets, right-angle
+// placements) survives that exactly, and the peer check at start-up proves it. (On a
+// model with arbitrary rpy placements, e.g. robots/wide3, the rounding alone moves the
+// foot by ~4e-7 m, so this route would not pass a 1e-9 check there.)
 #include <mujoco/mujoco.h>
 
 #include <string>

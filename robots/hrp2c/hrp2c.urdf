@@ -25,7 +25,7 @@
     <inertial>
       <origin xyz="-0.01 0 0.01" rpy="0 0 0"/>
       <mass value="11"/>
-      <inertia ixx="0.1015666667" ixy="0" ixz="0" iyy="0.07406666667" iyz="0" izz="0.1162333333"/>
+      <inertia ixx="0.10156666666666668" ixy="0" ixz="0" iyy="0.07406666666666666" iyz="0" izz="0.11623333333333336"/>
     </inertial>
   </link>
   <link name="RLEG_LINK0">
@@ -40,13 +40,13 @@
     <child link="RLEG_LINK0"/>
     <origin xyz="0 -0.06 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.7853981634" upper="0.5235987756" velocity="4" effort="150"/>
+    <limit lower="-0.7853981633974483" upper="0.5235987755982988" velocity="4" effort="150"/>
   </joint>
   <link name="RLEG_LINK1">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.001066666667" ixy="0" ixz="0" iyy="0.001066666667" iyz="0" izz="0.001066666667"/>
+      <inertia ixx="0.0010666666666666667" ixy="0" ixz="0" iyy="0.0010666666666666667" iyz="0" izz="0.0010666666666666667"/>
     </inertial>
   </link>
   <joint name="RLEG_JOINT1" type="revolute">
@@ -54,7 +54,7 @@
     <child link="RLEG_LINK1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.6108652382" upper="0.3490658504" velocity="4" effort="250"/>
+    <limit lower="-0.6108652381980153" upper="0.3490658503988659" velocity="4" effort="250"/>
   </joint>
   <link name="RLEG_LINK2">
     <inertial>
@@ -68,7 +68,7 @@
     <child link="RLEG_LINK2"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.181661565" upper="0.7330382858" velocity="4" effort="300"/>
+    <limit lower="-2.1816615649929116" upper="0.7330382858376184" velocity="4" effort="300"/>
   </joint>
   <link name="RLEG_LINK3">
     <inertial>
@@ -82,7 +82,7 @@
     <child link="RLEG_LINK3"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.03490658504" upper="2.617993878" velocity="5" effort="300"/>
+    <limit lower="-0.03490658503988659" upper="2.6179938779914944" velocity="5" effort="300"/>
   </joint>
   <link name="RLEG_LINK4">
     <inertial>
@@ -96,13 +96,13 @@
     <child link="RLEG_LINK4"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.308996939" upper="0.7330382858" velocity="4" effort="200"/>
+    <limit lower="-1.3089969389957472" upper="0.7330382858376184" velocity="4" effort="200"/>
   </joint>
   <link name="RLEG_LINK5">
     <inertial>
       <origin xyz="0.02 -0.01 -0.07" rpy="0 0 0"/>
       <mass value="1.4"/>
-      <inertia ixx="0.002464583333" ixy="0" ixz="0" iyy="0.006664583333" iyz="0" izz="0.008143333333"/>
+      <inertia ixx="0.0024645833333333334" ixy="0" ixz="0" iyy="0.006664583333333334" iyz="0" izz="0.008143333333333334"/>
     </inertial>
   </link>
   <joint name="RLEG_JOINT5" type="revolute">
@@ -110,7 +110,7 @@
     <child link="RLEG_LINK5"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.3490658504" upper="0.6108652382" velocity="4" effort="150"/>
+    <limit lower="-0.3490658503988659" upper="0.6108652381980153" velocity="4" effort="150"/>
   </joint>
   <link name="LLEG_LINK0">
     <inertial>
@@ -124,13 +124,13 @@
     <child link="LLEG_LINK0"/>
     <origin xyz="0 0.06 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.5235987756" upper="0.7853981634" velocity="4" effort="150"/>
+    <limit lower="-0.5235987755982988" upper="0.7853981633974483" velocity="4" effort="150"/>
   </joint>
   <link name="LLEG_LINK1">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.001066666667" ixy="0" ixz="0" iyy="0.001066666667" iyz="0" izz="0.001066666667"/>
+      <inertia ixx="0.0010666666666666667" ixy="0" ixz="0" iyy="0.0010666666666666667" iyz="0" izz="0.0010666666666666667"/>
     </inertial>
   </link>
   <joint name="LLEG_JOINT1" type="revolute">
@@ -138,7 +138,7 @@
     <child link="LLEG_LINK1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.3490658504" upper="0.6108652382" velocity="4" effort="250"/>
+    <limit lower="-0.3490658503988659" upper="0.6108652381980153" velocity="4" effort="250"/>
   </joint>
   <link name="LLEG_LINK2">
     <inertial>
@@ -152,7 +152,7 @@
     <child link="LLEG_LINK2"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.181661565" upper="0.7330382858" velocity="4" effort="300"/>
+    <limit lower="-2.1816615649929116" upper="0.7330382858376184" velocity="4" effort="300"/>
   </joint>
   <link name="LLEG_LINK3">
     <inertial>
@@ -166,7 +166,7 @@
     <child link="LLEG_LINK3"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.03490658504" upper="2.617993878" velocity="5" effort="300"/>
+    <limit lower="-0.03490658503988659" upper="2.6179938779914944" velocity="5" effort="300"/>
   </joint>
   <link name="LLEG_LINK4">
     <inertial>
@@ -180,13 +180,13 @@
     <child link="LLEG_LINK4"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.308996939" upper="0.7330382858" velocity="4" effort="200"/>
+    <limit lower="-1.3089969389957472" upper="0.7330382858376184" velocity="4" effort="200"/>
   </joint>
   <link name="LLEG_LINK5">
     <inertial>
       <origin xyz="0.02 0.01 -0.07" rpy="0 0 0"/>
       <mass value="1.4"/>
-      <inertia ixx="0.002464583333" ixy="0" ixz="0" iyy="0.006664583333" iyz="0" izz="0.008143333333"/>
+      <inertia ixx="0.0024645833333333334" ixy="0" ixz="0" iyy="0.006664583333333334" iyz="0" izz="0.008143333333333334"/>
     </inertial>
   </link>
   <joint name="LLEG_JOINT5" type="revolute">
@@ -194,13 +194,13 @@
     <child link="LLEG_LINK5"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.6108652382" upper="0.3490658504" velocity="4" effort="150"/>
+    <limit lower="-0.6108652381980153" upper="0.3490658503988659" velocity="4" effort="150"/>
   </joint>
   <link name="CHEST_LINK0">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.001133333333" ixy="0" ixz="0" iyy="0.001133333333" iyz="0" izz="0.001666666667"/>
+      <inertia ixx="0.0011333333333333334" ixy="0" ixz="0" iyy="0.0011333333333333334" iyz="0" izz="0.001666666666666667"/>
     </inertial>
   </link>
   <joint name="CHEST_JOINT0" type="revolute">
@@ -208,13 +208,13 @@
     <child link="CHEST_LINK0"/>
     <origin xyz="0.032 0 0.2" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.7853981634" upper="0.7853981634" velocity="4" effort="200"/>
+    <limit lower="-0.7853981633974483" upper="0.7853981633974483" velocity="4" effort="200"/>
   </joint>
   <link name="CHEST_LINK1">
     <inertial>
       <origin xyz="-0.03 0 0.17" rpy="0 0 0"/>
       <mass value="14"/>
-      <inertia ixx="0.2860666667" ixy="0" ixz="0" iyy="0.2263333333" iyz="0" izz="0.2426666667"/>
+      <inertia ixx="0.2860666666666667" ixy="0" ixz="0" iyy="0.2263333333333334" iyz="0" izz="0.2426666666666667"/>
     </inertial>
   </link>
   <joint name="CHEST_JOINT1" type="revolute">
@@ -222,7 +222,7 @@
     <child link="CHEST_LINK1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.0872664626" upper="1.047197551" velocity="4" effort="200"/>
+    <limit lower="-0.08726646259971647" upper="1.0471975511965976" velocity="4" effort="200"/>
   </joint>
   <link name="HEAD_LINK0">
     <inertial>
@@ -236,13 +236,13 @@
     <child link="HEAD_LINK0"/>
     <origin xyz="0 0 0.41" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.7853981634" upper="0.7853981634" velocity="4" effort="20"/>
+    <limit lower="-0.7853981633974483" upper="0.7853981633974483" velocity="4" effort="20"/>
   </joint>
   <link name="HEAD_LINK1">
     <inertial>
       <origin xyz="0.02 0 0.11" rpy="0 0 0"/>
       <mass value="1.7"/>
-      <inertia ixx="0.01144666667" ixy="0" ixz="0" iyy="0.01252333333" iyz="0" izz="0.01025666667"/>
+      <inertia ixx="0.011446666666666666" ixy="0" ixz="0" iyy="0.012523333333333332" iyz="0" izz="0.010256666666666667"/>
     </inertial>
   </link>
   <joint name="HEAD_JOINT1" type="revolute">
@@ -250,13 +250,13 @@
     <child link="HEAD_LINK1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.5235987756" upper="0.7853981634" velocity="4" effort="20"/>
+    <limit lower="-0.5235987755982988" upper="0.7853981633974483" velocity="4" effort="20"/>
   </joint>
   <link name="RARM_LINK0">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.8"/>
-      <inertia ixx="0.0008533333333" ixy="0" ixz="0" iyy="0.0008533333333" iyz="0" izz="0.0008533333333"/>
+      <inertia ixx="0.0008533333333333334" ixy="0" ixz="0" iyy="0.0008533333333333334" iyz="0" izz="0.0008533333333333334"/>
     </inertial>
   </link>
   <joint name="RARM_JOINT0" type="revolute">
@@ -264,7 +264,7 @@
     <child link="RARM_LINK0"/>
     <origin xyz="0 -0.25 0.315" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.141592654" upper="1.047197551" velocity="4" effort="100"/>
+    <limit lower="-3.141592653589793" upper="1.0471975511965976" velocity="4" effort="100"/>
   </joint>
   <link name="RARM_LINK1">
     <inertial>
@@ -278,7 +278,7 @@
     <child link="RARM_LINK1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.658062789" upper="0.1745329252" velocity="4" effort="100"/>
+    <limit lower="-1.6580627893946132" upper="0.17453292519943295" velocity="4" effort="100"/>
   </joint>
   <link name="RARM_LINK2">
     <inertial>
@@ -292,13 +292,13 @@
     <child link="RARM_LINK2"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="4" effort="60"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="4" effort="60"/>
   </joint>
   <link name="RARM_LINK3">
     <inertial>
       <origin xyz="0 0 -0.12" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.005714583333" ixy="0" ixz="0" iyy="0.005714583333" iyz="0" izz="0.0010125"/>
+      <inertia ixx="0.005714583333333333" ixy="0" ixz="0" iyy="0.005714583333333333" iyz="0" izz="0.0010125"/>
     </inertial>
   </link>
   <joint name="RARM_JOINT3" type="revolute">
@@ -306,13 +306,13 @@
     <child link="RARM_LINK3"/>
     <origin xyz="0 0 -0.25" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.35619449" upper="0" velocity="4" effort="60"/>
+    <limit lower="-2.356194490192345" upper="0" velocity="4" effort="60"/>
   </joint>
   <link name="RARM_LINK4">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.0001666666667" ixy="0" ixz="0" iyy="0.0001666666667" iyz="0" izz="0.0001666666667"/>
+      <inertia ixx="0.00016666666666666672" ixy="0" ixz="0" iyy="0.00016666666666666672" iyz="0" izz="0.00016666666666666672"/>
     </inertial>
   </link>
   <joint name="RARM_JOINT4" type="revolute">
@@ -320,13 +320,13 @@
     <child link="RARM_LINK4"/>
     <origin xyz="0 0 -0.25" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="4" effort="30"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="4" effort="30"/>
   </joint>
   <link name="RARM_LINK5">
     <inertial>
       <origin xyz="0 0 -0.08" rpy="0 0 0"/>
       <mass value="0.7"/>
-      <inertia ixx="0.001353333333" ixy="0" ixz="0" iyy="0.001429166667" iyz="0" izz="0.0004958333333"/>
+      <inertia ixx="0.0013533333333333333" ixy="0" ixz="0" iyy="0.001429166666666667" iyz="0" izz="0.0004958333333333334"/>
     </inertial>
   </link>
   <joint name="RARM_JOINT5" type="revolute">
@@ -334,13 +334,13 @@
     <child link="RARM_LINK5"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="4" effort="30"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="4" effort="30"/>
   </joint>
   <link name="RHAND_LINK0">
     <inertial>
       <origin xyz="0 0 -0.04" rpy="0 0 0"/>
       <mass value="0.1"/>
-      <inertia ixx="5.666666667e-05" ixy="0" ixz="0" iyy="5.666666667e-05" iyz="0" izz="6.666666667e-06"/>
+      <inertia ixx="5.666666666666667e-05" ixy="0" ixz="0" iyy="5.666666666666667e-05" iyz="0" izz="6.6666666666666675e-06"/>
     </inertial>
   </link>
   <joint name="RHAND_JOINT0" type="revolute">
@@ -348,13 +348,13 @@
     <child link="RHAND_LINK0"/>
     <origin xyz="0 -0.02 -0.15" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.2792526803" upper="1.047197551" velocity="4" effort="10"/>
+    <limit lower="-0.2792526803190927" upper="1.0471975511965976" velocity="4" effort="10"/>
   </joint>
   <link name="LARM_LINK0">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.8"/>
-      <inertia ixx="0.0008533333333" ixy="0" ixz="0" iyy="0.0008533333333" iyz="0" izz="0.0008533333333"/>
+      <inertia ixx="0.0008533333333333334" ixy="0" ixz="0" iyy="0.0008533333333333334" iyz="0" izz="0.0008533333333333334"/>
     </inertial>
   </link>
   <joint name="LARM_JOINT0" type="revolute">
@@ -362,7 +362,7 @@
     <child link="LARM_LINK0"/>
     <origin xyz="0 0.25 0.315" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.141592654" upper="1.047197551" velocity="4" effort="100"/>
+    <limit lower="-3.141592653589793" upper="1.0471975511965976" velocity="4" effort="100"/>
   </joint>
   <link name="LARM_LINK1">
     <inertial>
@@ -376,7 +376,7 @@
     <child link="LARM_LINK1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1745329252" upper="1.658062789" velocity="4" effort="100"/>
+    <limit lower="-0.17453292519943295" upper="1.6580627893946132" velocity="4" effort="100"/>
   </joint>
   <link name="LARM_LINK2">
     <inertial>
@@ -390,13 +390,13 @@
     <child link="LARM_LINK2"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="4" effort="60"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="4" effort="60"/>
   </joint>
   <link name="LARM_LINK3">
     <inertial>
       <origin xyz="0 0 -0.12" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.005714583333" ixy="0" ixz="0" iyy="0.005714583333" iyz="0" izz="0.0010125"/>
+      <inertia ixx="0.005714583333333333" ixy="0" ixz="0" iyy="0.005714583333333333" iyz="0" izz="0.0010125"/>
     </inertial>
   </link>
   <joint name="LARM_JOINT3" type="revolute">
@@ -404,13 +404,13 @@
     <child link="LARM_LINK3"/>
     <origin xyz="0 0 -0.25" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.35619449" upper="0" velocity="4" effort="60"/>
+    <limit lower="-2.356194490192345" upper="0" velocity="4" effort="60"/>
   </joint>
   <link name="LARM_LINK4">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.4"/>
-      <inertia ixx="0.0001666666667" ixy="0" ixz="0" iyy="0.0001666666667" iyz="0" izz="0.0001666666667"/>
+      <inertia ixx="0.00016666666666666672" ixy="0" ixz="0" iyy="0.00016666666666666672" iyz="0" izz="0.00016666666666666672"/>
     </inertial>
   </link>
   <joint name="LARM_JOINT4" type="revolute">
@@ -418,13 +418,13 @@
     <child link="LARM_LINK4"/>
     <origin xyz="0 0 -0.25" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="4" effort="30"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="4" effort="30"/>
   </joint>
   <link name="LARM_LINK5">
     <inertial>
       <origin xyz="0 0 -0.08" rpy="0 0 0"/>
       <mass value="0.7"/>
-      <inertia ixx="0.001353333333" ixy="0" ixz="0" iyy="0.001429166667" iyz="0" izz="0.0004958333333"/>
+      <inertia ixx="0.0013533333333333333" ixy="0" ixz="0" iyy="0.001429166666666667" iyz="0" izz="0.0004958333333333334"/>
     </inertial>
   </link>
   <joint name="LARM_JOINT5" type="revolute">
@@ -432,13 +432,13 @@
     <child link="LARM_LINK5"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="4" effort="30"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="4" effort="30"/>
   </joint>
   <link name="LHAND_LINK0">
     <inertial>
       <origin xyz="0 0 -0.04" rpy="0 0 0"/>
       <mass value="0.1"/>
-      <inertia ixx="5.666666667e-05" ixy="0" ixz="0" iyy="5.666666667e-05" iyz="0" izz="6.666666667e-06"/>
+      <inertia ixx="5.666666666666667e-05" ixy="0" ixz="0" iyy="5.666666666666667e-05" iyz="0" izz="6.6666666666666675e-06"/>
     </inertial>
   </link>
   <joint name="LHAND_JOINT0" type="revolute">
@@ -446,79 +446,79 @@
     <child link="LHAND_LINK0"/>
     <origin xyz="0 0.02 -0.15" rpy="0 0 0"/>
     <axis xyz="-1 0 0"/>
-    <limit lower="-0.2792526803" upper="1.047197551" velocity="4" effort="10"/>
+    <limit lower="-0.2792526803190927" upper="1.0471975511965976" velocity="4" effort="10"/>
   </joint>
   <link name="r_sole"/>
   <joint name="RLEG_LINK5_to_r_sole" type="fixed">
     <parent link="RLEG_LINK5"/>
     <child link="r_sole"/>
-    <origin xyz="0 0 -0.105" rpy="3.141592654 0 0"/>
+    <origin xyz="0 0 -0.105" rpy="3.141592653589793 0 0"/>
   </joint>
   <link name="l_sole"/>
   <joint name="LLEG_LINK5_to_l_sole" type="fixed">
     <parent link="LLEG_LINK5"/>
     <child link="l_sole"/>
-    <origin xyz="0 0 -0.105" rpy="3.141592654 0 0"/>
+    <origin xyz="0 0 -0.105" rpy="3.141592653589793 0 0"/>
   </joint>
   <link name="r_palm"/>
   <joint name="RARM_LINK5_to_r_palm" type="fixed">
     <parent link="RARM_LINK5"/>
     <child link="r_palm"/>
-    <origin xyz="0 0.03 -0.09" rpy="-1.570796327 0 0"/>
+    <origin xyz="0 0.03 -0.09" rpy="-1.5707963267948966 0 0"/>
   </joint>
   <link name="l_palm"/>
   <joint name="LARM_LINK5_to_l_palm" type="fixed">
     <parent link="LARM_LINK5"/>
     <child link="l_palm"/>
-    <origin xyz="0 -0.03 -0.09" rpy="1.570796327 0 0"/>
+    <origin xyz="0 -0.03 -0.09" rpy="1.5707963267948966 0 0"/>
   </joint>
   <link name="r_knee"/>
   <joint name="RLEG_LINK3_to_r_knee" type="fixed">
     <parent link="RLEG_LINK3"/>
     <child link="r_knee"/>
-    <origin xyz="0.05 0 -0.02" rpy="0 1.570796327 0"/>
+    <origin xyz="0.05 0 -0.02" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="l_knee"/>
   <joint name="LLEG_LINK3_to_l_knee" type="fixed">
     <parent link="LLEG_LINK3"/>
     <child link="l_knee"/>
-    <origin xyz="0.05 0 -0.02" rpy="0 1.570796327 0"/>
+    <origin xyz="0.05 0 -0.02" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="r_thigh"/>
   <joint name="RLEG_LINK2_to_r_thigh" type="fixed">
     <parent link="RLEG_LINK2"/>
     <child link="r_thigh"/>
-    <origin xyz="-0.055 0 -0.15" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.055 0 -0.15" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="l_thigh"/>
   <joint name="LLEG_LINK2_to_l_thigh" type="fixed">
     <parent link="LLEG_LINK2"/>
     <child link="l_thigh"/>
-    <origin xyz="-0.055 0 -0.15" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.055 0 -0.15" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="r_forearm"/>
   <joint name="RARM_LINK3_to_r_forearm" type="fixed">
     <parent link="RARM_LINK3"/>
     <child link="r_forearm"/>
-    <origin xyz="-0.045 0 -0.13" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.045 0 -0.13" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="l_forearm"/>
   <joint name="LARM_LINK3_to_l_forearm" type="fixed">
     <parent link="LARM_LINK3"/>
     <child link="l_forearm"/>
-    <origin xyz="-0.045 0 -0.13" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.045 0 -0.13" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="buttocks"/>
   <joint name="BODY_to_buttocks" type="fixed">
     <parent link="BODY"/>
     <child link="buttocks"/>
-    <origin xyz="-0.04 0 -0.08" rpy="3.141592654 0 0"/>
+    <origin xyz="-0.04 0 -0.08" rpy="3.141592653589793 0 0"/>
   </joint>
   <link name="r_glass"/>
   <joint name="RARM_LINK5_to_r_glass" type="fixed">
     <parent link="RARM_LINK5"/>
     <child link="r_glass"/>
-    <origin xyz="0 0.065 -0.1" rpy="0 1.570796327 0"/>
+    <origin xyz="0 0.065 -0.1" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="gaze"/>
   <joint name="HEAD_LINK1_to_gaze" type="fixed">

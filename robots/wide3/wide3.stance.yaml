@@ -110,4 +110,4 @@ postures:
     L_SHOULDER_P: 0.2
     L_SHOULDER_R: 0.15
     L_ELBOW_P: -0.5
-  root_height: 0.8518594
+  root_height: 0.851859445

@@ -10,7 +10,7 @@
   fingers (R/L_GRIPPER). Root link PELVIS is meant to carry a free-flyer. About 1.74 m,
   65 kg. Axes: x forward, y left, z up. Contact frames' +z is the outward normal.
   Collision capsules and contact polygons are in wide3.stance.yaml.
-  Half-sitting (see the sidecar): PELVIS at z = 0.85185944 m puts both soles flat at z = 0.
+  Half-sitting (see the sidecar): PELVIS at z = 0.851859445 m puts both soles flat at z = 0.
 -->
 <robot name="wide3">
   <!-- Read by MuJoCo's URDF importer only (urdfdom and kdl_parser ignore it): keep every
@@ -20,7 +20,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="8"/>
-      <inertia ixx="0.07706666667" ixy="0" ixz="0" iyy="0.04373333333" iyz="0" izz="0.08666666667"/>
+      <inertia ixx="0.07706666666666666" ixy="0" ixz="0" iyy="0.04373333333333334" iyz="0" izz="0.08666666666666667"/>
     </inertial>
   </link>
   <link name="R_HIP_Y_LINK">
@@ -35,7 +35,7 @@
     <child link="R_HIP_Y_LINK"/>
     <origin xyz="0 -0.09 -0.08" rpy="0 0 0"/>
     <axis xyz="0 -0.28 0.96"/>
-    <limit lower="-0.6981317008" upper="0.6981317008" velocity="5" effort="150"/>
+    <limit lower="-0.6981317007977318" upper="0.6981317007977318" velocity="5" effort="150"/>
   </joint>
   <link name="R_HIP_R_LINK">
     <inertial>
@@ -49,7 +49,7 @@
     <child link="R_HIP_R_LINK"/>
     <origin xyz="0 0 -0.05" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.7853981634" upper="0.436332313" velocity="5" effort="250"/>
+    <limit lower="-0.7853981633974483" upper="0.4363323129985824" velocity="5" effort="250"/>
   </joint>
   <link name="R_HIP_P_LINK">
     <inertial>
@@ -63,7 +63,7 @@
     <child link="R_HIP_P_LINK"/>
     <origin xyz="0 0 0" rpy="0 -0.2 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.094395102" upper="0.7853981634" velocity="5" effort="300"/>
+    <limit lower="-2.0943951023931953" upper="0.7853981633974483" velocity="5" effort="300"/>
   </joint>
   <link name="R_KNEE_LINK">
     <inertial>
@@ -77,7 +77,7 @@
     <child link="R_KNEE_LINK"/>
     <origin xyz="0 0 -0.36" rpy="0 0.4 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.3490658504" upper="2.443460953" velocity="6" effort="300"/>
+    <limit lower="-0.3490658503988659" upper="2.443460952792061" velocity="6" effort="300"/>
   </joint>
   <link name="R_ANKLE_P_LINK">
     <inertial>
@@ -91,13 +91,13 @@
     <child link="R_ANKLE_P_LINK"/>
     <origin xyz="0 0 -0.36" rpy="0 -0.2 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.221730476" upper="0.872664626" velocity="5" effort="200"/>
+    <limit lower="-1.2217304763960306" upper="0.8726646259971648" velocity="5" effort="200"/>
   </joint>
   <link name="R_ANKLE_R_LINK">
     <inertial>
       <origin xyz="0.03 0 -0.06" rpy="0 0 0"/>
       <mass value="1.6"/>
-      <inertia ixx="0.002946666667" ixy="0" ixz="0" iyy="0.008666666667" iyz="0" izz="0.01094666667"/>
+      <inertia ixx="0.002946666666666667" ixy="0" ixz="0" iyy="0.008666666666666668" iyz="0" izz="0.010946666666666667"/>
     </inertial>
   </link>
   <joint name="R_ANKLE_R" type="revolute">
@@ -105,7 +105,7 @@
     <child link="R_ANKLE_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.436332313" upper="0.6108652382" velocity="5" effort="150"/>
+    <limit lower="-0.4363323129985824" upper="0.6108652381980153" velocity="5" effort="150"/>
   </joint>
   <link name="r_ankle_fsensor"/>
   <joint name="R_ANKLE_FSENSOR" type="fixed">
@@ -117,19 +117,19 @@
   <joint name="R_SOLE" type="fixed">
     <parent link="r_ankle_fsensor"/>
     <child link="r_sole"/>
-    <origin xyz="0 0 -0.05" rpy="3.141592654 0 0"/>
+    <origin xyz="0 0 -0.05" rpy="3.141592653589793 0 0"/>
   </joint>
   <link name="r_knee"/>
   <joint name="R_KNEE_FRONT" type="fixed">
     <parent link="R_KNEE_LINK"/>
     <child link="r_knee"/>
-    <origin xyz="0.055 0 -0.03" rpy="0 1.570796327 0"/>
+    <origin xyz="0.055 0 -0.03" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="r_thigh"/>
   <joint name="R_THIGH_BACK" type="fixed">
     <parent link="R_HIP_P_LINK"/>
     <child link="r_thigh"/>
-    <origin xyz="-0.065 0 -0.18" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.065 0 -0.18" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="L_HIP_Y_LINK">
     <inertial>
@@ -143,7 +143,7 @@
     <child link="L_HIP_Y_LINK"/>
     <origin xyz="0 0.09 -0.08" rpy="0 0 0"/>
     <axis xyz="0 0.28 0.96"/>
-    <limit lower="-0.6981317008" upper="0.6981317008" velocity="5" effort="150"/>
+    <limit lower="-0.6981317007977318" upper="0.6981317007977318" velocity="5" effort="150"/>
   </joint>
   <link name="L_HIP_R_LINK">
     <inertial>
@@ -157,7 +157,7 @@
     <child link="L_HIP_R_LINK"/>
     <origin xyz="0 0 -0.05" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.436332313" upper="0.7853981634" velocity="5" effort="250"/>
+    <limit lower="-0.4363323129985824" upper="0.7853981633974483" velocity="5" effort="250"/>
   </joint>
   <link name="L_HIP_P_LINK">
     <inertial>
@@ -171,7 +171,7 @@
     <child link="L_HIP_P_LINK"/>
     <origin xyz="0 0 0" rpy="0 -0.2 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.094395102" upper="0.7853981634" velocity="5" effort="300"/>
+    <limit lower="-2.0943951023931953" upper="0.7853981633974483" velocity="5" effort="300"/>
   </joint>
   <link name="L_KNEE_LINK">
     <inertial>
@@ -185,7 +185,7 @@
     <child link="L_KNEE_LINK"/>
     <origin xyz="0 0 -0.36" rpy="0 0.4 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.3490658504" upper="2.443460953" velocity="6" effort="300"/>
+    <limit lower="-0.3490658503988659" upper="2.443460952792061" velocity="6" effort="300"/>
   </joint>
   <link name="L_ANKLE_P_LINK">
     <inertial>
@@ -199,13 +199,13 @@
     <child link="L_ANKLE_P_LINK"/>
     <origin xyz="0 0 -0.36" rpy="0 -0.2 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.221730476" upper="0.872664626" velocity="5" effort="200"/>
+    <limit lower="-1.2217304763960306" upper="0.8726646259971648" velocity="5" effort="200"/>
   </joint>
   <link name="L_ANKLE_R_LINK">
     <inertial>
       <origin xyz="0.03 0 -0.06" rpy="0 0 0"/>
       <mass value="1.6"/>
-      <inertia ixx="0.002946666667" ixy="0" ixz="0" iyy="0.008666666667" iyz="0" izz="0.01094666667"/>
+      <inertia ixx="0.002946666666666667" ixy="0" ixz="0" iyy="0.008666666666666668" iyz="0" izz="0.010946666666666667"/>
     </inertial>
   </link>
   <joint name="L_ANKLE_R" type="revolute">
@@ -213,7 +213,7 @@
     <child link="L_ANKLE_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.6108652382" upper="0.436332313" velocity="5" effort="150"/>
+    <limit lower="-0.6108652381980153" upper="0.4363323129985824" velocity="5" effort="150"/>
   </joint>
   <link name="l_ankle_fsensor"/>
   <joint name="L_ANKLE_FSENSOR" type="fixed">
@@ -225,25 +225,25 @@
   <joint name="L_SOLE" type="fixed">
     <parent link="l_ankle_fsensor"/>
     <child link="l_sole"/>
-    <origin xyz="0 0 -0.05" rpy="3.141592654 0 0"/>
+    <origin xyz="0 0 -0.05" rpy="3.141592653589793 0 0"/>
   </joint>
   <link name="l_knee"/>
   <joint name="L_KNEE_FRONT" type="fixed">
     <parent link="L_KNEE_LINK"/>
     <child link="l_knee"/>
-    <origin xyz="0.055 0 -0.03" rpy="0 1.570796327 0"/>
+    <origin xyz="0.055 0 -0.03" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="l_thigh"/>
   <joint name="L_THIGH_BACK" type="fixed">
     <parent link="L_HIP_P_LINK"/>
     <child link="l_thigh"/>
-    <origin xyz="-0.065 0 -0.18" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.065 0 -0.18" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="WAIST_Y_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.001041666667" ixy="0" ixz="0" iyy="0.001041666667" iyz="0" izz="0.001666666667"/>
+      <inertia ixx="0.0010416666666666669" ixy="0" ixz="0" iyy="0.0010416666666666669" iyz="0" izz="0.001666666666666667"/>
     </inertial>
   </link>
   <joint name="WAIST_Y" type="revolute">
@@ -251,13 +251,13 @@
     <child link="WAIST_Y_LINK"/>
     <origin xyz="0 0 0.12" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.047197551" upper="1.047197551" velocity="4" effort="200"/>
+    <limit lower="-1.0471975511965976" upper="1.0471975511965976" velocity="4" effort="200"/>
   </joint>
   <link name="WAIST_P_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.001041666667" ixy="0" ixz="0" iyy="0.001041666667" iyz="0" izz="0.001666666667"/>
+      <inertia ixx="0.0010416666666666669" ixy="0" ixz="0" iyy="0.0010416666666666669" iyz="0" izz="0.001666666666666667"/>
     </inertial>
   </link>
   <joint name="WAIST_P" type="revolute">
@@ -265,13 +265,13 @@
     <child link="WAIST_P_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.5235987756" upper="1.047197551" velocity="4" effort="200"/>
+    <limit lower="-0.5235987755982988" upper="1.0471975511965976" velocity="4" effort="200"/>
   </joint>
   <link name="TORSO">
     <inertial>
       <origin xyz="-0.02 0 0.22" rpy="0 0 0"/>
       <mass value="14"/>
-      <inertia ixx="0.3733333333" ixy="0" ixz="0" iyy="0.2655333333" iyz="0" izz="0.2655333333"/>
+      <inertia ixx="0.37333333333333335" ixy="0" ixz="0" iyy="0.26553333333333334" iyz="0" izz="0.26553333333333334"/>
     </inertial>
   </link>
   <joint name="WAIST_R" type="revolute">
@@ -279,7 +279,7 @@
     <child link="TORSO"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.5235987756" upper="0.5235987756" velocity="4" effort="200"/>
+    <limit lower="-0.5235987755982988" upper="0.5235987755982988" velocity="4" effort="200"/>
   </joint>
   <link name="battery">
     <inertial>
@@ -303,7 +303,7 @@
   <joint name="BUTTOCKS" type="fixed">
     <parent link="PELVIS"/>
     <child link="buttocks"/>
-    <origin xyz="-0.05 0 -0.08" rpy="3.141592654 0 0"/>
+    <origin xyz="-0.05 0 -0.08" rpy="3.141592653589793 0 0"/>
   </joint>
   <link name="NECK_Y_LINK">
     <inertial>
@@ -317,7 +317,7 @@
     <child link="NECK_Y_LINK"/>
     <origin xyz="0 0 0.46" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.396263402" upper="1.396263402" velocity="4" effort="20"/>
+    <limit lower="-1.3962634015954636" upper="1.3962634015954636" velocity="4" effort="20"/>
   </joint>
   <link name="NECK_R_LINK">
     <inertial>
@@ -331,7 +331,7 @@
     <child link="NECK_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.5235987756" upper="0.5235987756" velocity="4" effort="20"/>
+    <limit lower="-0.5235987755982988" upper="0.5235987755982988" velocity="4" effort="20"/>
   </joint>
   <link name="HEAD">
     <inertial>
@@ -345,7 +345,7 @@
     <child link="HEAD"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6981317008" upper="0.872664626" velocity="4" effort="20"/>
+    <limit lower="-0.6981317007977318" upper="0.8726646259971648" velocity="4" effort="20"/>
   </joint>
   <link name="camera_mount"/>
   <joint name="CAMERA_MOUNT" type="fixed">
@@ -357,13 +357,13 @@
   <joint name="CAMERA_OPTICAL" type="fixed">
     <parent link="camera_mount"/>
     <child link="camera_optical"/>
-    <origin xyz="0.01 0 0" rpy="-1.570796327 0 -1.570796327"/>
+    <origin xyz="0.01 0 0" rpy="-1.5707963267948966 0 -1.5707963267948966"/>
   </joint>
   <link name="R_SHOULDER_P_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.001066666667" ixy="0" ixz="0" iyy="0.001066666667" iyz="0" izz="0.001066666667"/>
+      <inertia ixx="0.0010666666666666667" ixy="0" ixz="0" iyy="0.0010666666666666667" iyz="0" izz="0.0010666666666666667"/>
     </inertial>
   </link>
   <joint name="R_SHOULDER_P" type="revolute">
@@ -371,13 +371,13 @@
     <child link="R_SHOULDER_P_LINK"/>
     <origin xyz="0 -0.26 0.38" rpy="-0.1 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.141592654" upper="1.047197551" velocity="5" effort="80"/>
+    <limit lower="-3.141592653589793" upper="1.0471975511965976" velocity="5" effort="80"/>
   </joint>
   <link name="R_SHOULDER_R_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.8"/>
-      <inertia ixx="0.0006533333333" ixy="0" ixz="0" iyy="0.0006533333333" iyz="0" izz="0.0006533333333"/>
+      <inertia ixx="0.0006533333333333335" ixy="0" ixz="0" iyy="0.0006533333333333335" iyz="0" izz="0.0006533333333333335"/>
     </inertial>
   </link>
   <joint name="R_SHOULDER_R" type="revolute">
@@ -385,7 +385,7 @@
     <child link="R_SHOULDER_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.745329252" upper="0.2617993878" velocity="5" effort="80"/>
+    <limit lower="-1.7453292519943295" upper="0.2617993877991494" velocity="5" effort="80"/>
   </joint>
   <link name="R_SHOULDER_Y_LINK">
     <inertial>
@@ -399,7 +399,7 @@
     <child link="R_SHOULDER_Y_LINK"/>
     <origin xyz="0 0 -0.02" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="5" effort="80"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="5" effort="80"/>
   </joint>
   <link name="R_ELBOW_P_LINK">
     <inertial>
@@ -413,7 +413,7 @@
     <child link="R_ELBOW_P_LINK"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.443460953" upper="0" velocity="5" effort="80"/>
+    <limit lower="-2.443460952792061" upper="0" velocity="5" effort="80"/>
   </joint>
   <link name="R_ELBOW_Y_LINK">
     <inertial>
@@ -427,7 +427,7 @@
     <child link="R_ELBOW_Y_LINK"/>
     <origin xyz="0 0 -0.1" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.745329252" upper="1.745329252" velocity="5" effort="80"/>
+    <limit lower="-1.7453292519943295" upper="1.7453292519943295" velocity="5" effort="80"/>
   </joint>
   <link name="R_WRIST_R_LINK">
     <inertial>
@@ -441,13 +441,13 @@
     <child link="R_WRIST_R_LINK"/>
     <origin xyz="0 0 -0.18" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.047197551" upper="1.047197551" velocity="5" effort="80"/>
+    <limit lower="-1.0471975511965976" upper="1.0471975511965976" velocity="5" effort="80"/>
   </joint>
   <link name="R_WRIST_Y_LINK">
     <inertial>
       <origin xyz="0 0 -0.07" rpy="0 0 0"/>
       <mass value="0.5"/>
-      <inertia ixx="0.001083333333" ixy="0" ixz="0" iyy="0.0009666666667" iyz="0" izz="0.0004166666667"/>
+      <inertia ixx="0.0010833333333333335" ixy="0" ixz="0" iyy="0.0009666666666666668" iyz="0" izz="0.0004166666666666667"/>
     </inertial>
   </link>
   <joint name="R_WRIST_Y" type="continuous">
@@ -461,7 +461,7 @@
     <inertial>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
       <mass value="0.1"/>
-      <inertia ixx="3.75e-05" ixy="0" ixz="0" iyy="3.333333333e-05" iyz="0" izz="1.083333333e-05"/>
+      <inertia ixx="3.75e-05" ixy="0" ixz="0" iyy="3.3333333333333335e-05" iyz="0" izz="1.0833333333333332e-05"/>
     </inertial>
   </link>
   <joint name="R_GRIPPER" type="prismatic">
@@ -475,19 +475,19 @@
   <joint name="R_PALM" type="fixed">
     <parent link="R_WRIST_Y_LINK"/>
     <child link="r_palm"/>
-    <origin xyz="0 0.04 -0.09" rpy="-1.570796327 0 0"/>
+    <origin xyz="0 0.04 -0.09" rpy="-1.5707963267948966 0 0"/>
   </joint>
   <link name="r_forearm"/>
   <joint name="R_FOREARM_UNDER" type="fixed">
     <parent link="R_ELBOW_Y_LINK"/>
     <child link="r_forearm"/>
-    <origin xyz="-0.04 0 -0.09" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.04 0 -0.09" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="L_SHOULDER_P_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1"/>
-      <inertia ixx="0.001066666667" ixy="0" ixz="0" iyy="0.001066666667" iyz="0" izz="0.001066666667"/>
+      <inertia ixx="0.0010666666666666667" ixy="0" ixz="0" iyy="0.0010666666666666667" iyz="0" izz="0.0010666666666666667"/>
     </inertial>
   </link>
   <joint name="L_SHOULDER_P" type="revolute">
@@ -495,13 +495,13 @@
     <child link="L_SHOULDER_P_LINK"/>
     <origin xyz="0 0.26 0.38" rpy="0.1 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-3.141592654" upper="1.047197551" velocity="5" effort="80"/>
+    <limit lower="-3.141592653589793" upper="1.0471975511965976" velocity="5" effort="80"/>
   </joint>
   <link name="L_SHOULDER_R_LINK">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.8"/>
-      <inertia ixx="0.0006533333333" ixy="0" ixz="0" iyy="0.0006533333333" iyz="0" izz="0.0006533333333"/>
+      <inertia ixx="0.0006533333333333335" ixy="0" ixz="0" iyy="0.0006533333333333335" iyz="0" izz="0.0006533333333333335"/>
     </inertial>
   </link>
   <joint name="L_SHOULDER_R" type="revolute">
@@ -509,7 +509,7 @@
     <child link="L_SHOULDER_R_LINK"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.2617993878" upper="1.745329252" velocity="5" effort="80"/>
+    <limit lower="-0.2617993877991494" upper="1.7453292519943295" velocity="5" effort="80"/>
   </joint>
   <link name="L_SHOULDER_Y_LINK">
     <inertial>
@@ -523,7 +523,7 @@
     <child link="L_SHOULDER_Y_LINK"/>
     <origin xyz="0 0 -0.02" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796327" upper="1.570796327" velocity="5" effort="80"/>
+    <limit lower="-1.5707963267948966" upper="1.5707963267948966" velocity="5" effort="80"/>
   </joint>
   <link name="L_ELBOW_P_LINK">
     <inertial>
@@ -537,7 +537,7 @@
     <child link="L_ELBOW_P_LINK"/>
     <origin xyz="0 0 -0.3" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.443460953" upper="0" velocity="5" effort="80"/>
+    <limit lower="-2.443460952792061" upper="0" velocity="5" effort="80"/>
   </joint>
   <link name="L_ELBOW_Y_LINK">
     <inertial>
@@ -551,7 +551,7 @@
     <child link="L_ELBOW_Y_LINK"/>
     <origin xyz="0 0 -0.1" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.745329252" upper="1.745329252" velocity="5" effort="80"/>
+    <limit lower="-1.7453292519943295" upper="1.7453292519943295" velocity="5" effort="80"/>
   </joint>
   <link name="L_WRIST_R_LINK">
     <inertial>
@@ -565,13 +565,13 @@
     <child link="L_WRIST_R_LINK"/>
     <origin xyz="0 0 -0.18" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.047197551" upper="1.047197551" velocity="5" effort="80"/>
+    <limit lower="-1.0471975511965976" upper="1.0471975511965976" velocity="5" effort="80"/>
   </joint>
   <link name="L_WRIST_Y_LINK">
     <inertial>
       <origin xyz="0 0 -0.07" rpy="0 0 0"/>
       <mass value="0.5"/>
-      <inertia ixx="0.001083333333" ixy="0" ixz="0" iyy="0.0009666666667" iyz="0" izz="0.0004166666667"/>
+      <inertia ixx="0.0010833333333333335" ixy="0" ixz="0" iyy="0.0009666666666666668" iyz="0" izz="0.0004166666666666667"/>
     </inertial>
   </link>
   <joint name="L_WRIST_Y" type="continuous">
@@ -585,7 +585,7 @@
     <inertial>
       <origin xyz="0 0 -0.03" rpy="0 0 0"/>
       <mass value="0.1"/>
-      <inertia ixx="3.75e-05" ixy="0" ixz="0" iyy="3.333333333e-05" iyz="0" izz="1.083333333e-05"/>
+      <inertia ixx="3.75e-05" ixy="0" ixz="0" iyy="3.3333333333333335e-05" iyz="0" izz="1.0833333333333332e-05"/>
     </inertial>
   </link>
   <joint name="L_GRIPPER" type="prismatic">
@@ -599,18 +599,18 @@
   <joint name="L_PALM" type="fixed">
     <parent link="L_WRIST_Y_LINK"/>
     <child link="l_palm"/>
-    <origin xyz="0 -0.04 -0.09" rpy="1.570796327 0 0"/>
+    <origin xyz="0 -0.04 -0.09" rpy="1.5707963267948966 0 0"/>
   </joint>
   <link name="l_forearm"/>
   <joint name="L_FOREARM_UNDER" type="fixed">
     <parent link="L_ELBOW_Y_LINK"/>
     <child link="l_forearm"/>
-    <origin xyz="-0.04 0 -0.09" rpy="0 -1.570796327 0"/>
+    <origin xyz="-0.04 0 -0.09" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="r_glass"/>
   <joint name="R_GLASS" type="fixed">
     <parent link="R_WRIST_Y_LINK"/>
     <child link="r_glass"/>
-    <origin xyz="0 0.075 -0.1" rpy="0 1.570796327 0"/>
+    <origin xyz="0 0.075 -0.1" rpy="0 1.5707963267948966 0"/>
   </joint>
 </robot>
