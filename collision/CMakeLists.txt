@@ -8,5 +8,8 @@ stance_add_module(collision
     src/gjk.cpp
     src/penetration.cpp
     src/distance.cpp
+    src/distance_jacobian.cpp
+    src/collision_model.cpp
+    src/sidecar_loader.cpp
   PUBLIC_DEPS stance::kinematics
   PRIVATE_DEPS ccd yaml-cpp)

@@ -141,10 +141,11 @@ inline double slope(const Vector3& c, const Vector3& u, const Vector3& e, double
 // Separating-axis penetration of segment c + t u (t in [0,1], A) into the box (B),
 // box frame. `inside` is a point of the segment inside the box (parameter tInside).
 void segmentBoxPenetration(const Vector3& c, const Vector3& u, const Vector3& e, double tInside,
-                           Vector3& normal, double& depth, Vector3& pointA) {
+                           Vector3& normal, double& depth, Vector3& pointA, Vector3& pointB) {
   depth = std::numeric_limits<double>::infinity();
+  int bestEdge = -1;  // box edge direction of a cross-product axis; -1 for a face axis
   const double uu = u.squaredNorm();
-  auto consider = [&](const Vector3& axis) {
+  auto consider = [&](const Vector3& axis, int edge) {
     const double s0 = c.dot(axis), s1 = s0 + u.dot(axis);
     const double smin = std::min(s0, s1), smax = std::max(s0, s1);
     const double rBox = e.dot(axis.cwiseAbs());
@@ -153,24 +154,43 @@ void segmentBoxPenetration(const Vector3& c, const Vector3& u, const Vector3& e,
     if (up < depth) {
       depth = up;
       normal = -axis;
+      bestEdge = edge;
     }
     if (down < depth) {
       depth = down;
       normal = axis;
+      bestEdge = edge;
     }
   };
-  consider(Vector3::UnitX());
-  consider(Vector3::UnitY());
-  consider(Vector3::UnitZ());
+  consider(Vector3::UnitX(), -1);
+  consider(Vector3::UnitY(), -1);
+  consider(Vector3::UnitZ(), -1);
   for (int i = 0; i < 3; ++i) {
     const Vector3 axis = u.cross(Vector3::Unit(i));
     const double n2 = axis.squaredNorm();
-    if (n2 > 1e-12 * uu) consider(axis / std::sqrt(n2));
+    if (n2 > 1e-12 * uu) consider(axis / std::sqrt(n2), i);
   }
-  // Deepest point of the segment along the normal; its midpoint region when flat.
+  // Box corner deepest along -normal.
+  const Vector3 corner((normal.x() <= 0.0 ? e.x() : -e.x()), (normal.y() <= 0.0 ? e.y() : -e.y()),
+                       (normal.z() <= 0.0 ? e.z() : -e.z()));
+  if (bestEdge >= 0) {
+    // Edge against edge: the witnesses are where the two edges cross (seen along the
+    // normal), the points whose motion gives the depth's derivative under rotation.
+    Vector3 edgeEnd0 = corner, edgeEnd1 = corner;
+    edgeEnd0[bestEdge] = -e[bestEdge];
+    edgeEnd1[bestEdge] = e[bestEdge];
+    CoreDistance crossing;
+    segmentSegment(c, c + u, edgeEnd0, edgeEnd1, crossing);
+    pointA = crossing.pointA;
+    pointB = crossing.pointB;
+    return;
+  }
+  // Face of the box: the segment's deepest point (its middle region when parallel)
+  // and its projection on the face.
   const double un = u.dot(normal);
   const double t = std::abs(un) <= 1e-9 * std::sqrt(uu) ? tInside : (un > 0.0 ? 1.0 : 0.0);
   pointA = c + t * u;
+  pointB = pointA - depth * normal;
 }
 
 }  // namespace
@@ -226,17 +246,13 @@ void segmentBox(const Vector3& s0, const Vector3& s1, const Transform& worldFrom
     out.normal = worldFromBox.rotation * (diff / d);
     return;
   }
-  Vector3 normal, pointA;
+  Vector3 normal, pointA, pointB;
   double depth;
-  segmentBoxPenetration(c, u, e, t, normal, depth, pointA);
-  // The box's deepest point along -normal: with pointA, the support points whose
-  // motion gives the derivative of the depth (Danskin's theorem on min_u h_A + h_B).
-  const Vector3 pointB((normal.x() <= 0.0 ? e.x() : -e.x()), (normal.y() <= 0.0 ? e.y() : -e.y()),
-                       (normal.z() <= 0.0 ? e.z() : -e.z()));
-  out.distance = -depth;
+  segmentBoxPenetration(c, u, e, t, normal, depth, pointA, pointB);
+  out.normal = worldFromBox.rotation * normal;
   out.pointA = worldFromBox.act(pointA);
   out.pointB = worldFromBox.act(pointB);
-  out.normal = worldFromBox.rotation * normal;
+  out.distance = -depth;
 }
 
 void coreHalfSpace(const Shape& a, const Transform& worldFromA, const Transform& worldFromPlane,

@@ -103,7 +103,7 @@ bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& 
   // a slack, so the shapes are apart), where GJK is exact, and try GJK's normal
   // there. This fixes EPA near touching contact and for flat Minkowski differences
   // (degenerate polytopes), where its direction is unreliable.
-  const double slack = 1e-7 + 1e-6 * std::abs(out.distance);
+  const double slack = 1e-9;
   for (int attempt = 0; attempt < 4; ++attempt) {
     Transform shifted = worldFromB;
     shifted.translation += (slack - out.distance) * out.normal;
@@ -113,6 +113,21 @@ bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& 
     if (!gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, status)) break;
     const double before = out.distance;
     if (distanceAlong(a, worldFromA, b, worldFromB, apart.normal, out) <= before + 1e-12) break;
+  }
+  // Witnesses: the touching points once B is moved out along the normal. They sit
+  // where the contact features meet (edge crossing, vertex over face), whose motion
+  // gives the depth's derivative also under rotation; support points alone would
+  // pick an arbitrary end of a tied edge or face.
+  Transform shifted = worldFromB;
+  const Vector3 shift = (slack - out.distance) * out.normal;
+  shifted.translation += shift;
+  CoreDistance apart;
+  int iterations = 0;
+  QueryStatus status;
+  if (gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, status)) {
+    out.pointA = apart.pointA;
+    out.pointB = apart.pointB - shift;
+    out.distance = out.normal.dot(out.pointB - out.pointA);
   }
   return ok;
 }
