@@ -30,6 +30,11 @@ function(stance_add_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   stance_target_options(${target})
+  # Eigen's alignment of fixed-size members depends on the instruction set, so code
+  # that includes stance headers must be compiled for the same target CPU.
+  if(STANCE_ARCH AND NOT STANCE_SANITIZE)
+    target_compile_options(${target} PUBLIC -march=${STANCE_ARCH})
+  endif()
   # Sanitizer flags must reach consumers too, or ASan reports false container overflows.
   if(STANCE_SANITIZE)
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined)

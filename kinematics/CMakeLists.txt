@@ -4,6 +4,7 @@ stance_add_module(kinematics
   SOURCES
     src/spatial.cpp
     src/model.cpp
+    src/batch_sincos.cpp
     src/forward_kinematics.cpp
     src/jacobians.cpp
     src/center_of_mass.cpp

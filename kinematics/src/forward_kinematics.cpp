@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "batch_sincos.hpp"
+
 namespace stance::kinematics {
 namespace {
 
@@ -37,15 +39,11 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
   } else {
     root = Transform::Identity();
   }
-  // Sines and cosines first, in one tight loop the compiler can keep in registers.
+  // Sines and cosines of all joint coordinates first, in one vectorised pass (joint
+  // coordinates are contiguous in q, in body order). Prismatic entries are unused.
   double* sines = data.jointSin.data();
   double* cosines = data.jointCos.data();
-  for (int b = 1; b < n; ++b) {
-    if (model.jointType[b] == JointType::Prismatic) continue;
-    const double angle = q[model.qIndex[b]];
-    sines[b] = std::sin(angle);
-    cosines[b] = std::cos(angle);
-  }
+  if (n > 1) detail::batchSinCos(q.data() + model.qIndex[1], n - 1, sines + 1, cosines + 1);
   for (int b = 1; b < n; ++b) {
     const Transform& parent = data.worldFromBody[model.parent[b]];
     const Transform& placement = model.parentFromJointFrame[b];

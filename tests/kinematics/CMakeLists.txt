@@ -3,6 +3,7 @@ find_package(urdfdom REQUIRED)
 stance_add_test(kinematics_tests LABEL kinematics
   SOURCES
     spatial_test.cpp
+    batch_sincos_test.cpp
     forward_kinematics_test.cpp
     jacobian_test.cpp
     center_of_mass_test.cpp
