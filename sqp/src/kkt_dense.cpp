@@ -10,8 +10,6 @@ namespace stance::sqp {
 void DenseKkt::reserve(int variables, int equalities) {
   n_ = variables;
   m_ = equalities;
-  hessianFactor_ = Eigen::LLT<Eigen::MatrixXd>(n_);
-  schurFactor_ = Eigen::LLT<Eigen::MatrixXd>(m_);
   rowsOverL_.setZero(n_, m_);
   schur_.setZero(m_, m_);
   scratch_.setZero(n_);

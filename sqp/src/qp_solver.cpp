@@ -281,8 +281,12 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
     finish(problem, QpStatus::NumericalFailure);
     return result_;
   }
-  const double scale = std::max(1.0, problem.hessian.diagonal().cwiseAbs().maxCoeff());
-  if (!kkt_.factorize(problem.hessian, problem.equalityRows, settings_.kktRegularization * scale)) {
+  // d relative to the entries of A H^-1 A' (~ |a|^2 / |H|), the block it regularises.
+  const double hessianScale = std::max(problem.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+  const double rowScale = me_ > 0 ? problem.equalityRows.rowwise().squaredNorm().maxCoeff() : 1.0;
+  const double regularization =
+      settings_.kktRegularization * std::max(rowScale / hessianScale, 1e-200);
+  if (!kkt_.factorize(problem.hessian, problem.equalityRows, regularization)) {
     finish(problem, problem.hessian.allFinite() && problem.equalityRows.allFinite()
                         ? QpStatus::NonConvex
                         : QpStatus::NumericalFailure);

@@ -291,6 +291,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   double penalty = settings_.initialPenalty;
   int stalledRestoration = 0;
   bool freshHessian = true;
+  bool correctionFailed = false;
   Status status = Status::IterationLimit;
   for (r.iterations = 0; r.iterations < settings_.maxIterations; ++r.iterations) {
     bool relaxed = false;
@@ -343,7 +344,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     if (!relaxed) {
       const double multiplierBound = std::max(maxAbs(qp->equalityMultipliers),
                                               maxAbs(qp->inequalityMultipliers));
-      penalty = std::max(penalty, 1.01 * multiplierBound);
+      penalty = std::max(penalty, 2.0 * multiplierBound);
     }
     const double predictedDecrease = currentViolation - linearViolation;
     if (predictedDecrease > 1e-12 * (1.0 + currentViolation))
@@ -355,7 +356,11 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     double alpha = 1.0;
     bool accepted = false;
     int trials = 0, unevaluable = 0;
-    bool triedCorrection = !settings_.secondOrderCorrection;
+    // A correction that failed on the previous iteration is skipped on this one:
+    // near degenerate points (singular Jacobians) it fails repeatedly and only
+    // costs evaluations.
+    bool triedCorrection = !settings_.secondOrderCorrection || correctionFailed;
+    correctionFailed = false;
     for (int backtrack = 0; backtrack <= settings_.maxBacktracks && !accepted; ++backtrack) {
       trialX_ = (x_ + alpha * step_).cwiseMax(lower_).cwiseMin(upper_);
       const Evaluated outcome = evaluate(problem, trialX_, trial_);
@@ -372,7 +377,9 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
           accepted = true;
           break;
         }
-        if (!triedCorrection && alpha == 1.0 && !relaxed) {
+        // Maratos signature: the full step was rejected because the violation grew.
+        if (!triedCorrection && alpha == 1.0 && !relaxed &&
+            violation(trial_) > currentViolation) {
           triedCorrection = true;
           // Maratos effect: correct the full step for the constraints' curvature.
           socStep_ = step_;
@@ -394,6 +401,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
               break;
             }
           }
+          correctionFailed = true;
           step_ = socStep_;
         }
         // Safeguarded quadratic interpolation of the merit along d.
@@ -435,12 +443,9 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     } else {
       stalledRestoration = 0;
     }
-    if (relaxed) {
-      // Relaxed multipliers mix in theta's: keep the previous estimate for BFGS.
-    } else {
-      result_.equalityMultipliers = qp->equalityMultipliers;
-      result_.inequalityMultipliers = qp->inequalityMultipliers;
-    }
+    // BFGS uses the multipliers measureKkt() took from the regular QP at x (a
+    // correction QP has overwritten qp_'s result; relaxed multipliers mix in theta's,
+    // so a restoration step keeps the previous estimate).
     updateHessian(current_, trial_);
     freshHessian = false;
     std::swap(current_, trial_);

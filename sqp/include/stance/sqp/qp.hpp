@@ -46,7 +46,8 @@ struct QpSettings {
   // active set. Must stay well above kktRegularization, whose soft equalities
   // leave O(d) curvature in exactly dependent directions.
   double dependenceTolerance = 1e-8;
-  // d in the (2,2) block of K (relative to max(1, max diag H)).
+  // d in the (2,2) block of K, relative to max_i |a_i|^2 / max diag H (the scale
+  // of A H^-1 A').
   double kktRegularization = 1e-12;
   KktBackend kktBackend = KktBackend::Automatic;
 };
