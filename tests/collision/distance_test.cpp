@@ -257,3 +257,50 @@ TEST(Distance, QueriesDoNotAllocateAndRejectNonFiniteInput) {
 
 }  // namespace
 }  // namespace stance::collision
+
+namespace stance::collision {
+namespace {
+
+// At kinks (parallel capsule axes, a box face parallel to a plane or to another
+// face) the distance is a minimum over a set of witness pairs. The returned
+// gradient comes from one pair of the set, so it over-estimates the distance to
+// first order in every direction: d(x + h) <= d(x) + g . h + O(|h|^2), the
+// inequality that makes it an element of the (Clarke) generalised gradient.
+TEST(Distance, GradientAtKinksIsAValidSubgradient) {
+  std::mt19937_64 rng(37);
+  struct Case {
+    Shape a, b;
+    Transform pa, pb;
+  };
+  const Transform identity;
+  const Case cases[] = {
+      {Shape::capsule(0.05, 0.4), Shape::capsule(0.05, 0.4), identity,
+       Transform(Matrix3::Identity(), Vector3(0.2, 0.0, 0.1))},  // parallel, overlapping
+      {Shape::box(Vector3(0.2, 0.2, 0.2)), Shape::halfSpace(), Transform(Matrix3::Identity(), Vector3(0, 0, 0.3)),
+       identity},  // face parallel to the floor
+      {Shape::box(Vector3(0.2, 0.2, 0.2), 0.02), Shape::box(Vector3(0.3, 0.3, 0.1)), identity,
+       Transform(Matrix3::Identity(), Vector3(0.05, 0.02, 0.3))},  // rounded box over a box, faces parallel
+      {Shape::capsule(0.05, 0.4), Shape::box(Vector3(0.5, 0.5, 0.1)), identity,
+       Transform(Eigen::AngleAxisd(M_PI / 2, Vector3::UnitY()).matrix(), Vector3(0.2, 0.0, 0.0))},  // capsule along a face
+  };
+  for (const Case& c : cases) {
+    DistanceResult r;
+    computeDistance(c.a, c.pa, c.b, c.pb, r);
+    ASSERT_EQ(r.status, QueryStatus::Ok);
+    for (int trial = 0; trial < 500; ++trial) {
+      // Move B by a small twist (v, w) about its origin.
+      const double size = 1e-3;
+      const Vector3 v = size * testing::randomUnit(rng), w = size * testing::randomUnit(rng);
+      Transform moved = c.pb;
+      moved.translation += v;
+      moved.rotation = Eigen::AngleAxisd(w.norm(), w.normalized()).matrix() * c.pb.rotation;
+      DistanceResult after;
+      computeDistance(c.a, c.pa, c.b, moved, after);
+      const double predicted = r.distance + r.normal.dot(v + w.cross(r.pointB - c.pb.translation));
+      EXPECT_LE(after.distance, predicted + 10.0 * size * size);  // O(|h|^2): curvature over d ~ 0.1
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stance::collision
