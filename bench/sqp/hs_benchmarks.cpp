@@ -56,8 +56,10 @@ class SummaryReporter final : public benchmark::BenchmarkReporter {
       if (name.rfind("HS", 0) != 0 || slash == std::string::npos || solved == run.counters.end()) continue;
       if (run.run_type != Run::RT_Iteration) continue;
       Entry& entry = solvers_[name.substr(slash + 1)];
-      // Real time per iteration, in seconds.
-      entry.seconds.push_back(run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit));
+      // Time per solve, in seconds.
+      const double toSeconds = 1.0 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      entry.realSeconds.push_back(run.GetAdjustedRealTime() * toSeconds);
+      entry.cpuSeconds.push_back(run.GetAdjustedCPUTime() * toSeconds);
       entry.solved += solved->second.value > 0.5 ? 1 : 0;
     }
   }
@@ -71,23 +73,26 @@ class SummaryReporter final : public benchmark::BenchmarkReporter {
         dynamic_cast<benchmark::ConsoleReporter*>(display_) != nullptr ? GetOutputStream() : GetErrorStream();
     char line[160];
     out << "\nHock-Schittkowski summary (solved = known optimum reached; median over all problems)\n";
-    std::snprintf(line, sizeof line, "%-10s %8s %10s %16s\n", "solver", "solved", "problems", "median time");
+    std::snprintf(line, sizeof line, "%-10s %8s %10s %18s %18s\n", "solver", "solved", "problems", "median real time",
+                  "median CPU time");
     out << line;
     for (auto& [solver, entry] : solvers_) {
-      std::vector<double>& t = entry.seconds;
-      std::sort(t.begin(), t.end());
-      const std::size_t k = t.size() / 2;
-      const double median = t.size() % 2 == 1 ? t[k] : 0.5 * (t[k - 1] + t[k]);
-      std::snprintf(line, sizeof line, "%-10s %8d %10zu %13.1f us\n", solver.c_str(), entry.solved, t.size(),
-                    median * 1e6);
+      std::snprintf(line, sizeof line, "%-10s %8d %10zu %15.1f us %15.1f us\n", solver.c_str(), entry.solved,
+                    entry.realSeconds.size(), median(entry.realSeconds) * 1e6, median(entry.cpuSeconds) * 1e6);
       out << line;
     }
     out.flush();
   }
 
  private:
+  static double median(std::vector<double> t) {
+    std::sort(t.begin(), t.end());
+    const std::size_t k = t.size() / 2;
+    return t.size() % 2 == 1 ? t[k] : 0.5 * (t[k - 1] + t[k]);
+  }
+
   struct Entry {
-    std::vector<double> seconds;
+    std::vector<double> realSeconds, cpuSeconds;
     int solved = 0;
   };
   benchmark::BenchmarkReporter* display_;

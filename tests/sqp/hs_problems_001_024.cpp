@@ -263,7 +263,7 @@ HsDefinition hs015() {
 HsDefinition hs016() {
   HsDefinition d = newDefinition("HS016", {2, 0, 2});
   d.start = {-2, 1};
-  d.lower = {-2, -inf};
+  d.lower = {-0.5, -inf};
   d.upper = {0.5, 1};
   d.startObjective = 909;
   d.optimalObjective = 0.25;
@@ -282,7 +282,7 @@ HsDefinition hs016() {
 HsDefinition hs017() {
   HsDefinition d = newDefinition("HS017", {2, 0, 2});
   d.start = {-2, 1};
-  d.lower = {-2, -inf};
+  d.lower = {-0.5, -inf};
   d.upper = {0.5, 1};
   d.startObjective = 909;
   d.optimalObjective = 1;
