@@ -11,6 +11,7 @@ void KktFactorization::reserve(int variables, int equalities, KktBackend backend
                                        variables + equalities >= kSparseFromRows))
     sparse_.reserve(variables, equalities);
   useSparse_ = backend == KktBackend::Sparse;
+  sparseTooDense_ = false;
 }
 
 static double lowerDensity(const Eigen::Ref<const Eigen::MatrixXd>& hessian) {
@@ -26,8 +27,18 @@ bool KktFactorization::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessia
                                  const Eigen::Ref<const RowMatrix>& equalityRows,
                                  double regularization) {
   if (backend_ == KktBackend::Automatic) {
-    useSparse_ = hessian.rows() + equalityRows.rows() >= kSparseFromRows &&
+    const Eigen::Index rows = hessian.rows() + equalityRows.rows();
+    useSparse_ = !sparseTooDense_ && rows >= kSparseFromRows &&
                  lowerDensity(hessian) <= kSparseMaxHessianDensity;
+    if (useSparse_) {
+      // The ordering only pays when the factor stays sparse; measured on QP36-like
+      // rows (all touching the free flyer) it never does, so check the fill once.
+      const bool ok = sparse_.factorize(hessian, equalityRows, regularization);
+      const double denseEntries = 0.5 * static_cast<double>(rows) * static_cast<double>(rows + 1);
+      if (sparse_.factorNonzeros() <= kSparseMaxFill * denseEntries) return ok;
+      sparseTooDense_ = true;
+      useSparse_ = false;
+    }
   }
   return useSparse_ ? sparse_.factorize(hessian, equalityRows, regularization)
                     : dense_.factorize(hessian, equalityRows, regularization);

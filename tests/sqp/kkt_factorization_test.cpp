@@ -74,3 +74,32 @@ TEST(KktFactorization, RejectsIndefiniteHessian) {
 
 }  // namespace
 }  // namespace stance::sqp
+
+namespace stance::sqp {
+namespace {
+
+TEST(KktFactorization, AutomaticRuleFollowsSizeAndFill) {
+  KktFactorization small;
+  const OwnedQp qp36 = makeHumanoidLikeQp(36, 30, 0, 1);
+  small.reserve(36, 30, KktBackend::Automatic);
+  ASSERT_TRUE(small.factorize(qp36.hessian, qp36.equalityRows, 1e-12));
+  EXPECT_FALSE(small.usesSparse());  // 66 rows: dense
+  // 240 rows of humanoid rows: the free flyer fills the factor, so dense again.
+  const OwnedQp big = makeHumanoidLikeQp(130, 110, 0, 1);
+  KktFactorization humanoid;
+  humanoid.reserve(130, 110, KktBackend::Automatic);
+  ASSERT_TRUE(humanoid.factorize(big.hessian, big.equalityRows, 1e-12));
+  EXPECT_FALSE(humanoid.usesSparse());
+  // A diagonal H with local (banded) rows stays sparse.
+  const int n = 150, m = 100;
+  Eigen::MatrixXd h = Eigen::MatrixXd::Identity(n, n);
+  RowMatrix rows = RowMatrix::Zero(m, n);
+  for (int i = 0; i < m; ++i) rows(i, i) = 1.0, rows(i, i + 1) = -1.0;
+  KktFactorization banded;
+  banded.reserve(n, m, KktBackend::Automatic);
+  ASSERT_TRUE(banded.factorize(h, rows, 1e-12));
+  EXPECT_TRUE(banded.usesSparse());
+}
+
+}  // namespace
+}  // namespace stance::sqp

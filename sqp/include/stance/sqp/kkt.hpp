@@ -85,16 +85,20 @@ class KktFactorization {
   bool usesSparse() const { return useSparse_; }
   const SparseKkt& sparse() const { return sparse_; }
 
-  // The automatic rule: sparse from this many KKT rows (n + m) on, when the
-  // Hessian is sparse enough for the ordering to pay; measured in sqp/README.md.
+  // The automatic rule (measured in sqp/README.md): dense below kSparseFromRows
+  // KKT rows (n + m) or with a dense-ish Hessian; otherwise sparse, unless its
+  // first symbolic analysis finds a factor fuller than kSparseMaxFill of a dense
+  // triangle, in which case dense for the rest of this setup.
   static constexpr int kSparseFromRows = 90;
   static constexpr double kSparseMaxHessianDensity = 0.35;
+  static constexpr double kSparseMaxFill = 0.3;
 
  private:
   DenseKkt dense_;
   SparseKkt sparse_;
   KktBackend backend_ = KktBackend::Automatic;
   bool useSparse_ = false;
+  bool sparseTooDense_ = false;
 };
 
 }  // namespace stance::sqp
