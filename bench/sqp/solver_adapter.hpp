@@ -4,8 +4,10 @@
 //
 // Comparable tolerances. Each solver stops on its own criterion, set as close to the
 // same target as its options allow:
-//   stance  : its scaled KKT residual tolerance (default settings)
-//   IPOPT   : tol = 1e-8 (scaled NLP error), constr_viol_tol = 1e-8, compl_inf_tol = 1e-8
+//   stance  : stationarity 1e-6 scaled by max(1, ||grad f||) (its default), constraints 1e-8
+//             (tests/sqp/hs_solver_settings.hpp)
+//   IPOPT   : tol = 1e-6 (its scaled NLP error, as stance's stationarity), constr_viol_tol = 1e-8,
+//             compl_inf_tol = 1e-8
 //   SLSQP   : xtol_rel = 1e-10 (no ftol: see nlopt_slsqp_adapter.cpp), constraint tolerance 1e-8 per row
 // All three get at most kMaxIterations iterations (SLSQP: kMaxEvaluations evaluations).
 // Success is judged afterwards, identically for all, by hs::checkAgainstOptimum:
@@ -16,7 +18,7 @@
 
 namespace stance::bench {
 
-inline constexpr double kStationarityTolerance = 1e-8;
+inline constexpr double kStationarityTolerance = 1e-6;
 inline constexpr double kConstraintTolerance = 1e-8;
 inline constexpr int kMaxIterations = 3000;
 inline constexpr int kMaxEvaluations = 10000;

@@ -1,7 +1,10 @@
 #pragma once
 // The stance SQP settings used on the Hock-Schittkowski set, by tests/sqp/hs_solve_test.cpp
-// and by bench/sqp (so the test and the benchmark judge the same solver). The
-// tolerances match what IPOPT and SLSQP are given in bench/sqp/solver_adapter.hpp.
+// and by bench/sqp (so the test and the benchmark judge the same solver).
+// Stationarity and complementarity keep the solver's defaults (1e-6, scaled by
+// max(1, ||grad f||)); the constraints are held to 1e-8 like IPOPT's constr_viol_tol
+// and SLSQP's per-row tolerance in bench/sqp/solver_adapter.hpp. The result itself
+// is judged by hs::checkAgainstOptimum, identically for every solver.
 #include <stance/sqp/solver.hpp>
 
 namespace stance::sqp::hs {
@@ -9,9 +12,7 @@ namespace stance::sqp::hs {
 inline Settings hsSolverSettings() {
   Settings settings;
   settings.maxIterations = 3000;
-  settings.optimalityTolerance = 1e-8;
   settings.feasibilityTolerance = 1e-8;
-  settings.complementarityTolerance = 1e-8;
   return settings;
 }
 
