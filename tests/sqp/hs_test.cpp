@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 
+#include "allocation_counter.hpp"
 #include "hs_problems.hpp"
 
 namespace stance::sqp::hs {
@@ -48,6 +49,7 @@ class HsTranscription : public ::testing::TestWithParam<std::string> {
     const int n = dims_.variables, rows = 1 + dims_.equalities + dims_.inequalities;
     Eigen::MatrixXd analytic(rows, n);
     analytic << e.objectiveGradient.transpose(), e.equalityJacobian, e.inequalityJacobian;
+    const Vector atX = stackedValues(x);
     for (int j = 0; j < n; ++j) {
       const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
       Vector plus = x, minus = x;
@@ -56,7 +58,7 @@ class HsTranscription : public ::testing::TestWithParam<std::string> {
       const Vector numeric = (stackedValues(plus) - stackedValues(minus)) / (2.0 * h);
       for (int i = 0; i < rows; ++i) {
         // Central differences are accurate to O(h^2 f''') plus rounding O(eps |f| / h).
-        const double scale = std::max({1.0, std::abs(numeric[i]), std::abs(stackedValues(x)[i]) * 1e-4});
+        const double scale = std::max({1.0, std::abs(numeric[i]), std::abs(atX[i]) * 1e-4});
         EXPECT_NEAR(analytic(i, j), numeric[i], 2e-5 * scale)
             << where << ": row " << i << " (0 = objective, then equalities, then inequalities), column " << j;
       }
@@ -131,6 +133,17 @@ TEST_P(HsTranscription, PublishedOptimumIsFeasibleWithPublishedObjective) {
     const double rounding = e.inequalityJacobian.row(i).lpNorm<1>() * xScale * accuracy + 1e-9;
     EXPECT_LE(e.inequalities[i], rounding) << "inequality " << i;
   }
+}
+
+// The solver's zero-allocation guarantee can only hold if the problem keeps it too.
+TEST_P(HsTranscription, EvaluationAllocatesNothing) {
+  const Vector x = problem_->start().cwiseMax(lower_).cwiseMin(upper_);
+  Evaluation e;
+  e.resize(dims_);
+  stance::testing::AllocationScope scope;
+  problem_->evaluate(x, false, e);
+  problem_->evaluate(x, true, e);
+  EXPECT_EQ(scope.allocations(), 0u);
 }
 
 TEST_P(HsTranscription, HessianMatchesDifferencedLagrangianGradient) {
