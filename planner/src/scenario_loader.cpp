@@ -384,12 +384,12 @@ class ScenarioReader {
     s.candidateEnvironmentSurfaces.clear();
     if (node) requireKeys(node, "candidates", {"robot_surfaces", "environment_surfaces"});
     auto readList = [&](const char* key, std::vector<int>& out, int count, auto&& lookup) {
-      const YAML::Node list = node ? node[key] : YAML::Node();
       const std::string element = std::string("candidates.") + key;
-      if (!list) {
+      if (!node || !node[key]) {
         for (int i = 0; i < count; ++i) out.push_back(i);
         return;
       }
+      const YAML::Node list = node[key];
       requireList(list, element, "surface names");
       if (list.size() == 0) in_.fail(list, element, "at least one surface (leave the key out for all)");
       for (std::size_t i = 0; i < list.size(); ++i) {
