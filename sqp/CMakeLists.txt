@@ -5,6 +5,7 @@ stance_add_module(sqp
     src/kkt_dense.cpp
     src/kkt_sparse.cpp
     src/kkt_factorization.cpp
+    src/qp_null_space.cpp
     src/qp_solver.cpp
     src/test_problems.cpp
     src/damped_bfgs.cpp

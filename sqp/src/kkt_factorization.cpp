@@ -23,6 +23,13 @@ static double lowerDensity(const Eigen::Ref<const Eigen::MatrixXd>& hessian) {
   return static_cast<double>(nonzeros) / static_cast<double>(n * (n + 1) / 2);
 }
 
+bool KktFactorization::prefersSparse(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
+                                     const Eigen::Ref<const RowMatrix>& equalityRows) const {
+  if (backend_ != KktBackend::Automatic) return backend_ == KktBackend::Sparse;
+  return !sparseTooDense_ && hessian.rows() + equalityRows.rows() >= kSparseFromRows &&
+         lowerDensity(hessian) <= kSparseMaxHessianDensity;
+}
+
 bool KktFactorization::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
                                  const Eigen::Ref<const RowMatrix>& equalityRows,
                                  double regularization) {

@@ -1,16 +1,19 @@
-// Goldfarb-Idnani dual active-set QP in Schur-complement form (see qp.hpp).
+// Goldfarb-Idnani dual active-set QP (see qp.hpp), in two forms.
 //
-// State, for the active inequalities C (rows n_j' in ">= form", rhs b_j):
+// Null space (QpNullSpace): x = x_E + J_q[:, :q] R u, a step towards p is
+// d = J_q' n_p, z = J_q[:, q:] d[q:], r = R^-1 d[:q].
+//
+// Range space, for the active inequalities C (rows n_j' in ">= form", rhs b_j):
 //   x = x_E + V u,   w = w_E + V_E u,   [V; V_E] = K^-1 [C'; 0],   G = C V = LL',
 // with x_E, w_E from K [x_E; w_E] = [-g; b_E], u >= 0 the active multipliers.
 // A step towards a violated constraint p (GI step 2): K [z0; w0] = [n_p; 0],
-// r = G^-1 V' n_p, z = z0 - V r (primal direction), w-step w0 - V_E r, and the
-// multipliers move as u(t) = u - t r, u_p(t) = t. The Schur pivot of p is n_p'z.
+// r = G^-1 V' n_p, z = z0 - V r (primal direction), w-step w0 - V_E r.
+//
+// Both: the multipliers move as u(t) = u - t r, u_p(t) = t; the Schur pivot of p is n_p'z.
 #include <stance/sqp/qp.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace stance::sqp {
 
@@ -31,12 +34,14 @@ void QpSolver::setup(int variables, int equalities, int inequalities, const QpSe
   me_ = equalities;
   mi_ = inequalities;
   maxActive_ = n_;
-  const std::size_t rows = static_cast<std::size_t>(mi_);
+  nullSpaceFactor_.reserve(n_, me_);
   kkt_.reserve(n_, me_, settings_.kktBackend);
-  rowStart_.assign(rows + 1, 0);
-  rowColumn_.assign(rows * static_cast<std::size_t>(n_), 0);
-  rowValue_.assign(rows * static_cast<std::size_t>(n_), 0.0);
-  rowNorm_.assign(rows, 1.0);
+  rowInverseNorm_.setOnes(mi_);
+  rowActivity_.setZero(mi_);
+  referenceLower_.setZero(mi_);
+  referenceUpper_.setZero(mi_);
+  referenceX_.setZero(n_);
+  referenceValid_ = false;
   rowLower_.setZero(mi_);
   rowUpper_.setZero(mi_);
   boundLower_.setZero(n_);
@@ -51,6 +56,7 @@ void QpSolver::setup(int variables, int equalities, int inequalities, const QpSe
   schurFactor_.setZero(maxActive_, maxActive_);
   x_.setZero(n_);
   equalityWeights_.setZero(me_);
+  normal_.setZero(n_);
   stepX_.setZero(n_);
   stepY_.setZero(me_);
   stepDual_.setZero(maxActive_);
@@ -68,23 +74,17 @@ void QpSolver::setup(int variables, int equalities, int inequalities, const QpSe
 
 double QpSolver::normalDot(int constraint, const Eigen::Ref<const Vector>& v) const {
   const double sign = (constraint & 1) ? -1.0 : 1.0;
-  if (constraint < 2 * mi_) {
-    const int row = constraint / 2;
-    double sum = 0.0;
-    for (int p = rowStart_[row]; p < rowStart_[row + 1]; ++p) sum += rowValue_[p] * v[rowColumn_[p]];
-    return sign * sum;
-  }
+  if (constraint < 2 * mi_) return sign * problem_->inequalityRows.row(constraint / 2).dot(v);
   return sign * v[(constraint - 2 * mi_) / 2];
 }
 
-void QpSolver::addNormal(int constraint, double scale, Eigen::Ref<Vector> v) const {
-  const double signedScale = (constraint & 1) ? -scale : scale;
+void QpSolver::fillNormal(int constraint, Eigen::Ref<Vector> v) const {
+  const double sign = (constraint & 1) ? -1.0 : 1.0;
   if (constraint < 2 * mi_) {
-    const int row = constraint / 2;
-    for (int p = rowStart_[row]; p < rowStart_[row + 1]; ++p)
-      v[rowColumn_[p]] += signedScale * rowValue_[p];
+    v = sign * problem_->inequalityRows.row(constraint / 2).transpose();
   } else {
-    v[(constraint - 2 * mi_) / 2] += signedScale;
+    v.setZero();
+    v[(constraint - 2 * mi_) / 2] = sign;
   }
 }
 
@@ -97,53 +97,36 @@ double QpSolver::constraintRhs(int constraint) const {
   return (constraint & 1) ? -boundUpper_[k] : boundLower_[k];
 }
 
-void QpSolver::loadRows(const QpProblem& problem) {
-  int count = 0;
-  for (int i = 0; i < mi_; ++i) {
-    rowStart_[i] = count;
-    double squares = 0.0;
-    for (int j = 0; j < n_; ++j) {
-      const double value = problem.inequalityRows(i, j);
-      if (value != 0.0) {
-        rowColumn_[count] = j;
-        rowValue_[count++] = value;
-        squares += value * value;
-      }
-    }
-    rowNorm_[i] = squares > 0.0 ? std::sqrt(squares) : 1.0;
-  }
-  rowStart_[mi_] = count;
-  rowLower_ = problem.inequalityLower;
-  rowUpper_ = problem.inequalityUpper;
-  boundLower_ = problem.lowerBounds;
-  boundUpper_ = problem.upperBounds;
-}
-
-// GI step direction towards constraint p; leaves z0, w0 in scratchX_/scratchY_,
-// L^-1 V'n_p in schurRhs_, z, w-step, r and n_p'z in stepX_, stepY_, stepDual_,
-// stepCurvature_. Returns the unprojected curvature n_p'z0 > 0 test.
+// GI step direction towards constraint p: z, r and n_p'z in stepX_, stepDual_,
+// stepCurvature_ (range space also: z0, w0 in scratchX_/scratchY_, L^-1 V'n_p in
+// schurRhs_, the w-step in stepY_). False when p is linearly dependent on the
+// equalities and the active set.
 bool QpSolver::computeStep(int constraint, bool reuseBase) {
-  // K [z0; w0] = [n_p; 0] depends on p only: after a drop the same p reuses it.
-  if (!reuseBase) {
-    scratchX_.setZero();
-    addNormal(constraint, 1.0, scratchX_);
-    scratchY_.setZero();
-    kkt_.solve(scratchX_, scratchY_);
-    baseCurvature_ = normalDot(constraint, scratchX_);
-  }
-  const double unprojected = baseCurvature_;
+  double unprojected = 0.0;
   const int q = activeSize_;
-  for (int i = 0; i < q; ++i) schurRhs_[i] = normalDot(constraint, directionsX_.col(i));
-  auto lower = schurFactor_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
-  lower.solveInPlace(schurRhs_.head(q));
-  stepDual_.head(q) = schurRhs_.head(q);
-  lower.transpose().solveInPlace(stepDual_.head(q));
-  stepX_ = scratchX_;
-  stepX_.noalias() -= directionsX_.leftCols(q) * stepDual_.head(q);
-  stepY_ = scratchY_;
-  stepY_.noalias() -= directionsY_.leftCols(q) * stepDual_.head(q);
-  stepCurvature_ = normalDot(constraint, stepX_);
-  // Linearly dependent on the equalities and the active set: nothing left of n_p.
+  if (nullSpace_) {
+    fillNormal(constraint, normal_);
+    stepCurvature_ = nullSpaceFactor_.direction(normal_, stepX_, stepDual_, unprojected);
+  } else {
+    // K [z0; w0] = [n_p; 0] depends on p only: after a drop the same p reuses it.
+    if (!reuseBase) {
+      fillNormal(constraint, scratchX_);
+      scratchY_.setZero();
+      kkt_.solve(scratchX_, scratchY_);
+      baseCurvature_ = normalDot(constraint, scratchX_);
+    }
+    unprojected = baseCurvature_;
+    for (int i = 0; i < q; ++i) schurRhs_[i] = normalDot(constraint, directionsX_.col(i));
+    auto lower = schurFactor_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
+    lower.solveInPlace(schurRhs_.head(q));
+    stepDual_.head(q) = schurRhs_.head(q);
+    lower.transpose().solveInPlace(stepDual_.head(q));
+    stepX_ = scratchX_;
+    stepX_.noalias() -= directionsX_.leftCols(q) * stepDual_.head(q);
+    stepY_ = scratchY_;
+    stepY_.noalias() -= directionsY_.leftCols(q) * stepDual_.head(q);
+    stepCurvature_ = normalDot(constraint, stepX_);
+  }
   return std::isfinite(stepCurvature_) &&
          stepCurvature_ > settings_.dependenceTolerance * std::max(unprojected, 0.0) &&
          unprojected > 0.0;
@@ -153,10 +136,14 @@ bool QpSolver::computeStep(int constraint, bool reuseBase) {
 bool QpSolver::appendActive(int constraint) {
   const int q = activeSize_;
   if (q >= maxActive_ || stepCurvature_ <= 0.0) return false;
-  directionsX_.col(q) = scratchX_;
-  directionsY_.col(q) = scratchY_;
-  schurFactor_.row(q).head(q) = schurRhs_.head(q).transpose();
-  schurFactor_(q, q) = std::sqrt(stepCurvature_);
+  if (nullSpace_) {
+    if (!nullSpaceFactor_.append()) return false;
+  } else {
+    directionsX_.col(q) = scratchX_;
+    directionsY_.col(q) = scratchY_;
+    schurFactor_.row(q).head(q) = schurRhs_.head(q).transpose();
+    schurFactor_(q, q) = std::sqrt(stepCurvature_);
+  }
   active_[q] = constraint;
   activeMultipliers_[q] = 0.0;
   isActive_[constraint] = 1;
@@ -164,17 +151,25 @@ bool QpSolver::appendActive(int constraint) {
   return true;
 }
 
-// Removes active position `position`: shift the columns and delete row/column
-// `position` of the Cholesky factor of G by a rank-1 update of its trailing block.
+// Removes active position `position` (range space: shift the columns and delete
+// row/column `position` of the Cholesky factor of G by a rank-1 update of its
+// trailing block).
 void QpSolver::dropActive(int position) {
   const int q = activeSize_;
   isActive_[active_[position]] = 0;
+  for (int i = position; i < q - 1; ++i) {
+    active_[i] = active_[i + 1];
+    activeMultipliers_[i] = activeMultipliers_[i + 1];
+  }
+  --activeSize_;
+  if (nullSpace_) {
+    nullSpaceFactor_.drop(position);
+    return;
+  }
   const int trailing = q - 1 - position;
   // The column below the deleted pivot, kept in schurRhs_ (free at this point).
   for (int i = 0; i < trailing; ++i) schurRhs_[i] = schurFactor_(position + 1 + i, position);
   for (int i = position; i < q - 1; ++i) {
-    active_[i] = active_[i + 1];
-    activeMultipliers_[i] = activeMultipliers_[i + 1];
     directionsX_.col(i) = directionsX_.col(i + 1);
     directionsY_.col(i) = directionsY_.col(i + 1);
   }
@@ -197,19 +192,22 @@ void QpSolver::dropActive(int position) {
       schurRhs_[i] = c * schurRhs_[i] - s * entry;
     }
   }
-  --activeSize_;
 }
 
 // Multipliers and iterate of a given active set: u = G^-1 (b_W - C x_E), dropping
 // negative ones until the state is dual feasible (for warm starts).
-void QpSolver::restoreFromActiveSet(const QpProblem& /*problem*/) {
+void QpSolver::restoreFromActiveSet() {
   for (;;) {
     const int q = activeSize_;
     for (int i = 0; i < q; ++i)
       activeMultipliers_[i] = constraintRhs(active_[i]) - normalDot(active_[i], unconstrainedX_);
-    auto lower = schurFactor_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
-    lower.solveInPlace(activeMultipliers_.head(q));
-    lower.transpose().solveInPlace(activeMultipliers_.head(q));
+    if (nullSpace_) {
+      nullSpaceFactor_.solveGram(activeMultipliers_);
+    } else {
+      auto lower = schurFactor_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
+      lower.solveInPlace(activeMultipliers_.head(q));
+      lower.transpose().solveInPlace(activeMultipliers_.head(q));
+    }
     int worst = -1;
     double worstValue = 0.0;
     for (int i = 0; i < q; ++i) {
@@ -223,15 +221,66 @@ void QpSolver::restoreFromActiveSet(const QpProblem& /*problem*/) {
   }
   const int q = activeSize_;
   x_ = unconstrainedX_;
+  if (nullSpace_) {
+    nullSpaceFactor_.addActiveCombination(activeMultipliers_, x_);
+    return;
+  }
   x_.noalias() += directionsX_.leftCols(q) * activeMultipliers_.head(q);
   equalityWeights_ = unconstrainedY_;
   equalityWeights_.noalias() += directionsY_.leftCols(q) * activeMultipliers_.head(q);
 }
 
-void QpSolver::finish(const QpProblem& problem, QpStatus status) {
+// GI step 1: the most violated inactive constraint (slack scaled by the row norm),
+// or -1. A row is skipped while its slack at referenceX_ exceeds |x - referenceX_|
+// (its scaled slack cannot have dropped below zero since).
+int QpSolver::mostViolated() {
+  const double tolerance = settings_.feasibilityTolerance;
+  int violated = -1;
+  double worst = -tolerance;
+  auto consider = [&](int i, double lowerSlack, double upperSlack) {
+    if (lowerSlack < worst && !isActive_[2 * i]) { worst = lowerSlack; violated = 2 * i; }
+    if (upperSlack < worst && !isActive_[2 * i + 1]) { worst = upperSlack; violated = 2 * i + 1; }
+  };
+  if (mi_ > 0) {
+    int candidates = mi_;
+    double threshold = kInfinity;
+    if (referenceValid_) {
+      threshold = (x_ - referenceX_).norm() - tolerance;
+      candidates = 0;
+      for (int i = 0; i < mi_; ++i)
+        candidates += (referenceLower_[i] < threshold) | (referenceUpper_[i] < threshold);
+    }
+    if (4 * candidates > mi_) {
+      rowActivity_.noalias() = problem_->inequalityRows * x_;
+      referenceLower_ = (rowActivity_ - rowLower_).cwiseProduct(rowInverseNorm_);
+      referenceUpper_ = (rowUpper_ - rowActivity_).cwiseProduct(rowInverseNorm_);
+      referenceX_ = x_;
+      referenceValid_ = true;
+      for (int i = 0; i < mi_; ++i) consider(i, referenceLower_[i], referenceUpper_[i]);
+    } else {
+      for (int i = 0; i < mi_; ++i) {
+        if (referenceLower_[i] >= threshold && referenceUpper_[i] >= threshold) continue;
+        const double ax = problem_->inequalityRows.row(i).dot(x_);
+        consider(i, (ax - rowLower_[i]) * rowInverseNorm_[i], (rowUpper_[i] - ax) * rowInverseNorm_[i]);
+      }
+    }
+  }
+  for (int k = 0; k < n_; ++k) {
+    const int c = 2 * mi_ + 2 * k;
+    const double lowerSlack = x_[k] - boundLower_[k];
+    const double upperSlack = boundUpper_[k] - x_[k];
+    if (lowerSlack < worst && !isActive_[c]) { worst = lowerSlack; violated = c; }
+    if (upperSlack < worst && !isActive_[c + 1]) { worst = upperSlack; violated = c + 1; }
+  }
+  return violated;
+}
+
+void QpSolver::finish(QpStatus status) {
+  const QpProblem& problem = *problem_;
   QpResult& r = result_;
   r.status = status;
-  r.usedSparseKkt = kkt_.usesSparse();
+  r.usedNullSpace = nullSpace_;
+  r.usedSparseKkt = !nullSpace_ && kkt_.usesSparse();
   if (!x_.allFinite() || !equalityWeights_.allFinite()) {
     r.status = QpStatus::NumericalFailure;
     x_.setZero();
@@ -239,7 +288,6 @@ void QpSolver::finish(const QpProblem& problem, QpStatus status) {
     activeSize_ = 0;
   }
   r.x = x_;
-  r.equalityMultipliers = equalityWeights_;
   r.inequalityMultipliers.setZero();
   r.boundMultipliers.setZero();
   for (int i = 0; i < activeSize_; ++i) {
@@ -251,8 +299,28 @@ void QpSolver::finish(const QpProblem& problem, QpStatus status) {
       r.boundMultipliers[(c - 2 * mi_) / 2] += signedValue;
   }
   r.activeCount = activeSize_;
-  scratchX_.noalias() = problem.hessian * x_;
-  r.objective = 0.5 * x_.dot(scratchX_) + problem.gradient.dot(x_);
+  const bool sizesValid = problem.hessian.rows() == n_ && problem.gradient.size() == n_;
+  if (sizesValid) {
+    scratchX_.noalias() = problem.hessian.selfadjointView<Eigen::Lower>() * x_;
+    r.objective = 0.5 * x_.dot(scratchX_) + problem.gradient.dot(x_);
+  } else {
+    r.objective = 0.0;
+  }
+  if (nullSpace_) {
+    // y_E from stationarity: A_E' y_E = -(H x + g) + C'u, least squares on the QR of A_E'.
+    r.equalityMultipliers.setZero();
+    if (factorized_ && (r.status == QpStatus::Solved || r.status == QpStatus::IterationLimit)) {
+      scratchX_ += problem.gradient;
+      scratchX_ = -scratchX_;
+      for (int i = 0; i < activeSize_; ++i) {
+        fillNormal(active_[i], normal_);
+        scratchX_ += activeMultipliers_[i] * normal_;
+      }
+      nullSpaceFactor_.equalityMultipliers(scratchX_, r.equalityMultipliers);
+    }
+  } else {
+    r.equalityMultipliers = equalityWeights_;
+  }
   if (r.status == QpStatus::Solved) {
     std::copy(active_.begin(), active_.begin() + activeSize_, previousActive_.begin());
     previousActiveSize_ = activeSize_;
@@ -260,11 +328,15 @@ void QpSolver::finish(const QpProblem& problem, QpStatus status) {
 }
 
 const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
+  problem_ = &problem;
+  factorized_ = false;
+  referenceValid_ = false;
   result_.iterations = 0;
   activeSize_ = 0;
   std::fill(isActive_.begin(), isActive_.end(), 0);
   x_.setZero();
   equalityWeights_.setZero();
+  nullSpace_ = !kkt_.prefersSparse(problem.hessian, problem.equalityRows);
   if (problem.hessian.rows() != n_ || problem.hessian.cols() != n_ ||
       problem.equalityRows.rows() != me_ || problem.inequalityRows.rows() != mi_ ||
       problem.gradient.size() != n_ || problem.lowerBounds.size() != n_ ||
@@ -272,44 +344,62 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
       problem.inequalityLower.size() != mi_ || problem.inequalityUpper.size() != mi_ ||
       (me_ > 0 && problem.equalityRows.cols() != n_) ||
       (mi_ > 0 && problem.inequalityRows.cols() != n_)) {
-    finish(problem, QpStatus::NumericalFailure);
+    finish(QpStatus::NumericalFailure);
     return result_;
   }
-  loadRows(problem);
-  if (!std::isfinite(std::accumulate(rowValue_.begin(), rowValue_.begin() + rowStart_[mi_], 0.0)) ||
-      rowLower_.hasNaN() || rowUpper_.hasNaN() || boundLower_.hasNaN() || boundUpper_.hasNaN()) {
-    finish(problem, QpStatus::NumericalFailure);
+  rowLower_ = problem.inequalityLower;
+  rowUpper_ = problem.inequalityUpper;
+  boundLower_ = problem.lowerBounds;
+  boundUpper_ = problem.upperBounds;
+  if (mi_ > 0) rowInverseNorm_.noalias() = problem.inequalityRows.rowwise().norm();
+  // A non-finite row entry makes its norm non-finite.
+  if (!rowInverseNorm_.allFinite() || rowLower_.hasNaN() || rowUpper_.hasNaN() || boundLower_.hasNaN() ||
+      boundUpper_.hasNaN()) {
+    finish(QpStatus::NumericalFailure);
     return result_;
   }
-  // d relative to the entries of A H^-1 A' (~ |a|^2 / |H|), the block it regularises.
-  const double hessianScale = std::max(problem.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
-  const double rowScale = me_ > 0 ? problem.equalityRows.rowwise().squaredNorm().maxCoeff() : 1.0;
-  const double regularization =
-      settings_.kktRegularization * std::max(rowScale / hessianScale, 1e-200);
-  if (!kkt_.factorize(problem.hessian, problem.equalityRows, regularization)) {
-    finish(problem, problem.hessian.allFinite() && problem.equalityRows.allFinite()
-                        ? QpStatus::NonConvex
-                        : QpStatus::NumericalFailure);
-    return result_;
-  }
-  unconstrainedX_ = -problem.gradient;
-  unconstrainedY_ = problem.equalityValues;
-  kkt_.solve(unconstrainedX_, unconstrainedY_);
-  if (!unconstrainedX_.allFinite() || !unconstrainedY_.allFinite()) {
-    finish(problem, QpStatus::NumericalFailure);
-    return result_;
-  }
-  x_ = unconstrainedX_;
-  equalityWeights_ = unconstrainedY_;
-  if (me_ > 0) {
-    const double bScale = 1.0 + problem.equalityValues.cwiseAbs().maxCoeff();
-    scratchY_.noalias() = problem.equalityRows * x_;
-    scratchY_ -= problem.equalityValues;
-    if (scratchY_.cwiseAbs().maxCoeff() > 1e-6 * bScale) {
-      finish(problem, QpStatus::Infeasible);
+  for (int i = 0; i < mi_; ++i) rowInverseNorm_[i] = rowInverseNorm_[i] > 0.0 ? 1.0 / rowInverseNorm_[i] : 1.0;
+
+  if (nullSpace_) {
+    switch (nullSpaceFactor_.factorize(problem.hessian, problem.gradient, problem.equalityRows,
+                                       problem.equalityValues, unconstrainedX_)) {
+      case QpNullSpace::Outcome::Ok: break;
+      case QpNullSpace::Outcome::Infeasible: finish(QpStatus::Infeasible); return result_;
+      case QpNullSpace::Outcome::NonConvex: finish(QpStatus::NonConvex); return result_;
+      case QpNullSpace::Outcome::NumericalFailure: finish(QpStatus::NumericalFailure); return result_;
+    }
+    maxActive_ = nullSpaceFactor_.reducedDimension();
+  } else {
+    maxActive_ = n_;
+    // d relative to the entries of A H^-1 A' (~ |a|^2 / |H|), the block it regularises.
+    const double hessianScale = std::max(problem.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+    const double rowScale = me_ > 0 ? problem.equalityRows.rowwise().squaredNorm().maxCoeff() : 1.0;
+    const double regularization = settings_.kktRegularization * std::max(rowScale / hessianScale, 1e-200);
+    if (!kkt_.factorize(problem.hessian, problem.equalityRows, regularization)) {
+      finish(problem.hessian.allFinite() && problem.equalityRows.allFinite() ? QpStatus::NonConvex
+                                                                              : QpStatus::NumericalFailure);
       return result_;
     }
+    unconstrainedX_ = -problem.gradient;
+    unconstrainedY_ = problem.equalityValues;
+    kkt_.solve(unconstrainedX_, unconstrainedY_);
+    if (!unconstrainedX_.allFinite() || !unconstrainedY_.allFinite()) {
+      finish(QpStatus::NumericalFailure);
+      return result_;
+    }
+    equalityWeights_ = unconstrainedY_;
+    if (me_ > 0) {
+      const double bScale = 1.0 + problem.equalityValues.cwiseAbs().maxCoeff();
+      scratchY_.noalias() = problem.equalityRows * unconstrainedX_;
+      scratchY_ -= problem.equalityValues;
+      if (scratchY_.cwiseAbs().maxCoeff() > 1e-6 * bScale) {
+        finish(QpStatus::Infeasible);
+        return result_;
+      }
+    }
   }
+  factorized_ = true;
+  x_ = unconstrainedX_;
 
   if (warmStart) {
     for (int i = 0; i < previousActiveSize_; ++i) {
@@ -317,32 +407,13 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
       if (isActive_[c] || !std::isfinite(constraintRhs(c))) continue;
       if (computeStep(c, false)) appendActive(c);
     }
-    restoreFromActiveSet(problem);
+    restoreFromActiveSet();
   }
 
-  const double tolerance = settings_.feasibilityTolerance;
   for (;;) {
-    // Most violated constraint (scaled by its row norm), GI step 1.
-    int violated = -1;
-    double worst = -tolerance;
-    for (int i = 0; i < mi_; ++i) {
-      double ax = 0.0;
-      for (int p = rowStart_[i]; p < rowStart_[i + 1]; ++p) ax += rowValue_[p] * x_[rowColumn_[p]];
-      const double inverseNorm = 1.0 / rowNorm_[i];
-      const double lowerSlack = (ax - rowLower_[i]) * inverseNorm;
-      const double upperSlack = (rowUpper_[i] - ax) * inverseNorm;
-      if (lowerSlack < worst && !isActive_[2 * i]) { worst = lowerSlack; violated = 2 * i; }
-      if (upperSlack < worst && !isActive_[2 * i + 1]) { worst = upperSlack; violated = 2 * i + 1; }
-    }
-    for (int k = 0; k < n_; ++k) {
-      const int c = 2 * mi_ + 2 * k;
-      const double lowerSlack = x_[k] - boundLower_[k];
-      const double upperSlack = boundUpper_[k] - x_[k];
-      if (lowerSlack < worst && !isActive_[c]) { worst = lowerSlack; violated = c; }
-      if (upperSlack < worst && !isActive_[c + 1]) { worst = upperSlack; violated = c + 1; }
-    }
+    const int violated = mostViolated();
     if (violated < 0) {
-      finish(problem, QpStatus::Solved);
+      finish(QpStatus::Solved);
       return result_;
     }
 
@@ -351,7 +422,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
     const int stepsBefore = result_.iterations;
     for (;;) {
       if (result_.iterations >= settings_.maxIterations) {
-        finish(problem, QpStatus::IterationLimit);
+        finish(QpStatus::IterationLimit);
         return result_;
       }
       const bool primalStep = computeStep(violated, /*reuseBase=*/violatedMultiplier > 0.0 ||
@@ -373,16 +444,16 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
       const double step = std::min(fullStep, partialStep);
       ++result_.iterations;
       if (!std::isfinite(step)) {
-        finish(problem, QpStatus::Infeasible);  // GI step 2(c)(i)
+        finish(QpStatus::Infeasible);  // GI step 2(c)(i)
         return result_;
       }
       activeMultipliers_.head(q) -= step * stepDual_.head(q);
       violatedMultiplier += step;
-      equalityWeights_ += step * stepY_;
+      if (!nullSpace_) equalityWeights_ += step * stepY_;
       if (primalStep) x_ += step * stepX_;
       if (primalStep && fullStep <= partialStep) {
         if (!appendActive(violated)) {
-          finish(problem, QpStatus::NumericalFailure);
+          finish(QpStatus::NumericalFailure);
           return result_;
         }
         activeMultipliers_[activeSize_ - 1] = violatedMultiplier;

@@ -341,14 +341,18 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     bs_.noalias() = hessian_ * step_;
     const double curvature = step_.dot(bs_);
     const double gradientStep = current_.objectiveGradient.dot(step_);
-    if (!relaxed) {
-      const double multiplierBound = std::max(maxAbs(qp->equalityMultipliers),
-                                              maxAbs(qp->inequalityMultipliers));
-      penalty = std::max(penalty, 2.0 * multiplierBound);
-    }
+    // The penalty must exceed the multipliers (exactness) and make the model predict
+    // descent (Nocedal & Wright 18.36); above that it decays like Powell's (1978)
+    // nu = max(required, (nu + required) / 2), so that one transient multiplier
+    // spike far from the solution does not freeze the steps for the rest of the solve.
+    double required = settings_.initialPenalty;
+    if (!relaxed)
+      required = std::max(required, 2.0 * std::max(maxAbs(qp->equalityMultipliers),
+                                                    maxAbs(qp->inequalityMultipliers)));
     const double predictedDecrease = currentViolation - linearViolation;
     if (predictedDecrease > 1e-12 * (1.0 + currentViolation))
-      penalty = std::max(penalty, (gradientStep + 0.5 * curvature) / (0.9 * predictedDecrease));
+      required = std::max(required, (gradientStep + 0.5 * curvature) / (0.9 * predictedDecrease));
+    penalty = std::max(required, 0.5 * (penalty + required));
     const double meritSlope = gradientStep - penalty * predictedDecrease;
     const double merit = current_.objective + penalty * currentViolation;
 

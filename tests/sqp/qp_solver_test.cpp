@@ -68,12 +68,17 @@ TEST(QpSolver, SatisfiesKktOnHumanoidLikeQpsWithBothKktPaths) {
       ASSERT_EQ(a.status, QpStatus::Solved);
       ASSERT_EQ(b.status, QpStatus::Solved);
       EXPECT_FALSE(a.usedSparseKkt);
+      EXPECT_TRUE(a.usedNullSpace);
       EXPECT_TRUE(b.usedSparseKkt);
+      EXPECT_FALSE(b.usedNullSpace);
       EXPECT_GT(a.activeCount, 0);
       EXPECT_LT(kktErrors(qp, a).worst(), 1e-7);
       EXPECT_LT(kktErrors(qp, b).worst(), 1e-7);
+      // The null-space form satisfies the equalities to round-off; the range-space
+      // form's -dI block leaves residuals of O(d |y_E|) (~1e-10 here).
+      EXPECT_LT(kktErrors(qp, a).primal, 1e-12);
       EXPECT_LT((a.x - b.x).cwiseAbs().maxCoeff(), 1e-8);
-      EXPECT_NEAR(a.objective, b.objective, 1e-9 * (1 + std::abs(a.objective)));
+      EXPECT_NEAR(a.objective, b.objective, 1e-8 * (1 + std::abs(a.objective)));
     }
   }
 }

@@ -83,6 +83,10 @@ class KktFactorization {
                  const Eigen::Ref<const RowMatrix>& equalityRows, double regularization);
   void solve(Eigen::Ref<Vector> top, Eigen::Ref<Vector> bottom);
   bool usesSparse() const { return useSparse_; }
+  // Whether factorize() would take (or try) the sparse path for this data; the QP
+  // solver uses its null-space form otherwise.
+  bool prefersSparse(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
+                     const Eigen::Ref<const RowMatrix>& equalityRows) const;
   const SparseKkt& sparse() const { return sparse_; }
 
   // The automatic rule (measured in sqp/README.md): dense below kSparseFromRows

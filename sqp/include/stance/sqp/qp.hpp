@@ -6,22 +6,32 @@
 //          l_I <= A_I x <= u_I            (inequality rows; +-kInfinity for one-sided)
 //          l_x <=   x   <= u_x            (bounds)
 //
-// Method: the dual active-set method of Goldfarb & Idnani (Math. Prog. 27, 1983),
-// in range-space/Schur-complement form (cf. Bartlett & Biegler's QPSchur): the
-// equality-constrained KKT matrix K = [H A_E'; A_E -dI] is factorised once per
-// solve (KktFactorization: dense LLT or SuiteSparse LDL+AMD), and the active
-// inequalities C enter through the small dense Schur complement G = C M C'
-// (M = the reduced inverse Hessian), kept as a Cholesky factor updated by one row
-// and column per added or dropped constraint. With m >> n only the few active
-// inequalities are ever factorised; the inactive ones cost one sparse dot product
-// per iteration. Iterates are dual feasible; a primal-infeasible QP is detected
-// when a violated constraint can be neither added nor approached (GI step 2(c)).
+// Method: the dual active-set method of Goldfarb & Idnani (Math. Prog. 27, 1983).
+// Two forms of its factors, chosen by QpSettings::kktBackend:
+//  - null space (Dense, and Automatic unless the sparse rule below applies): the
+//    equalities are eliminated by a pivoted Householder QR of A_E', the reduced
+//    Hessian Z'HZ is factorised, and the active inequalities are kept as GI's
+//    J = Z L^-T and R, updated by Givens rotations in the r = n - rank(A_E)
+//    dimensional null space (QpNullSpace): a step costs O(n r);
+//  - range space / Schur complement (Sparse, and Automatic for large sparse KKT
+//    systems; cf. Bartlett & Biegler's QPSchur): K = [H A_E'; A_E -dI] is
+//    factorised once per solve (KktFactorization: SuiteSparse LDL + CAMD, or dense),
+//    and the active inequalities C enter through the small dense Schur complement
+//    G = C M C' (M = the reduced inverse Hessian), a Cholesky factor grown by one
+//    row per add and repaired by a rank-1 update per drop.
+// Inactive rows cost nothing per iteration while they are farther from violation
+// than the iterate has moved since their slacks were last computed (Cauchy-Schwarz
+// on row-normalised slacks); the slacks are refreshed by one product A_I x when
+// more than a quarter of the rows come that close. Iterates are dual feasible; a
+// primal-infeasible QP is detected when a violated constraint can be neither added
+// nor approached (GI step 2(c)).
 //
 // Multiplier convention (the same as the SQP's Lagrangian):
 //   H x + g + A_E' y_E + A_I' y_I + z_x = 0,
 // y_I[i] > 0 when row i is at its upper bound, < 0 at its lower bound; z_x alike.
 #include <stance/sqp/kkt.hpp>
 #include <stance/sqp/problem.hpp>
+#include <stance/sqp/qp_null_space.hpp>
 
 #include <vector>
 
@@ -76,7 +86,8 @@ struct QpResult {
   Vector inequalityMultipliers;  // y_I
   Vector boundMultipliers;       // z_x
   int activeCount = 0;           // active inequality rows and bounds at the solution
-  bool usedSparseKkt = false;
+  bool usedSparseKkt = false;    // range-space form on the SuiteSparse LDL path
+  bool usedNullSpace = false;    // null-space form
 };
 
 class QpSolver {
@@ -103,27 +114,30 @@ class QpSolver {
   // Inequality constraints in ">= form" n_j'x >= b_j: index 2i / 2i+1 are the
   // lower / upper side of row i, 2*mi + 2k / +1 those of bound k.
   double normalDot(int constraint, const Eigen::Ref<const Vector>& v) const;
-  void addNormal(int constraint, double scale, Eigen::Ref<Vector> v) const;
+  void fillNormal(int constraint, Eigen::Ref<Vector> v) const;
   double constraintRhs(int constraint) const;
-  void loadRows(const QpProblem& problem);
   bool computeStep(int constraint, bool reuseBase);
   bool appendActive(int constraint);
   void dropActive(int position);
-  void restoreFromActiveSet(const QpProblem& problem);
-  void finish(const QpProblem& problem, QpStatus status);
+  void restoreFromActiveSet();
+  int mostViolated();
+  void finish(QpStatus status);
 
   QpSettings settings_;
   int n_ = 0, me_ = 0, mi_ = 0, maxActive_ = 0;
+  const QpProblem* problem_ = nullptr;  // during solve() only
+  bool nullSpace_ = true, factorized_ = false;
+  QpNullSpace nullSpaceFactor_;
   KktFactorization kkt_;
   QpResult result_;
 
-  // A_I in compressed rows, rebuilt from the dense rows each solve.
-  std::vector<int> rowStart_, rowColumn_;
-  std::vector<double> rowValue_, rowNorm_;
-  Vector rowLower_, rowUpper_, boundLower_, boundUpper_;
+  Vector rowInverseNorm_, rowLower_, rowUpper_, boundLower_, boundUpper_;
+  // Row slacks (scaled by the row norms) at referenceX_, for skipping far rows.
+  Vector rowActivity_, referenceLower_, referenceUpper_, referenceX_;
+  bool referenceValid_ = false;
 
-  // Active set: ids, multipliers, V = [M C'; ...] split into its x and y_E parts,
-  // and the Cholesky factor of G = C M C'.
+  // Active set: ids and multipliers; for the range-space form also
+  // V = [M C'; ...] split into its x and y_E parts and the Cholesky factor of G.
   std::vector<int> active_, previousActive_;
   std::vector<char> isActive_;
   int activeSize_ = 0, previousActiveSize_ = 0;
@@ -131,8 +145,8 @@ class QpSolver {
   Eigen::MatrixXd directionsX_, directionsY_, schurFactor_;
 
   // Current iterate and step.
-  Vector x_, equalityWeights_;  // w with K [x; w] = [-g; b_E] plus the active part
-  Vector stepX_, stepY_, stepDual_, schurRhs_, scratchX_, scratchY_, unconstrainedX_,
+  Vector x_, equalityWeights_;  // range space: w with K [x; w] = [-g; b_E] plus the active part
+  Vector normal_, stepX_, stepY_, stepDual_, schurRhs_, scratchX_, scratchY_, unconstrainedX_,
       unconstrainedY_;
   double stepCurvature_ = 0.0, baseCurvature_ = 0.0;
 };

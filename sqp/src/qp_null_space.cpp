@@ -1,0 +1,250 @@
+// Null-space factors of the Goldfarb-Idnani QP (see qp_null_space.hpp).
+#include <stance/sqp/qp_null_space.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stance::sqp {
+
+namespace {
+
+// Rank decision of the pivoted QR: a remaining column norm below this fraction of
+// the largest equality row norm counts as zero (redundant, consistent rows).
+constexpr double kRankTolerance = 1e-10;
+
+// Rotates columns (a, b) of `m` by [c -s; s c] from the right.
+void rotateColumns(Eigen::MatrixXd& m, int a, int b, double c, double s) {
+  auto first = m.col(a);
+  auto second = m.col(b);
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    const double t1 = first[i], t2 = second[i];
+    first[i] = c * t1 + s * t2;
+    second[i] = -s * t1 + c * t2;
+  }
+}
+
+}  // namespace
+
+void QpNullSpace::reserve(int variables, int equalities) {
+  n_ = variables;
+  me_ = equalities;
+  qr_.setZero(n_, me_);
+  householder_.setZero(std::max(me_, 1));
+  columnNorms_.setZero(std::max(me_, 1));
+  pivot_.assign(static_cast<std::size_t>(std::max(me_, 1)), 0);
+  j_.setZero(n_, n_);
+  upper_.setZero(n_, n_);
+  hz_.setZero(n_, n_);
+  reduced_.setZero(n_, n_);
+  d_.setZero(n_);
+  scratch_.setZero(n_);
+  small_.setZero(std::max(n_, me_));
+  rank_ = r_ = q_ = 0;
+}
+
+// v <- Q'v (transpose) or Q v, Q = H_0 H_1 ... H_{rank-1}, H_k = I - tau v v', v_k = 1.
+void QpNullSpace::applyReflectors(Eigen::Ref<Vector> v, bool transpose) const {
+  for (int step = 0; step < rank_; ++step) {
+    const int k = transpose ? step : rank_ - 1 - step;
+    const int tail = n_ - k - 1;
+    double w = v[k] + qr_.col(k).tail(tail).dot(v.tail(tail));
+    w *= householder_[k];
+    v[k] -= w;
+    v.tail(tail) -= w * qr_.col(k).tail(tail);
+  }
+}
+
+QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
+                                            const Eigen::Ref<const Vector>& gradient,
+                                            const Eigen::Ref<const RowMatrix>& equalityRows,
+                                            const Eigen::Ref<const Vector>& equalityValues,
+                                            Vector& xEqualities) {
+  q_ = 0;
+  rank_ = 0;
+  // Householder QR of A_E' with column pivoting (largest remaining column first),
+  // norms recomputed exactly at each step: me is small and this is rank revealing.
+  if (me_ > 0) qr_ = equalityRows.transpose();
+  double largest = 0.0;
+  for (int k = 0; k < std::min(n_, me_); ++k) {
+    int best = k;
+    double bestNorm = -1.0;
+    for (int c = k; c < me_; ++c) {
+      const double norm = qr_.col(c).tail(n_ - k).squaredNorm();
+      if (norm > bestNorm) {
+        bestNorm = norm;
+        best = c;
+      }
+    }
+    if (k == 0) {
+      largest = bestNorm;
+      for (int c = 0; c < me_; ++c) pivot_[static_cast<std::size_t>(c)] = c;
+    }
+    if (!std::isfinite(bestNorm)) return Outcome::NumericalFailure;
+    if (bestNorm <= kRankTolerance * kRankTolerance * largest || bestNorm == 0.0) break;
+    if (best != k) {
+      qr_.col(k).swap(qr_.col(best));
+      std::swap(pivot_[static_cast<std::size_t>(k)], pivot_[static_cast<std::size_t>(best)]);
+    }
+    // Reflector H = I - tau v v' with H x = beta e_1 (LAPACK dlarfg convention).
+    const double alpha = qr_(k, k);
+    const double norm = std::sqrt(bestNorm);
+    const double beta = alpha >= 0.0 ? -norm : norm;
+    const int tail = n_ - k - 1;
+    householder_[k] = (beta - alpha) / beta;
+    qr_.col(k).tail(tail) /= (alpha - beta);
+    qr_(k, k) = beta;
+    for (int c = k + 1; c < me_; ++c) {
+      double w = qr_(k, c) + qr_.col(k).tail(tail).dot(qr_.col(c).tail(tail));
+      w *= householder_[k];
+      qr_(k, c) -= w;
+      qr_.col(c).tail(tail) -= w * qr_.col(k).tail(tail);
+    }
+    rank_ = k + 1;
+  }
+  r_ = n_ - rank_;
+  const int r = r_;
+
+  // Particular solution x_p = Q [R11^-T (P'b)_1; 0] and its consistency.
+  scratch_.setZero();
+  for (int i = 0; i < rank_; ++i) {
+    double value = equalityValues[pivot_[static_cast<std::size_t>(i)]];
+    for (int k = 0; k < i; ++k) value -= qr_(k, i) * scratch_[k];
+    scratch_[i] = value / qr_(i, i);
+  }
+  applyReflectors(scratch_, /*transpose=*/false);
+  xEqualities = scratch_;
+  if (me_ > 0) {
+    const double bScale = 1.0 + equalityValues.cwiseAbs().maxCoeff();
+    small_.head(me_).noalias() = equalityRows * xEqualities;
+    small_.head(me_) -= equalityValues;
+    if (!small_.head(me_).allFinite()) return Outcome::NumericalFailure;
+    if (small_.head(me_).cwiseAbs().maxCoeff() > 1e-6 * bScale) return Outcome::Infeasible;
+  }
+
+  // Z = Q[:, rank:], built in j_ by applying the reflectors to [0; I].
+  auto z = j_.leftCols(r);
+  z.setZero();
+  for (int i = 0; i < r; ++i) z(rank_ + i, i) = 1.0;
+  for (int k = rank_ - 1; k >= 0; --k) {
+    const int tail = n_ - k - 1;
+    for (int c = 0; c < r; ++c) {
+      double w = z(k, c) + qr_.col(k).tail(tail).dot(z.col(c).tail(tail));
+      w *= householder_[k];
+      z(k, c) -= w;
+      z.col(c).tail(tail) -= w * qr_.col(k).tail(tail);
+    }
+  }
+
+  // Reduced Hessian Z'HZ = LL' (H's lower triangle read), Cholesky by columns.
+  hz_.leftCols(r).noalias() = hessian.selfadjointView<Eigen::Lower>() * z;
+  auto reduced = reduced_.topLeftCorner(r, r);
+  reduced.noalias() = z.transpose() * hz_.leftCols(r);
+  const double scale = std::max(reduced.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+  for (int c = 0; c < r; ++c) {
+    double pivot = reduced(c, c) - reduced.row(c).head(c).squaredNorm();
+    if (!(pivot > 1e-14 * scale)) return std::isfinite(pivot) ? Outcome::NonConvex : Outcome::NumericalFailure;
+    pivot = std::sqrt(pivot);
+    reduced(c, c) = pivot;
+    for (int i = c + 1; i < r; ++i)
+      reduced(i, c) = (reduced(i, c) - reduced.row(i).head(c).dot(reduced.row(c).head(c))) / pivot;
+  }
+  // J = Z L^-T:  J L' = Z, column by column.
+  for (int c = 0; c < r; ++c) {
+    for (int k = 0; k < c; ++k) j_.col(c) -= reduced(c, k) * j_.col(k);
+    j_.col(c) /= reduced(c, c);
+  }
+
+  // Equality-constrained minimiser x_E = x_p - J J'(H x_p + g).
+  scratch_.noalias() = hessian.selfadjointView<Eigen::Lower>() * xEqualities;
+  scratch_ += gradient;
+  small_.head(r).noalias() = j_.leftCols(r).transpose() * scratch_;
+  xEqualities.noalias() -= j_.leftCols(r) * small_.head(r);
+  return xEqualities.allFinite() ? Outcome::Ok : Outcome::NumericalFailure;
+}
+
+double QpNullSpace::direction(const Eigen::Ref<const Vector>& normal, Vector& primal, Vector& dual,
+                              double& unprojected) {
+  const int r = r_, q = q_;
+  d_.head(r).noalias() = j_.leftCols(r).transpose() * normal;
+  unprojected = d_.head(r).squaredNorm();
+  primal.noalias() = j_.middleCols(q, r - q) * d_.segment(q, r - q);
+  dual.head(q) = d_.head(q);
+  upper_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(dual.head(q));
+  return d_.segment(q, r - q).squaredNorm();
+}
+
+bool QpNullSpace::append() {
+  const int q = q_;
+  if (q >= r_) return false;
+  // Rotate d[q+1:] into d[q] (and J's columns alike), bottom up.
+  for (int j = r_ - 1; j > q; --j) {
+    const double a = d_[j - 1], b = d_[j];
+    if (b == 0.0) continue;
+    const double h = std::hypot(a, b);
+    const double c = a / h, s = b / h;
+    d_[j - 1] = h;
+    d_[j] = 0.0;
+    rotateColumns(j_, j - 1, j, c, s);
+  }
+  if (!(d_[q] != 0.0) || !std::isfinite(d_[q])) return false;
+  if (d_[q] < 0.0) {
+    d_[q] = -d_[q];
+    j_.col(q) = -j_.col(q);
+  }
+  upper_.col(q).head(q + 1) = d_.head(q + 1);
+  ++q_;
+  return true;
+}
+
+void QpNullSpace::drop(int position) {
+  const int q = q_;
+  for (int c = position + 1; c < q; ++c) upper_.col(c - 1).head(c + 1) = upper_.col(c).head(c + 1);
+  upper_.col(q - 1).setZero();
+  // R is now upper Hessenberg from `position`: rotate rows (j, j+1) back to triangular.
+  for (int j = position; j < q - 1; ++j) {
+    const double a = upper_(j, j), b = upper_(j + 1, j);
+    if (b == 0.0) continue;
+    const double h = std::hypot(a, b);
+    const double c = a / h, s = b / h;
+    for (int l = j; l < q - 1; ++l) {
+      const double t1 = upper_(j, l), t2 = upper_(j + 1, l);
+      upper_(j, l) = c * t1 + s * t2;
+      upper_(j + 1, l) = -s * t1 + c * t2;
+    }
+    upper_(j + 1, j) = 0.0;
+    rotateColumns(j_, j, j + 1, c, s);
+  }
+  for (int j = position; j < q - 1; ++j) {
+    if (upper_(j, j) < 0.0) {  // keep R's diagonal positive
+      upper_.row(j).segment(j, q - 1 - j) *= -1.0;
+      j_.col(j) = -j_.col(j);
+    }
+  }
+  q_ = q - 1;
+}
+
+void QpNullSpace::solveGram(Eigen::Ref<Vector> v) const {
+  const auto r = upper_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
+  r.transpose().solveInPlace(v.head(q_));
+  r.solveInPlace(v.head(q_));
+}
+
+void QpNullSpace::addActiveCombination(const Eigen::Ref<const Vector>& u, Eigen::Ref<Vector> x) {
+  small_.head(q_).noalias() = upper_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>() * u.head(q_);
+  x.noalias() += j_.leftCols(q_) * small_.head(q_);
+}
+
+void QpNullSpace::equalityMultipliers(Eigen::Ref<Vector> residual, Eigen::Ref<Vector> y) const {
+  y.setZero();
+  if (rank_ == 0) return;
+  applyReflectors(residual, /*transpose=*/true);
+  // R11 (P'y)_1 = (Q' residual)_1, back substitution; redundant rows get 0.
+  for (int i = rank_ - 1; i >= 0; --i) {
+    double value = residual[i];
+    for (int k = i + 1; k < rank_; ++k) value -= qr_(i, k) * residual[k];
+    residual[i] = value / qr_(i, i);
+  }
+  for (int i = 0; i < rank_; ++i) y[pivot_[static_cast<std::size_t>(i)]] = residual[i];
+}
+
+}  // namespace stance::sqp
