@@ -104,6 +104,11 @@ std::vector<std::unique_ptr<HsProblem>> allProblems();
 std::vector<std::string> allNames();
 std::unique_ptr<HsProblem> makeProblem(const std::string& name);  // nullptr if unknown
 
+// Pieces two transcriptions share across translation units.
+// HS34 and HS66: x2 >= exp(x1), x3 >= exp(x2) (book form g >= 0), same bounds and start.
+void exponentialChainConstraints(const Eigen::Ref<const Vector>& x, bool derivatives, Evaluation& out);
+HsDefinition exponentialChainDefinition(std::string name);
+
 // Book order in groups, one translation unit each (hs_problems_*.cpp).
 void appendProblems001To024(std::vector<HsDefinition>& out);
 void appendProblems026To053(std::vector<HsDefinition>& out);

@@ -1,6 +1,7 @@
 // Hock-Schittkowski problems 26-53 (three to five variables), as published in the 1981 book.
 // Book convention: inequalities g(x) >= 0; HsProblem negates them.
 #include <cmath>
+#include <utility>
 
 #include "hs_problems.hpp"
 
@@ -162,21 +163,14 @@ HsDefinition hs033() {
 }
 
 HsDefinition hs034() {
-  HsDefinition d = newDefinition("HS034", {3, 0, 2});
-  d.start = {0, 1.05, 2.9};
-  d.lower = {0, 0, 0};
-  d.upper = {100, 100, 10};
+  HsDefinition d = exponentialChainDefinition("HS034");
   d.startObjective = 0;
   d.optimalObjective = -std::log(std::log(10.0));
   d.optimalPoint = {std::log(std::log(10.0)), std::log(10.0), 10};
   d.evaluate = [](X x, bool derivatives, Evaluation& e) {
-    const double x1 = x[0], x2 = x[1], x3 = x[2];
-    e.objective = -x1;
-    e.inequalities << x2 - std::exp(x1), x3 - std::exp(x2);
-    if (!derivatives) return;
-    e.objectiveGradient << -1.0, 0.0, 0.0;
-    e.inequalityJacobian.row(0) << -std::exp(x1), 1.0, 0.0;
-    e.inequalityJacobian.row(1) << 0.0, -std::exp(x2), 1.0;
+    e.objective = -x[0];
+    exponentialChainConstraints(x, derivatives, e);
+    if (derivatives) e.objectiveGradient << -1.0, 0.0, 0.0;
   };
   return d;
 }
@@ -564,6 +558,22 @@ HsDefinition hs053() {
 }
 
 }  // namespace
+
+void exponentialChainConstraints(X x, bool derivatives, Evaluation& e) {
+  const double x1 = x[0], x2 = x[1], x3 = x[2];
+  e.inequalities << x2 - std::exp(x1), x3 - std::exp(x2);
+  if (!derivatives) return;
+  e.inequalityJacobian.row(0) << -std::exp(x1), 1.0, 0.0;
+  e.inequalityJacobian.row(1) << 0.0, -std::exp(x2), 1.0;
+}
+
+HsDefinition exponentialChainDefinition(std::string name) {
+  HsDefinition d = newDefinition(std::move(name), {3, 0, 2});
+  d.start = {0, 1.05, 2.9};
+  d.lower = {0, 0, 0};
+  d.upper = {100, 100, 10};
+  return d;
+}
 
 void appendProblems026To053(std::vector<HsDefinition>& out) {
   for (auto make : {hs026, hs027, hs028, hs029, hs030, hs031, hs032, hs033, hs034, hs035, hs036, hs037, hs038, hs039,

@@ -1,6 +1,7 @@
 // Hock-Schittkowski problems 60-113, as published in the 1981 book.
 // Book convention: inequalities g(x) >= 0; HsProblem negates them.
 #include <cmath>
+#include <utility>
 
 #include "hs_problems.hpp"
 
@@ -138,22 +139,15 @@ HsDefinition hs065() {
 }
 
 HsDefinition hs066() {
-  HsDefinition d = newDefinition("HS066", {3, 0, 2});
-  d.start = {0, 1.05, 2.9};
-  d.lower = {0, 0, 0};
-  d.upper = {100, 100, 10};
+  HsDefinition d = exponentialChainDefinition("HS066");
   d.startObjective = 0.58;
   d.optimalObjective = 0.5181632741;
   d.optimalPoint = {0.1841264879, 1.202167873, 3.327322322};
   d.optimalPointAccuracy = 1e-9;
   d.evaluate = [](X x, bool derivatives, Evaluation& e) {
-    const double x1 = x[0], x2 = x[1], x3 = x[2];
-    e.objective = 0.2 * x3 - 0.8 * x1;
-    e.inequalities << x2 - std::exp(x1), x3 - std::exp(x2);
-    if (!derivatives) return;
-    e.objectiveGradient << -0.8, 0.0, 0.2;
-    e.inequalityJacobian.row(0) << -std::exp(x1), 1.0, 0.0;
-    e.inequalityJacobian.row(1) << 0.0, -std::exp(x2), 1.0;
+    e.objective = 0.2 * x[2] - 0.8 * x[0];
+    exponentialChainConstraints(x, derivatives, e);
+    if (derivatives) e.objectiveGradient << -0.8, 0.0, 0.2;
   };
   return d;
 }
@@ -266,30 +260,27 @@ void hs074Family(X x, bool derivatives, Evaluation& e) {
   e.equalityJacobian.row(2) << 0.0, 0.0, -c43, 1000.0 * std::cos(x4 - 0.25) + c43;
 }
 
-HsDefinition hs074() {
-  HsDefinition d = newDefinition("HS074", {4, 3, 2});
+template <int kHalfWidthThousandths>
+HsDefinition hs074FamilyDefinition(const char* name, double optimalObjective, std::vector<double> optimalPoint) {
+  constexpr double a = kHalfWidthThousandths / 1000.0;
+  HsDefinition d = newDefinition(name, {4, 3, 2});
   d.start = {0, 0, 0, 0};
-  d.lower = {0, 0, -0.55, -0.55};
-  d.upper = {1200, 1200, 0.55, 0.55};
+  d.lower = {0, 0, -a, -a};
+  d.upper = {1200, 1200, a, a};
   d.startObjective = 0;
-  d.optimalObjective = 5126.4981;
-  d.optimalPoint = {679.9453, 1026.067, 0.1188764, -0.3962336};
+  d.optimalObjective = optimalObjective;
+  d.optimalPoint = std::move(optimalPoint);
   d.optimalPointAccuracy = 1e-6;
-  d.evaluate = hs074Family<550>;
+  d.evaluate = hs074Family<kHalfWidthThousandths>;
   return d;
 }
 
+HsDefinition hs074() {
+  return hs074FamilyDefinition<550>("HS074", 5126.4981, {679.9453, 1026.067, 0.1188764, -0.3962336});
+}
+
 HsDefinition hs075() {
-  HsDefinition d = newDefinition("HS075", {4, 3, 2});
-  d.start = {0, 0, 0, 0};
-  d.lower = {0, 0, -0.48, -0.48};
-  d.upper = {1200, 1200, 0.48, 0.48};
-  d.startObjective = 0;
-  d.optimalObjective = 5174.4129;
-  d.optimalPoint = {776.1592, 925.1949, 0.05110879, -0.4288911};
-  d.optimalPointAccuracy = 1e-6;
-  d.evaluate = hs074Family<480>;
-  return d;
+  return hs074FamilyDefinition<480>("HS075", 5174.4129, {776.1592, 925.1949, 0.05110879, -0.4288911});
 }
 
 HsDefinition hs076() {

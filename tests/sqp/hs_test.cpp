@@ -16,6 +16,16 @@ namespace {
 
 std::string testName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
+// Column j of the Jacobian of `values` at x, by central differences.
+template <class Values>
+Vector centralDifference(Values&& values, const Vector& x, int j) {
+  const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+  Vector plus = x, minus = x;
+  plus[j] += h;
+  minus[j] -= h;
+  return (values(plus) - values(minus)) / (2.0 * h);
+}
+
 class HsTranscription : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
@@ -51,11 +61,7 @@ class HsTranscription : public ::testing::TestWithParam<std::string> {
     analytic << e.objectiveGradient.transpose(), e.equalityJacobian, e.inequalityJacobian;
     const Vector atX = stackedValues(x);
     for (int j = 0; j < n; ++j) {
-      const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
-      Vector plus = x, minus = x;
-      plus[j] += h;
-      minus[j] -= h;
-      const Vector numeric = (stackedValues(plus) - stackedValues(minus)) / (2.0 * h);
+      const Vector numeric = centralDifference([this](const Vector& y) { return stackedValues(y); }, x, j);
       for (int i = 0; i < rows; ++i) {
         // Central differences are accurate to O(h^2 f''') plus rounding O(eps |f| / h).
         const double scale = std::max({1.0, std::abs(numeric[i]), std::abs(atX[i]) * 1e-4});
@@ -163,11 +169,7 @@ TEST_P(HsTranscription, HessianMatchesDifferencedLagrangianGradient) {
   Eigen::MatrixXd hessian(n, n);
   ASSERT_TRUE(problem_->lagrangianHessian(x, sigma, lambdaE, lambdaI, hessian));
   for (int j = 0; j < n; ++j) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
-    Vector plus = x, minus = x;
-    plus[j] += h;
-    minus[j] -= h;
-    const Vector column = (lagrangianGradient(plus) - lagrangianGradient(minus)) / (2.0 * h);
+    const Vector column = centralDifference(lagrangianGradient, x, j);
     for (int i = 0; i < n; ++i) {
       EXPECT_NEAR(hessian(i, j), column[i], 1e-5 * std::max(1.0, std::abs(column[i]))) << i << "," << j;
     }
