@@ -53,6 +53,8 @@ void Solver::setup(const Dimensions& d) {
   relaxedUpper_.setZero(n + 1);
   relaxedEqualityRows_.setZero(me, n + 1);
   relaxedInequalityRows_.setZero(mi, n + 1);
+  historyObjective_.setZero(std::max(settings_.nonmonotoneMemory, 0));
+  historyViolation_.setZero(std::max(settings_.nonmonotoneMemory, 0));
   const int memory = std::max(settings_.limitedMemory, 0);
   memoryS_.setZero(n, memory);
   memoryY_.setZero(n, memory);
@@ -240,6 +242,25 @@ void Solver::updateHessian(const Evaluation& from, const Evaluation& to) {
   }
 }
 
+// A start on a bound is moved inside by IPOPT's rule (Waechter & Biegler 2006,
+// eq. 14): min(k max(1, |bound|), k (upper - lower) / 2). A bound active at the start
+// is often a symmetry plane of the problem (f and c even in that variable), on which
+// derivatives never point off it: HS033 from its standard start stays on x2 = 0 and
+// stops at a KKT point that is a saddle.
+void Solver::pushInsideBounds() {
+  const double k = settings_.boundPush;
+  if (!(k > 0.0)) return;
+  for (int i = 0; i < x_.size(); ++i) {
+    const double span = upper_[i] - lower_[i];
+    if (!(span > 0.0)) continue;
+    const double half = std::isfinite(span) ? 0.5 * k * span : kInfinity;
+    if (std::isfinite(lower_[i]))
+      x_[i] = std::max(x_[i], lower_[i] + std::min(k * std::max(1.0, std::abs(lower_[i])), half));
+    if (std::isfinite(upper_[i]))
+      x_[i] = std::min(x_[i], upper_[i] - std::min(k * std::max(1.0, std::abs(upper_[i])), half));
+  }
+}
+
 Status Solver::finish(Status status) {
   result_.status = status;
   result_.x = x_;
@@ -252,7 +273,8 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   const auto start = std::chrono::steady_clock::now();
   const Dimensions d = problem.dimensions();
   if (d.variables != dims_.variables || d.equalities != dims_.equalities ||
-      d.inequalities != dims_.inequalities || settings_.limitedMemory != memoryS_.cols())
+      d.inequalities != dims_.inequalities || settings_.limitedMemory != memoryS_.cols() ||
+      std::max(settings_.nonmonotoneMemory, 0) != historyObjective_.size())
     setup(d);
   Result& r = result_;
   r.status = Status::NotRun;
@@ -280,6 +302,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     return r;
   }
   x_ = x0.cwiseMax(lower_).cwiseMin(upper_);  // every iterate honours the bounds
+  pushInsideBounds();
   if (evaluate(problem, x_, current_) != Evaluated::Ok) {
     if (r.message.empty()) r.message.assign("not evaluable at the start point");
     current_.objective = 0.0;
@@ -289,6 +312,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   }
 
   double penalty = settings_.initialPenalty;
+  historyCount_ = historyNext_ = 0;
   int stalledRestoration = 0;
   bool freshHessian = true;
   bool correctionFailed = false;
@@ -355,6 +379,13 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     penalty = std::max(required, 0.5 * (penalty + required));
     const double meritSlope = gradientStep - penalty * predictedDecrease;
     const double merit = current_.objective + penalty * currentViolation;
+    // Nonmonotone reference (Grippo, Lampariello & Lucidi 1986, as in Panier & Tits'
+    // FSQP-NM): the largest merit of the last few accepted points, re-priced with
+    // today's penalty. Full steps that the Maratos effect makes locally uphill are
+    // accepted as long as the merit keeps falling over a short window.
+    double reference = merit;
+    for (int j = 0; j < historyCount_; ++j)
+      reference = std::max(reference, historyObjective_[j] + penalty * historyViolation_[j]);
 
     // Backtracking line search with a second-order correction on the full step.
     double alpha = 1.0;
@@ -377,7 +408,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
       const double slack = 1e-13 * std::abs(merit);
       if (outcome == Evaluated::Ok) {
         const double trialMerit = trial_.objective + penalty * violation(trial_);
-        if (trialMerit <= merit + settings_.armijo * alpha * meritSlope + slack) {
+        if (trialMerit <= reference + settings_.armijo * alpha * meritSlope + slack) {
           accepted = true;
           break;
         }
@@ -400,7 +431,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
             }
             if (socOutcome == Evaluated::Ok &&
                 trial_.objective + penalty * violation(trial_) <=
-                    merit + settings_.armijo * meritSlope + slack) {
+                    reference + settings_.armijo * meritSlope + slack) {
               accepted = true;
               break;
             }
@@ -452,6 +483,12 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     // so a restoration step keeps the previous estimate).
     updateHessian(current_, trial_);
     freshHessian = false;
+    if (historyObjective_.size() > 0) {
+      historyObjective_[historyNext_] = current_.objective;
+      historyViolation_[historyNext_] = currentViolation;
+      historyNext_ = (historyNext_ + 1) % static_cast<int>(historyObjective_.size());
+      historyCount_ = std::min(historyCount_ + 1, static_cast<int>(historyObjective_.size()));
+    }
     std::swap(current_, trial_);
     x_ = trialX_;
   }

@@ -43,8 +43,14 @@ struct Settings {
   // k damped pairs (cheaper to keep, same QP cost).
   int limitedMemory = 0;
   double armijo = 1e-4;
+  // Nonmonotone line search: a trial point is compared with the largest merit of the
+  // current and this many previous iterates (0: monotone Armijo).
+  int nonmonotoneMemory = 4;
   int maxBacktracks = 40;
   bool secondOrderCorrection = true;
+  // A start within this (relative) distance of a bound is moved inside (IPOPT's
+  // bound_push rule); 0 keeps the start as given (clamped into the bounds).
+  double boundPush = 1e-2;
   double initialPenalty = 1.0;
   // Restoration iterations without a 0.1% decrease of the violation before the
   // problem is declared (locally) infeasible.
@@ -95,6 +101,7 @@ class Solver {
   void updateHessian(const Evaluation& from, const Evaluation& to);
   void resetHessian(double scale);
   void rebuildLimitedMemory();
+  void pushInsideBounds();
   Status finish(Status status);
 
   Settings settings_;
@@ -114,6 +121,9 @@ class Solver {
   // Limited-memory pairs (ring buffer).
   Eigen::MatrixXd memoryS_, memoryY_;
   int memoryCount_ = 0, memoryNext_ = 0;
+  // Objective and violation of the last accepted iterates (nonmonotone reference).
+  Vector historyObjective_, historyViolation_;
+  int historyCount_ = 0, historyNext_ = 0;
   double memoryScale_ = 1.0;
   bool hessianScaled_ = false;
   bool qpWarm_ = false;
