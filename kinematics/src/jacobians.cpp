@@ -99,6 +99,17 @@ void angularJacobian(const Model& model, const Data& data, Index body, Eigen::Re
   }
 }
 
+void addAngularJacobianProjection(const Model& model, const Data& data, Index body,
+                                  const Vector3& directionWorld, double scale,
+                                  Eigen::Ref<Eigen::RowVectorXd> row) {
+  const Vector3 d = scale * directionWorld;
+  if (model.hasFreeFlyer()) row.segment<3>(3) += d.transpose();
+  for (Path p = supportPath(model, body); p.begin != p.end; ++p.begin) {
+    const Index b = *p.begin;
+    if (model.jointType[b] != JointType::Prismatic) row[model.vIndex[b]] += axisInWorld(model, data, b).dot(d);
+  }
+}
+
 void addPointJacobianProjection(const Model& model, const Data& data, Index body,
                                 const Vector3& pointWorld, const Vector3& directionWorld,
                                 double scale, Eigen::Ref<Eigen::RowVectorXd> row) {

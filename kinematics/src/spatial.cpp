@@ -50,6 +50,34 @@ Vector3 quaternionLog(const Quaternion& qIn) {
   return (theta / sinHalf) * v;
 }
 
+Matrix3 rotationLeftJacobian(const Vector3& w) {
+  const double theta2 = w.squaredNorm();
+  double a, b;  // J = I + a [w] + b [w]^2
+  if (theta2 < 1e-8) {
+    a = 0.5 - theta2 / 24.0;
+    b = 1.0 / 6.0 - theta2 / 120.0;
+  } else {
+    const double theta = std::sqrt(theta2);
+    a = (1.0 - std::cos(theta)) / theta2;
+    b = (theta - std::sin(theta)) / (theta2 * theta);
+  }
+  const Matrix3 k = skew(w);
+  return Matrix3::Identity() + a * k + b * k * k;
+}
+
+Matrix3 rotationLeftJacobianInverse(const Vector3& w) {
+  const double theta2 = w.squaredNorm();
+  double b;  // J^-1 = I - [w]/2 + b [w]^2
+  if (theta2 < 1e-8) {
+    b = 1.0 / 12.0 + theta2 / 720.0;
+  } else {
+    const double theta = std::sqrt(theta2);
+    b = 1.0 / theta2 - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+  }
+  const Matrix3 k = skew(w);
+  return Matrix3::Identity() - 0.5 * k + b * k * k;
+}
+
 Matrix3 rotationFromRpy(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Vector3::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3::UnitY()) *
           Eigen::AngleAxisd(roll, Vector3::UnitX()))

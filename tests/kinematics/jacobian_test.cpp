@@ -137,6 +137,11 @@ TEST_P(JacobianTest, PointJacobianAndProjectionAgreeWithFrameJacobian) {
     const Eigen::RowVectorXd expected =
         Eigen::RowVectorXd::Constant(model.nv, 0.25) - 2.0 * direction.transpose() * point;
     ASSERT_LE((row - expected).cwiseAbs().maxCoeff(), 1e-12);
+    row.setConstant(0.5);
+    addAngularJacobianProjection(model, *data, b, direction, 3.0, row);
+    const Eigen::RowVectorXd expectedAngular =
+        Eigen::RowVectorXd::Constant(model.nv, 0.5) + 3.0 * direction.transpose() * angular;
+    ASSERT_LE((row - expectedAngular).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
 

@@ -34,6 +34,19 @@ TEST(Spatial, QuaternionLogTakesTheShortWay) {
   EXPECT_LE((quaternionLog(Quaternion(-q.coeffs())) - w).norm(), 1e-12);
 }
 
+TEST(Spatial, LeftJacobianMapsChartStepsToWorldRotations) {
+  for (const Vector3& w : {Vector3(0.3, -1.2, 0.5), Vector3(1e-6, 0, 2e-6), Vector3(0, 0, 0), Vector3(2.0, 1.0, -1.5)}) {
+    const Matrix3 j = rotationLeftJacobian(w);
+    for (int k = 0; k < 3; ++k) {
+      const double h = 1e-6;
+      const Vector3 e = Vector3::Unit(k) * h;
+      const Vector3 numeric = rotationLog(rotationExp(w + e) * rotationExp(w - e).transpose()) / (2 * h);
+      EXPECT_LE((numeric - j.col(k)).norm(), 1e-8);
+    }
+    EXPECT_LE((rotationLeftJacobianInverse(w) * j - Matrix3::Identity()).norm(), 1e-10);
+  }
+}
+
 TEST(Spatial, RpyFollowsUrdfConvention) {
   const Matrix3 r = rotationFromRpy(0.1, -0.2, 0.3);
   const Matrix3 expected = Eigen::AngleAxisd(0.3, Vector3::UnitZ()).toRotationMatrix() *

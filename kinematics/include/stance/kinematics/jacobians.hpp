@@ -33,6 +33,12 @@ void addPointJacobianProjection(const Model& model, const Data& data, Index body
                                 const Vector3& pointWorld, const Vector3& directionWorld,
                                 double scale, Eigen::Ref<Eigen::RowVectorXd> row);
 
+// row += scale * direction' * J_angular(body): the gradient of an angle about a
+// world direction (e.g. of n.e for a body-fixed axis n: direction = n x e).
+void addAngularJacobianProjection(const Model& model, const Data& data, Index body,
+                                  const Vector3& directionWorld, double scale,
+                                  Eigen::Ref<Eigen::RowVectorXd> row);
+
 // 3 x nv Jacobian of the angular velocity of a body (world axes).
 void angularJacobian(const Model& model, const Data& data, Index body, Eigen::Ref<Matrix3X> jacobian);
 

@@ -31,6 +31,11 @@ Vector3 rotationLog(const Matrix3& rotation);
 Quaternion quaternionExp(const Vector3& w);
 // Rotation vector of a unit quaternion, on the shortest path (|result| <= pi).
 Vector3 quaternionLog(const Quaternion& q);
+// Left Jacobian of SO(3): exp(w + dw) = exp(J(w) dw) exp(w) to first order, so a
+// rotation-vector chart R = exp(w) R0 moves with world angular velocity J(w) dw.
+Matrix3 rotationLeftJacobian(const Vector3& w);
+// Its inverse: d log(R) = J^-1(log R) * (world angular velocity).
+Matrix3 rotationLeftJacobianInverse(const Vector3& w);
 // Rotation from roll-pitch-yaw (URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)).
 Matrix3 rotationFromRpy(double roll, double pitch, double yaw);
 

@@ -1,0 +1,54 @@
+#pragma once
+// A plan: the sequence of contact sets from the start to the goal with a witness
+// posture each, and the statistics of the search that found it.
+#include <string>
+#include <vector>
+
+#include "stance/planner/contact.hpp"
+#include "stance/planner/scenario.hpp"
+
+namespace stance::planner {
+
+struct PlanNode {
+  int id = 0;      // node id in the search tree
+  int parent = -1; // parent id in the tree, -1 for the root
+  ContactSet contacts;  // placements = where each robot surface is
+  Eigen::VectorXd q;
+  Vector3 centerOfMass = Vector3::Zero();
+  std::vector<std::vector<Vector3>> vertexForces;  // per contact, per polygon vertex (N)
+  double potential = 0.0;
+};
+
+// One generated node of the search, for the exploration scatter (paper Fig. 6).
+struct ExploredNode {
+  Vector3 waist = Vector3::Zero();
+  bool kept = false;  // false: discarded as too close to an existing node
+};
+
+struct PlanStatistics {
+  bool success = false;
+  std::string stopReason;   // "goal reached", "node limit", "time limit", "tree exhausted"
+  int nodesGenerated = 0;   // successful posture generations that became tree nodes
+  int postureGenerations = 0;  // posture generator calls
+  int postureSuccesses = 0;
+  int discardedTooClose = 0;
+  int treeSize = 0;
+  double bestPotential = 0.0;
+  double seconds = 0.0;
+  int threads = 1;
+  unsigned seed = 1;
+  bool bodyFields = true;
+};
+
+struct Plan {
+  std::string scenario;
+  std::vector<PlanNode> nodes;  // from the start to the goal
+  PlanStatistics statistics;
+  std::vector<ExploredNode> exploration;  // when PlannerSettings::recordExploration
+};
+
+// Writes the plan as JSON (schema: docs/plan-schema.md): whole or not at all (a
+// temporary file renamed into place). Throws std::runtime_error naming the path.
+void writePlanJson(const Plan& plan, const Scenario& scenario, const std::string& path);
+
+}  // namespace stance::planner

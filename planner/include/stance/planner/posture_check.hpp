@@ -1,0 +1,25 @@
+#pragma once
+// Independent re-check of a witness posture, written apart from the NLP: forward
+// kinematics, every collision pair without broadphase, the equilibrium of the
+// reported forces, joint limits and tasks. The generator refuses any solution this
+// check does not pass, and the planner's verifier uses it on every plan node.
+#include <vector>
+
+#include "stance/planner/posture_generator.hpp"
+
+namespace stance::planner {
+
+struct PostureCheckInput {
+  const Scene* scene = nullptr;
+  const PostureSettings* settings = nullptr;  // margins, stability model, friction sides
+  ContactSet contacts;                         // with worldFromRobotSurface = the placement
+  std::vector<std::vector<Vector3>> vertexForces;  // newtons, per contact per polygon vertex
+  std::vector<std::shared_ptr<const Task>> tasks;
+  Eigen::VectorXd q;
+  // Placements of free contacts are checked against the surface (on the plane,
+  // inside the polygon, normals opposed); fixed ones must also equal their placement.
+};
+
+PostureViolations checkPosture(const PostureCheckInput& input);
+
+}  // namespace stance::planner

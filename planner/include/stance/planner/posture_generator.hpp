@@ -1,0 +1,123 @@
+#pragma once
+// The posture generator (paper section II-B, eqs. 1-8): for a set of contacts it
+// builds and solves
+//
+//   min f(q)  s.t.  joint limits (2), self-collision (3) and environment collision
+//                   (4) margins, static stability (5), contacts (6, 7), tasks (8)
+//
+// and returns a witness posture, or reports the set infeasible. New (free) contacts
+// leave their place on the environment surface and their yaw to the optimiser
+// (the paper's contact choice inside the generator); fixed contacts keep theirs.
+//
+// Static stability: contact forces are extra variables, one per friction-pyramid
+// generator at each vertex of each contact polygon, with the static equilibrium of
+// gravity and contact wrenches about the centre of mass as equalities (Bretl & Lall
+// style). When every contact surface is horizontal this reduces exactly to the CoM
+// projection lying in the support polygon, and the generator uses that cheaper
+// form (one vertical generator per vertex, three equilibrium rows).
+//
+// One generator per thread: it owns its workspaces and allocates only when the
+// shape of the problem (numbers of contacts, rows) changes.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stance/planner/contact.hpp"
+#include "stance/planner/scene.hpp"
+#include "stance/planner/task.hpp"
+#include "stance/sqp/solver.hpp"
+
+namespace stance::planner {
+
+// An extra criterion (the planner's potential, eq. 11-12): value and gradient with
+// respect to the tangent v (nv), after forward kinematics.
+class PostureCriterion {
+ public:
+  virtual ~PostureCriterion() = default;
+  virtual double evaluate(const kinematics::Model& model, const kinematics::Data& data,
+                          const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::RowVectorXd> gradient) const = 0;
+};
+
+enum class StabilityModel { Automatic, SupportPolygon, FrictionCones };
+
+struct PostureSettings {
+  double environmentMargin = 0.01;    // epsilon_ik of eq. 4 (m)
+  double selfMargin = 0.005;          // epsilon_ij of eq. 3 (m)
+  double activationDistance = 0.06;   // pairs farther than this are not constraints (m)
+  double contactInset = 0.0;          // robot polygon vertices this far inside the surface (m)
+  double referenceWeight = 1.0;       // weight of 1/2 |q (-) q_ref|^2 in the criterion
+  double forceRegularization = 1e-2;  // 1/2 w |lambda|^2 (forces in units of the weight)
+  StabilityModel stability = StabilityModel::Automatic;
+  int frictionPyramidSides = 4;
+  double rootRotationBound = 1.5;     // chart bound on each rotation-vector component (rad)
+  double checkTolerance = 1e-6;       // acceptance of the independent re-check
+  sqp::Settings solver = defaultSolverSettings();
+
+  static sqp::Settings defaultSolverSettings();
+};
+
+struct PostureRequest {
+  ContactSet contacts;
+  std::vector<std::shared_ptr<const Task>> tasks;
+  Eigen::VectorXd start;      // initial guess (nq)
+  Eigen::VectorXd reference;  // for the distance criterion; empty: the start
+  const PostureCriterion* criterion = nullptr;  // optional, not owned
+};
+
+enum class PostureStatus {
+  Solved,          // converged and re-checked
+  Infeasible,      // the solver found no feasible posture
+  Failed,          // iteration limit, numerical failure, or the re-check refused the result
+  InvalidRequest,  // bad indices or sizes in the request
+};
+const char* toString(PostureStatus status);
+
+// Worst violation of each family of constraints, measured independently of the
+// NLP (see posture_check.hpp); all >= 0, 0 when satisfied.
+struct PostureViolations {
+  double contact = 0.0;      // distance of robot vertices to the plane / polygon, pose error of fixed contacts
+  double collision = 0.0;    // margin minus distance, worst pair
+  double equilibrium = 0.0;  // force and torque residual (units of the weight, and m)
+  double friction = 0.0;     // forces outside their cones (units of the weight)
+  double limits = 0.0;       // joint limit excess
+  double tasks = 0.0;        // task residual
+  std::string worst;         // which constraint is worst, for messages
+  double maximum() const;
+};
+
+struct PostureResult {
+  PostureStatus status = PostureStatus::Failed;
+  Eigen::VectorXd q;
+  // Per contact: where the robot surface ended up, and the forces at its vertices
+  // (world frame, newtons).
+  std::vector<Transform> placements;
+  std::vector<std::vector<Vector3>> vertexForces;
+  PostureViolations violations;
+  double criterion = 0.0;
+  sqp::Result solve;  // iterations, evaluations, time, KKT residuals
+  std::string message;
+};
+
+class PostureProblem;  // the NLP (src/posture_problem.hpp)
+
+class PostureGenerator {
+ public:
+  explicit PostureGenerator(const Scene& scene, PostureSettings settings = {});
+  ~PostureGenerator();
+  PostureGenerator(PostureGenerator&&) noexcept;
+  PostureGenerator& operator=(PostureGenerator&&) noexcept;
+
+  const PostureResult& generate(const PostureRequest& request);
+  const PostureResult& result() const { return result_; }
+  const PostureSettings& settings() const { return settings_; }
+  PostureProblem& problem() { return *problem_; }  // for tests and benchmarks
+
+ private:
+  const Scene* scene_;
+  PostureSettings settings_;
+  std::unique_ptr<PostureProblem> problem_;
+  sqp::Solver solver_;
+  PostureResult result_;
+};
+
+}  // namespace stance::planner

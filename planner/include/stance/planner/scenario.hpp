@@ -1,0 +1,72 @@
+#pragma once
+// A planning scenario (scenarios/*.yaml): robot, environment, start, guide
+// trajectory T, tasks, potential parameters, end condition and limits.
+// Format: scenarios/README.md. Loading errors name the file, line and field.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stance/planner/contact.hpp"
+#include "stance/planner/posture_generator.hpp"
+#include "stance/planner/scene.hpp"
+#include "stance/planner/task.hpp"
+
+namespace stance::planner {
+
+// Per-body field f_Ti of eq. 12: a frame's path along T, weight lambda_i.
+struct BodyField {
+  std::string frame;
+  Index frameIndex = 0;
+  double lambda = 1.0;
+  double progressGain = 1.0;  // k_i
+};
+
+struct PotentialSettings {
+  double progressGain = 1.0;  // k of eq. 11
+  double alpha = 1.0;         // weight of f_T in eq. 12
+  std::vector<BodyField> bodyFields;
+  bool useBodyFields = true;  // false: the ablation (--no-body-fields)
+};
+
+struct EndCondition {
+  // Reached when the node's contact set equals goalContacts (when not empty) and
+  // the frame's origin lies in the box [regionMin, regionMax] (when a frame is set).
+  ContactSet goalContacts;
+  std::string frame;
+  Index frameIndex = kinematics::kNoIndex;
+  Vector3 regionMin = Vector3::Constant(-kinematics::kInfinity);
+  Vector3 regionMax = Vector3::Constant(kinematics::kInfinity);
+};
+
+struct PlannerSettings {
+  int maxNodes = 5000;           // nodes generated (successful posture generations)
+  double maxSeconds = 120.0;
+  unsigned seed = 1;
+  int threads = 0;               // 0: all cores
+  double minNodeDistance = 0.05; // sons closer than this (config distance) to a node are discarded
+  bool recordExploration = false;  // keep every generated waist position (Fig. 6)
+};
+
+struct Scenario {
+  std::string name;
+  std::string path;
+  std::string description;
+  std::unique_ptr<Robot> robot;  // stable address: the scene points to it
+  Scene scene;
+  Eigen::VectorXd startPosture;
+  ContactSet startContacts;
+  std::vector<Eigen::VectorXd> guide;  // key postures of T (the first is usually the start)
+  std::vector<std::shared_ptr<const Task>> tasks;
+  // Contacts the planner may create: robot surfaces x environment surfaces.
+  std::vector<int> candidateRobotSurfaces;
+  std::vector<int> candidateEnvironmentSurfaces;
+  PotentialSettings potential;
+  EndCondition end;
+  PlannerSettings planner;
+  PostureSettings posture;
+};
+
+// Throws std::runtime_error "<file>:<line>:<column>: <field>: expected ...".
+Scenario loadScenario(const std::string& path);
+
+}  // namespace stance::planner

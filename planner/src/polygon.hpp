@@ -1,0 +1,16 @@
+#pragma once
+// Small planar-polygon helpers for contact surfaces.
+#include <Eigen/Core>
+#include <vector>
+
+namespace stance::planner::detail {
+
+// True for a convex polygon (at least 3 vertices) given counter-clockwise.
+bool isConvexCounterClockwise(const std::vector<Eigen::Vector2d>& polygon);
+// Area centroid of a simple polygon.
+Eigen::Vector2d polygonCentroid(const std::vector<Eigen::Vector2d>& polygon);
+// Signed distance from a point to the boundary of a convex CCW polygon, negative
+// inside (the largest of the edge-line distances).
+double signedDistanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+
+}  // namespace stance::planner::detail

@@ -1,0 +1,90 @@
+#include "stance/planner/posture_generator.hpp"
+
+#include "posture_problem.hpp"
+#include "stance/planner/posture_check.hpp"
+
+namespace stance::planner {
+
+const char* toString(PostureStatus status) {
+  switch (status) {
+    case PostureStatus::Solved: return "solved";
+    case PostureStatus::Infeasible: return "infeasible";
+    case PostureStatus::Failed: return "failed";
+    case PostureStatus::InvalidRequest: return "invalid request";
+  }
+  return "unknown";
+}
+
+sqp::Settings PostureSettings::defaultSolverSettings() {
+  sqp::Settings s;
+  s.maxIterations = 150;
+  s.optimalityTolerance = 1e-5;
+  s.feasibilityTolerance = 1e-8;
+  s.complementarityTolerance = 1e-5;
+  return s;
+}
+
+PostureGenerator::PostureGenerator(const Scene& scene, PostureSettings settings)
+    : scene_(&scene),
+      settings_(std::move(settings)),
+      problem_(std::make_unique<PostureProblem>(scene, settings_)),
+      solver_(settings_.solver) {}
+
+PostureGenerator::~PostureGenerator() = default;
+PostureGenerator::PostureGenerator(PostureGenerator&&) noexcept = default;
+PostureGenerator& PostureGenerator::operator=(PostureGenerator&&) noexcept = default;
+
+const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
+  result_ = PostureResult{};
+  std::string message;
+  if (!problem_->configure(request, message)) {
+    result_.status = PostureStatus::InvalidRequest;
+    result_.message = message;
+    return result_;
+  }
+  const int n = problem_->dimensions().variables;
+  Eigen::VectorXd x0(n);
+  problem_->initialPoint(x0);
+  const sqp::Result& solve = solver_.solve(*problem_, x0);
+  result_.solve = solve;
+  const kinematics::Model& model = scene_->robot->model;
+  result_.q.resize(model.nq);
+  const Eigen::VectorXd& x = solve.x.size() == n ? solve.x : x0;
+  problem_->configuration(x, result_.q);
+  problem_->vertexForces(x, result_.vertexForces);
+  result_.criterion = problem_->criterion(x);
+
+  kinematics::Data data(model);
+  kinematics::forwardKinematics(model, data, result_.q);
+  PostureCheckInput check{scene_, &settings_, request.contacts, result_.vertexForces, request.tasks, result_.q};
+  for (std::size_t i = 0; i < request.contacts.size(); ++i) {
+    const Transform placed =
+        kinematics::frameTransform(model, data, scene_->robot->surfaces[request.contacts[i].robotSurface].frame);
+    result_.placements.push_back(placed);
+    if (!check.contacts[i].fixed) check.contacts[i].worldFromRobotSurface = placed;
+  }
+  result_.violations = checkPosture(check);
+
+  switch (solve.status) {
+    case sqp::Status::Converged:
+      if (result_.violations.maximum() <= settings_.checkTolerance) {
+        result_.status = PostureStatus::Solved;
+      } else {
+        result_.status = PostureStatus::Failed;
+        result_.message = "solver converged but the re-check failed: " + result_.violations.worst;
+      }
+      break;
+    case sqp::Status::Infeasible:
+      result_.status = PostureStatus::Infeasible;
+      result_.message = "no posture satisfies the constraints (locally infeasible)";
+      break;
+    default:
+      result_.status = PostureStatus::Failed;
+      result_.message = std::string("solver stopped: ") + sqp::toString(solve.status);
+      if (!solve.message.empty()) result_.message += ": " + solve.message;
+      break;
+  }
+  return result_;
+}
+
+}  // namespace stance::planner

@@ -1,0 +1,447 @@
+#include "posture_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace stance::planner {
+namespace {
+
+constexpr double kGravity = 9.81;
+// n_r . n_e <= -kOpposition selects the opposed of the two aligned orientations.
+constexpr double kOpposition = 0.5;
+
+bool isHorizontalUp(const EnvironmentSurface& s) { return s.normal().z() > 1.0 - 1e-9; }
+
+// Friction-pyramid generators inscribed in the cone of half-angle atan(mu).
+std::vector<Vector3> pyramidGenerators(const EnvironmentSurface& s, int sides, bool verticalOnly) {
+  const Matrix3& r = s.worldFromSurface.rotation;
+  if (verticalOnly) return {r.col(2)};
+  std::vector<Vector3> generators;
+  const double inscribed = s.friction * std::cos(std::numbers::pi / sides);
+  for (int k = 0; k < sides; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / sides;
+    const Vector3 tangent = std::cos(angle) * r.col(0) + std::sin(angle) * r.col(1);
+    generators.push_back((r.col(2) + inscribed * tangent).normalized());
+  }
+  return generators;
+}
+
+inline Vector3 onSurface(const Vector2& p) { return {p.x(), p.y(), 0.0}; }
+
+}  // namespace
+
+PostureProblem::PostureProblem(const Scene& scene, const PostureSettings& settings)
+    : scene_(&scene),
+      model_(&scene.robot->model),
+      settings_(settings),
+      nv_(scene.robot->model.nv),
+      data_(scene.robot->model),
+      collisionData_(scene.collision, scene.robot->model),
+      q_(scene.robot->model.nq),
+      comJacobian_(3, nv_),
+      scratchA_(3, nv_),
+      scratchB_(3, nv_),
+      scratchC_(3, nv_),
+      criterionGradient_(nv_) {
+  // Inactive collision rows sit at margin - activation distance, which must be < 0.
+  settings_.activationDistance =
+      std::max(settings.activationDistance, 2.0 * std::max(settings.environmentMargin, settings.selfMargin));
+  collisionOptions_.activationDistance = settings_.activationDistance;
+  const auto& pairs = scene.collision.pairs();
+  pairMargin_.resize(pairs.size());
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    pairMargin_[p] = pairs[p].environment ? settings.environmentMargin : settings.selfMargin;
+  }
+}
+
+bool PostureProblem::configure(const PostureRequest& request, std::string& message) {
+  const kinematics::Model& model = *model_;
+  const Robot& robot = *scene_->robot;
+  const Environment& environment = scene_->environment;
+  if (request.start.size() != model.nq || !request.start.allFinite()) {
+    message = "start posture must hold " + std::to_string(model.nq) + " finite numbers";
+    return false;
+  }
+  if (request.reference.size() != 0 && (request.reference.size() != model.nq || !request.reference.allFinite())) {
+    message = "reference posture must be empty or hold " + std::to_string(model.nq) + " finite numbers";
+    return false;
+  }
+  q0_ = request.start;
+  kinematics::clampToLimits(model, q0_);
+  referenceChart_.resize(nv_);
+  kinematics::difference(model, q0_, request.reference.size() ? request.reference : q0_, referenceChart_);
+  tasks_ = request.tasks;
+  criterion_ = request.criterion;
+  contactSet_ = request.contacts;
+
+  // Stability model: the support polygon is exact when all supports are horizontal.
+  bool allHorizontal = true;
+  for (const Contact& c : request.contacts) {
+    if (c.robotSurface < 0 || c.robotSurface >= static_cast<int>(robot.surfaces.size()) ||
+        c.environmentSurface < 0 || c.environmentSurface >= static_cast<int>(environment.surfaces().size())) {
+      message = "contact refers to a surface that does not exist";
+      return false;
+    }
+    allHorizontal = allHorizontal && isHorizontalUp(environment.surfaces()[c.environmentSurface]);
+  }
+  for (std::size_t i = 0; i < request.contacts.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (request.contacts[i].robotSurface == request.contacts[j].robotSurface) {
+        message = "robot surface '" + robot.surfaces[request.contacts[i].robotSurface].name + "' used twice";
+        return false;
+      }
+    }
+  }
+  if (request.contacts.empty()) {
+    message = "a posture needs at least one contact to be statically stable";
+    return false;
+  }
+  supportPolygon_ = settings_.stability == StabilityModel::SupportPolygon ||
+                    (settings_.stability == StabilityModel::Automatic && allHorizontal);
+  if (settings_.stability == StabilityModel::SupportPolygon && !allHorizontal) {
+    message = "the support-polygon stability model needs horizontal contact surfaces";
+    return false;
+  }
+
+  int equalities = 0, inequalities = 0;
+  forceCount_ = 0;
+  contacts_.resize(request.contacts.size());
+  contactPoints_.resize(request.contacts.size());
+  for (std::size_t i = 0; i < request.contacts.size(); ++i) {
+    const Contact& c = request.contacts[i];
+    ContactLayout& layout = contacts_[i];
+    layout.robot = &robot.surfaces[c.robotSurface];
+    layout.environment = &environment.surfaces()[c.environmentSurface];
+    layout.surfaceFrame = layout.robot->frame;
+    layout.body = model.frames[layout.robot->frame].body;
+    layout.fixed = c.fixed;
+    layout.target = c.worldFromRobotSurface;
+    layout.generators = pyramidGenerators(*layout.environment, settings_.frictionPyramidSides, supportPolygon_);
+    layout.firstForce = nv_ + forceCount_;
+    forceCount_ += static_cast<int>(layout.robot->polygon.size() * layout.generators.size());
+    const auto& polygon = layout.environment->polygon;
+    layout.edgeNormals.clear();
+    layout.edgePoints.clear();
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const Vector2 edge = polygon[(k + 1) % polygon.size()] - polygon[k];
+      const Vector2 outward = Vector2(edge.y(), -edge.x()).normalized();
+      layout.edgeNormals.push_back(layout.environment->worldFromSurface.rotation * onSurface(outward));
+      layout.edgePoints.push_back(layout.environment->worldFromSurface.act(onSurface(polygon[k])));
+    }
+    layout.equalityRow = equalities;
+    layout.inequalityRow = inequalities;
+    if (c.fixed) {
+      equalities += 6;
+    } else {
+      equalities += 3;
+      inequalities += 1 + static_cast<int>(layout.robot->polygon.size() * polygon.size());
+    }
+  }
+  equilibriumRow_ = equalities;
+  equilibriumRows_ = supportPolygon_ ? 3 : 6;
+  equalities += equilibriumRows_;
+  taskEqualityRow_.clear();
+  taskInequalityRow_.clear();
+  for (const auto& task : tasks_) {
+    taskEqualityRow_.push_back(equalities);
+    taskInequalityRow_.push_back(inequalities);
+    equalities += task->equalityCount();
+    inequalities += task->inequalityCount();
+  }
+  collisionRow_ = inequalities;
+  const auto& pairs = scene_->collision.pairs();
+  inequalities += static_cast<int>(pairs.size());
+  cornerRow_ = inequalities;
+  cornerPairs_.clear();
+  const auto& robotShapes = scene_->collision.robotShapes();
+  const auto& environmentShapes = scene_->collision.environmentShapes();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (pairs[p].environment && robotShapes[pairs[p].shapeA].shape.core == collision::CoreType::Box &&
+        environmentShapes[pairs[p].shapeB].shape.core == collision::CoreType::HalfSpace) {
+      cornerPairs_.push_back({static_cast<int>(p), inequalities});
+      inequalities += 8;
+    }
+  }
+
+  // A robot body resting on an environment object touches it by design: those
+  // pairs are not collision constraints while the contact holds.
+  pairMasked_.assign(pairs.size(), 0);
+  const auto& shapes = scene_->collision.robotShapes();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (!pairs[p].environment) continue;
+    for (const ContactLayout& layout : contacts_) {
+      const int objectShape = scene_->objectShape[layout.environment->object];
+      if (pairs[p].shapeB == objectShape && shapes[pairs[p].shapeA].body == layout.body) pairMasked_[p] = 1;
+    }
+  }
+  for (const CornerPair& corner : cornerPairs_) pairMasked_[corner.pair] |= 2;  // rows replaced by corners
+  dimensions_ = {nv_ + forceCount_, equalities, inequalities};
+  return true;
+}
+
+void PostureProblem::bounds(Eigen::Ref<sqp::Vector> lower, Eigen::Ref<sqp::Vector> upper) const {
+  const kinematics::Model& model = *model_;
+  lower.setConstant(-sqp::kInfinity);
+  upper.setConstant(sqp::kInfinity);
+  if (model.hasFreeFlyer()) {
+    lower.segment<3>(3).setConstant(-settings_.rootRotationBound);
+    upper.segment<3>(3).setConstant(settings_.rootRotationBound);
+  }
+  for (Index b = 1; b < model.bodyCount(); ++b) {
+    const Index qi = model.qIndex[b], vi = model.vIndex[b];
+    lower[vi] = model.lowerLimit[qi] - q0_[qi];
+    upper[vi] = model.upperLimit[qi] - q0_[qi];
+  }
+  lower.tail(forceCount_).setZero();
+}
+
+void PostureProblem::initialPoint(Eigen::Ref<Eigen::VectorXd> x) const {
+  x.head(nv_).setZero();
+  x.tail(forceCount_).setConstant(1.0 / std::max(forceCount_, 1));
+}
+
+void PostureProblem::configuration(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> q) const {
+  kinematics::integrate(*model_, q0_, x.head(nv_), q);
+}
+
+void PostureProblem::vertexForces(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                  std::vector<std::vector<Vector3>>& out) const {
+  const double weight = model_->totalMass * kGravity;
+  out.resize(contacts_.size());
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    const ContactLayout& c = contacts_[i];
+    out[i].assign(c.robot->polygon.size(), Vector3::Zero());
+    int var = c.firstForce;
+    for (std::size_t k = 0; k < c.robot->polygon.size(); ++k) {
+      for (const Vector3& u : c.generators) out[i][k] += weight * x[var++] * u;
+    }
+  }
+}
+
+bool PostureProblem::evaluate(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out) {
+  const kinematics::Model& model = *model_;
+  configuration(x, q_);
+  kinematics::forwardKinematics(model, data_, q_);
+  kinematics::centerOfMass(model, data_);
+  if (derivatives) {
+    kinematics::centerOfMassJacobian(model, data_, comJacobian_);
+    out.equalityJacobian.setZero();
+    out.inequalityJacobian.setZero();
+  }
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    const ContactLayout& c = contacts_[i];
+    contactPoints_[i] = kinematics::frameTransform(model, data_, c.surfaceFrame).act(onSurface(c.robot->centre));
+    addContactRows(c, derivatives, out);
+  }
+  addEquilibriumRows(x, derivatives, out);
+  TaskContext context{scene_->robot, &contactSet_, &contactPoints_, &scratchA_, &scratchB_, &scratchC_};
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    const Task& task = *tasks_[t];
+    const int e = taskEqualityRow_[t], i = taskInequalityRow_[t];
+    task.evaluate(model, data_, context, out.equalities.segment(e, task.equalityCount()),
+                  out.equalityJacobian.block(e, 0, task.equalityCount(), nv_),
+                  out.inequalities.segment(i, task.inequalityCount()),
+                  out.inequalityJacobian.block(i, 0, task.inequalityCount(), nv_));
+  }
+  addCollisionRows(derivatives, out);
+  addObjective(x, derivatives, out);
+  return true;
+}
+
+void PostureProblem::addContactRows(const ContactLayout& c, bool derivatives, sqp::Evaluation& out) {
+  const kinematics::Model& model = *model_;
+  const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
+  const Vector3 normal = surface.rotation.col(2);
+  auto eqRow = [&](int r) { return out.equalityJacobian.row(r).head(nv_); };
+  auto inRow = [&](int r) { return out.inequalityJacobian.row(r).head(nv_); };
+  const int e = c.equalityRow;
+  if (c.fixed) {
+    // Position and orientation of the surface frame held at the stored placement.
+    const Vector3 position = surface.translation - c.target.translation;
+    const Vector3 rotation = kinematics::rotationLog(surface.rotation * c.target.rotation.transpose());
+    out.equalities.segment<3>(e) = position;
+    out.equalities.segment<3>(e + 3) = rotation;
+    if (derivatives) {
+      const Matrix3 inverse = kinematics::rotationLeftJacobianInverse(rotation);
+      for (int i = 0; i < 3; ++i) {
+        kinematics::addPointJacobianProjection(model, data_, c.body, surface.translation, Vector3::Unit(i), 1.0,
+                                               eqRow(e + i));
+        kinematics::addAngularJacobianProjection(model, data_, c.body, inverse.row(i).transpose(), 1.0,
+                                                 eqRow(e + 3 + i));
+      }
+    }
+    return;
+  }
+  // Free contact: normals aligned (two equalities) and opposed (one inequality), the
+  // reference point on the plane, every robot vertex inside the surface polygon.
+  const Transform& env = c.environment->worldFromSurface;
+  const Vector3 centre = surface.act(onSurface(c.robot->centre));
+  const Vector3 envNormal = env.rotation.col(2);
+  for (int k = 0; k < 2; ++k) {
+    const Vector3 tangent = env.rotation.col(k);
+    out.equalities[e + k] = normal.dot(tangent);
+    if (derivatives) {
+      kinematics::addAngularJacobianProjection(model, data_, c.body, normal.cross(tangent), 1.0, eqRow(e + k));
+    }
+  }
+  out.equalities[e + 2] = envNormal.dot(centre - env.translation);
+  if (derivatives) kinematics::addPointJacobianProjection(model, data_, c.body, centre, envNormal, 1.0, eqRow(e + 2));
+
+  int r = c.inequalityRow;
+  out.inequalities[r] = normal.dot(envNormal) + kOpposition;
+  if (derivatives) kinematics::addAngularJacobianProjection(model, data_, c.body, normal.cross(envNormal), 1.0, inRow(r));
+  ++r;
+  for (const Vector2& vertex : c.robot->polygon) {
+    const Vector3 point = surface.act(onSurface(vertex));
+    for (std::size_t j = 0; j < c.edgeNormals.size(); ++j, ++r) {
+      out.inequalities[r] = c.edgeNormals[j].dot(point - c.edgePoints[j]) + settings_.contactInset;
+      if (derivatives) {
+        kinematics::addPointJacobianProjection(model, data_, c.body, point, c.edgeNormals[j], 1.0, inRow(r));
+      }
+    }
+  }
+}
+
+void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, bool derivatives,
+                                        sqp::Evaluation& out) {
+  // Static equilibrium in units of the weight W: sum f = e_z and
+  // sum (p - c) x f = 0 about the centre of mass c (gravity has no moment there).
+  const kinematics::Model& model = *model_;
+  const Vector3& com = data_.centerOfMass;
+  Vector3 force = Vector3::Zero(), torque = Vector3::Zero();
+  const int e = equilibriumRow_;
+  // Rows used: all six, or (F_z, tau_x, tau_y) for vertical forces.
+  auto forceRow = [&](int axis) { return supportPolygon_ ? (axis == 2 ? e : -1) : e + axis; };
+  auto torqueRow = [&](int axis) { return supportPolygon_ ? (axis < 2 ? e + 1 + axis : -1) : e + 3 + axis; };
+  for (const ContactLayout& c : contacts_) {
+    const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
+    int var = c.firstForce;
+    for (const Vector2& vertex : c.robot->polygon) {
+      const Vector3 point = surface.act(onSurface(vertex));
+      const Vector3 arm = point - com;
+      Vector3 vertexForce = Vector3::Zero();
+      for (const Vector3& u : c.generators) {
+        const double lambda = x[var];
+        vertexForce += lambda * u;
+        if (derivatives) {
+          const Vector3 moment = arm.cross(u);
+          for (int a = 0; a < 3; ++a) {
+            if (const int row = forceRow(a); row >= 0) out.equalityJacobian(row, var) = u[a];
+            if (const int row = torqueRow(a); row >= 0) out.equalityJacobian(row, var) = moment[a];
+          }
+        }
+        ++var;
+      }
+      force += vertexForce;
+      torque += arm.cross(vertexForce);
+      if (derivatives) {
+        // d((p - c) x f) = -f x dp + f x dc: the dp part here, the dc part below.
+        for (int a = 0; a < 2 + !supportPolygon_; ++a) {
+          const int row = torqueRow(a);
+          kinematics::addPointJacobianProjection(model, data_, c.body, point, vertexForce.cross(Vector3::Unit(a)),
+                                                 1.0, out.equalityJacobian.row(row).head(nv_));
+        }
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (const int row = forceRow(a); row >= 0) out.equalities[row] = force[a] - (a == 2 ? 1.0 : 0.0);
+    if (const int row = torqueRow(a); row >= 0) {
+      out.equalities[row] = torque[a];
+      if (derivatives) {
+        // (F x dc)_a = (e_a x F)' J_c dq
+        out.equalityJacobian.row(row).head(nv_) += Vector3::Unit(a).cross(force).transpose() * comJacobian_;
+      }
+    }
+  }
+}
+
+void PostureProblem::addCollisionRows(bool derivatives, sqp::Evaluation& out) {
+  const kinematics::Model& model = *model_;
+  collisionOptions_.computeJacobians = derivatives;
+  collision::evaluateCollisions(scene_->collision, model, data_, collisionData_, collisionOptions_);
+  const int pairs = static_cast<int>(pairMargin_.size());
+  const double far = settings_.activationDistance;
+  // Inactive pairs sit at margin - activation distance: the value is continuous when
+  // a pair enters the activation distance, and far from binding.
+  for (int p = 0; p < pairs; ++p) out.inequalities[collisionRow_ + p] = pairMasked_[p] ? -1.0 : pairMargin_[p] - far;
+  for (int k = 0; k < collisionData_.activeCount; ++k) {
+    const int p = collisionData_.activePair[k];
+    if (pairMasked_[p]) continue;
+    const double distance = collisionData_.activeResult[k].distance;
+    if (distance >= far) continue;
+    out.inequalities[collisionRow_ + p] = pairMargin_[p] - distance;
+    if (derivatives) out.inequalityJacobian.row(collisionRow_ + p).head(nv_) = -collisionData_.jacobian.row(k);
+  }
+  addCornerRows(derivatives, out);
+}
+
+void PostureProblem::addCornerRows(bool derivatives, sqp::Evaluation& out) {
+  const kinematics::Model& model = *model_;
+  const auto& pairs = scene_->collision.pairs();
+  const auto& robotShapes = scene_->collision.robotShapes();
+  const auto& environmentShapes = scene_->collision.environmentShapes();
+  const double far = settings_.activationDistance;
+  for (const CornerPair& corner : cornerPairs_) {
+    const collision::RobotShape& box = robotShapes[pairs[corner.pair].shapeA];
+    const collision::EnvironmentShape& plane = environmentShapes[pairs[corner.pair].shapeB];
+    const bool resting = pairMasked_[corner.pair] & 1;
+    const Transform world = data_.worldFromBody[box.body] * box.bodyFromShape;
+    const Vector3 normal = plane.worldFromShape.rotation.col(2);
+    const double margin = pairMargin_[corner.pair];
+    const Vector3& half = box.shape.halfExtents;
+    for (int c = 0; c < 8; ++c) {
+      const int row = corner.firstRow + c;
+      if (resting) {
+        out.inequalities[row] = -1.0;
+        continue;
+      }
+      const Vector3 local((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(), (c & 4) ? half.z() : -half.z());
+      const Vector3 point = world.act(local);
+      const double height = normal.dot(point - plane.worldFromShape.translation) - box.shape.radius - plane.shape.radius;
+      out.inequalities[row] = margin - std::min(height, far);
+      if (derivatives && height < far) {
+        kinematics::addPointJacobianProjection(model, data_, box.body, point, normal, -1.0,
+                                               out.inequalityJacobian.row(row).head(nv_));
+      }
+    }
+  }
+}
+
+void PostureProblem::addObjective(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out) {
+  const kinematics::Model& model = *model_;
+  double value = 0.0;
+  if (derivatives) out.objectiveGradient.setZero();
+  if (criterion_) {
+    criterionGradient_.setZero();
+    value += criterion_->evaluate(model, data_, q_, criterionGradient_);
+    if (derivatives) out.objectiveGradient.head(nv_) = criterionGradient_.transpose();
+  }
+  // Tangent-layout rows become chart rows: root-rotation columns times J_left.
+  if (derivatives && model.hasFreeFlyer()) {
+    const Matrix3 left = kinematics::rotationLeftJacobian(x.segment<3>(3));
+    out.objectiveGradient.segment<3>(3) = (out.objectiveGradient.segment<3>(3).transpose() * left).transpose();
+    out.equalityJacobian.middleCols<3>(3) = (out.equalityJacobian.middleCols<3>(3) * left).eval();
+    out.inequalityJacobian.middleCols<3>(3) = (out.inequalityJacobian.middleCols<3>(3) * left).eval();
+  }
+  const auto chart = x.head(nv_);
+  const double w = settings_.referenceWeight;
+  value += 0.5 * w * (chart - referenceChart_).squaredNorm();
+  const auto forces = x.tail(forceCount_);
+  value += 0.5 * settings_.forceRegularization * forces.squaredNorm();
+  if (derivatives) {
+    out.objectiveGradient.head(nv_) += w * (chart - referenceChart_);
+    out.objectiveGradient.tail(forceCount_) += settings_.forceRegularization * forces;
+  }
+  out.objective = value;
+}
+
+double PostureProblem::criterion(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  sqp::Evaluation scratch;
+  scratch.resize(dimensions_);
+  evaluate(x, false, scratch);
+  return scratch.objective - 0.5 * settings_.forceRegularization * x.tail(forceCount_).squaredNorm();
+}
+
+}  // namespace stance::planner

@@ -1,0 +1,112 @@
+#pragma once
+// The posture generator's NLP as an sqp::Problem.
+//
+// Variables x = [chart (nv) | contact forces (one per pyramid generator and polygon
+// vertex)]. The chart is the tangent of kinematics::integrate at the start posture
+// q0: q(x) = q0 (+) x, so the root rotation is exp(x[3..5]) R0 and Jacobians in the
+// tangent layout become chart Jacobians by right-multiplying the root-rotation
+// columns with the SO(3) left Jacobian. Forces are in units of the robot's weight.
+//
+// Rows (all in this order, so callers can name them):
+//   equalities   free contacts (3 each: normal alignment x2, plane), fixed contacts
+//                (6 each: position, orientation), equilibrium (3 or 6), tasks
+//   inequalities free contacts (1 + vertices x edges each: normal opposition, robot
+//                vertices inside the surface polygon), tasks, collision pairs (one per
+//                candidate pair of the collision model; inactive ones are constant),
+//                box-corner rows (8 per robot box over a plane)
+#include <string>
+#include <vector>
+
+#include "stance/collision/collision_model.hpp"
+#include "stance/kinematics/kinematics.hpp"
+#include "stance/planner/posture_generator.hpp"
+#include "stance/sqp/problem.hpp"
+
+namespace stance::planner {
+
+class PostureProblem final : public sqp::Problem {
+ public:
+  PostureProblem(const Scene& scene, const PostureSettings& settings);
+
+  // Prepares the NLP for a request. Returns false and sets `message` when the
+  // request is invalid. Allocates only when the shape of the problem changes.
+  bool configure(const PostureRequest& request, std::string& message);
+
+  sqp::Dimensions dimensions() const override { return dimensions_; }
+  void bounds(Eigen::Ref<sqp::Vector> lower, Eigen::Ref<sqp::Vector> upper) const override;
+  bool evaluate(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out) override;
+
+  // The start point of the solve: the start posture and an even force split.
+  void initialPoint(Eigen::Ref<Eigen::VectorXd> x) const;
+  // q(x) (nq).
+  void configuration(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> q) const;
+  // World forces (newtons) at each vertex of each contact polygon for x.
+  void vertexForces(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::vector<Vector3>>& out) const;
+  bool usesSupportPolygon() const { return supportPolygon_; }
+  int forceVariableCount() const { return forceCount_; }
+  // Value of the criterion alone at x (objective without the force regularisation).
+  double criterion(const Eigen::Ref<const Eigen::VectorXd>& x);
+
+ private:
+  struct ContactLayout {
+    int surfaceFrame = 0;
+    Index body = 0;
+    const RobotSurface* robot = nullptr;
+    const EnvironmentSurface* environment = nullptr;
+    bool fixed = false;
+    Transform target;                  // fixed placement
+    std::vector<Vector3> edgeNormals;  // world, outward, of the environment polygon
+    std::vector<Vector3> edgePoints;
+    std::vector<Vector3> generators;   // world directions of the force generators
+    int firstForce = 0;                // index of its first force variable in x
+    int equalityRow = 0;
+    int inequalityRow = 0;
+  };
+
+  void addObjective(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out);
+  void addContactRows(const ContactLayout& c, bool derivatives, sqp::Evaluation& out);
+  void addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out);
+  void addCollisionRows(bool derivatives, sqp::Evaluation& out);
+  void addCornerRows(bool derivatives, sqp::Evaluation& out);
+
+  const Scene* scene_;
+  const kinematics::Model* model_;
+  PostureSettings settings_;
+  int nv_ = 0;
+
+  // Request.
+  std::vector<ContactLayout> contacts_;
+  ContactSet contactSet_;
+  std::vector<std::shared_ptr<const Task>> tasks_;
+  const PostureCriterion* criterion_ = nullptr;
+  Eigen::VectorXd q0_;
+  Eigen::VectorXd referenceChart_;
+  bool supportPolygon_ = true;
+  int forceCount_ = 0;
+  int equilibriumRow_ = 0, equilibriumRows_ = 0;
+  std::vector<int> taskEqualityRow_, taskInequalityRow_;
+  int collisionRow_ = 0;
+  // Box-on-plane pairs (feet and hands over the floor) get one smooth row per box
+  // corner instead of one min-over-corners row, whose gradient jumps exactly where
+  // a sole is parallel to the floor.
+  struct CornerPair {
+    int pair = 0;
+    int firstRow = 0;
+  };
+  std::vector<CornerPair> cornerPairs_;
+  int cornerRow_ = 0;
+  std::vector<char> pairMasked_;
+  std::vector<double> pairMargin_;
+  sqp::Dimensions dimensions_;
+
+  // Workspace.
+  kinematics::Data data_;
+  collision::CollisionData collisionData_;
+  collision::CollisionOptions collisionOptions_;
+  Eigen::VectorXd q_;
+  kinematics::Matrix3X comJacobian_, scratchA_, scratchB_, scratchC_;
+  Eigen::RowVectorXd criterionGradient_;
+  std::vector<Vector3> contactPoints_;
+};
+
+}  // namespace stance::planner

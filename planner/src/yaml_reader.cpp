@@ -1,0 +1,71 @@
+#include "yaml_reader.hpp"
+
+#include <cmath>
+
+namespace stance::planner::detail {
+
+YAML::Node YamlReader::loadFile(const std::string& path) const {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(path + ": cannot open the file for reading");
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream message;
+    message << path << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
+    throw std::runtime_error(message.str());
+  }
+}
+
+double YamlReader::number(const YAML::Node& node, const std::string& element) const {
+  if (!node.IsScalar()) fail(node, element, "a number");
+  double value = 0.0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(node, element, "a number");
+  }
+  if (!std::isfinite(value)) fail(node, element, "a finite number");
+  return value;
+}
+
+double YamlReader::positive(const YAML::Node& node, const std::string& element) const {
+  const double value = number(node, element);
+  if (!(value > 0.0)) fail(node, element, "a positive number");
+  return value;
+}
+
+int YamlReader::integer(const YAML::Node& node, const std::string& element) const {
+  if (!node.IsScalar()) fail(node, element, "an integer");
+  try {
+    return node.as<int>();
+  } catch (const YAML::Exception&) {
+    fail(node, element, "an integer");
+  }
+}
+
+bool YamlReader::boolean(const YAML::Node& node, const std::string& element) const {
+  if (!node.IsScalar()) fail(node, element, "true or false");
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(node, element, "true or false");
+  }
+}
+
+std::string YamlReader::text(const YAML::Node& node, const std::string& element) const {
+  if (!node.IsScalar()) fail(node, element, "a name");
+  return node.as<std::string>();
+}
+
+Eigen::VectorXd YamlReader::numbers(const YAML::Node& node, const std::string& element, int size) const {
+  if (!node.IsSequence() || (size > 0 && static_cast<int>(node.size()) != size)) {
+    fail(node, element, size > 0 ? "a list of " + std::to_string(size) + " numbers" : "a list of numbers");
+  }
+  Eigen::VectorXd out(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out[static_cast<Eigen::Index>(i)] = number(node[i], element + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+}  // namespace stance::planner::detail

@@ -1,0 +1,14 @@
+stance_add_test(posture_tests LABEL posture
+  SOURCES
+    posture_generator_test.cpp
+    posture_jacobian_test.cpp
+  DEPS stance::planner)
+
+# Scenario and plan files (written by the scenario work; built once present).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.cpp AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plan_writer_test.cpp)
+  stance_add_test(planner_io_tests LABEL planner
+    SOURCES
+      scenario_test.cpp
+      plan_writer_test.cpp
+    DEPS stance::planner)
+endif()

@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "posture_fixture.hpp"
+
+namespace stance::testing {
+namespace {
+
+TEST(PostureGenerator, StandsOnBothFeet) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  PostureGenerator generator(scene);
+  PostureRequest request;
+  request.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "l_sole", "floor")};
+  request.start = hrp2c().postures.at("half_sitting");
+  const PostureResult& result = generator.generate(request);
+  ASSERT_EQ(result.status, PostureStatus::Solved) << result.message;
+  EXPECT_LE(result.violations.maximum(), 1e-6) << result.violations.worst;
+  ASSERT_EQ(result.placements.size(), 2u);
+  // Both soles flat on the floor.
+  for (const Transform& placement : result.placements) {
+    EXPECT_NEAR(placement.translation.z(), 0.0, 1e-6);
+    EXPECT_NEAR(placement.rotation.col(2).z(), -1.0, 1e-6);
+  }
+}
+
+TEST(PostureGenerator, RejectsInvalidRequests) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  PostureGenerator generator(scene);
+  PostureRequest request;
+  request.start = hrp2c().postures.at("half_sitting");
+  EXPECT_EQ(generator.generate(request).status, PostureStatus::InvalidRequest);  // no contact
+  request.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "r_sole", "table")};
+  EXPECT_EQ(generator.generate(request).status, PostureStatus::InvalidRequest);  // surface used twice
+  request.contacts = {contact(scene, "r_sole", "floor")};
+  request.start = Eigen::VectorXd::Zero(3);
+  EXPECT_EQ(generator.generate(request).status, PostureStatus::InvalidRequest);  // wrong size
+  request.start = hrp2c().postures.at("half_sitting");
+  request.start[8] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(generator.generate(request).status, PostureStatus::InvalidRequest);  // NaN
+}
+
+TEST(PostureGenerator, BoxFacesHaveOutwardNormals) {
+  Environment env;
+  env.addBox("b", Transform(Matrix3::Identity(), Vector3(1, 2, 3)), Vector3(0.2, 0.4, 0.6));
+  const BoxFace faces[] = {BoxFace::PlusX, BoxFace::MinusX, BoxFace::PlusY, BoxFace::MinusY, BoxFace::PlusZ, BoxFace::MinusZ};
+  const Vector3 normals[] = {Vector3::UnitX(), -Vector3::UnitX(), Vector3::UnitY(), -Vector3::UnitY(), Vector3::UnitZ(), -Vector3::UnitZ()};
+  const double half[] = {0.1, 0.1, 0.2, 0.2, 0.3, 0.3};
+  for (int f = 0; f < 6; ++f) {
+    const int s = env.addBoxFaceSurface("face" + std::to_string(f), "b", faces[f]);
+    const EnvironmentSurface& surface = env.surfaces()[s];
+    EXPECT_NEAR(surface.worldFromSurface.rotation.determinant(), 1.0, 1e-12);
+    EXPECT_LE((surface.normal() - normals[f]).norm(), 1e-12);
+    EXPECT_LE((surface.worldFromSurface.translation - (Vector3(1, 2, 3) + half[f] * normals[f])).norm(), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace stance::testing

@@ -1,0 +1,102 @@
+// Every row of the posture NLP (objective, contacts, equilibrium, tasks, collisions)
+// against central finite differences.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../../planner/src/posture_problem.hpp"
+#include "posture_catalogue.hpp"
+
+namespace stance::testing {
+namespace {
+
+class Potential final : public PostureCriterion {
+ public:
+  double evaluate(const kinematics::Model& model, const kinematics::Data& data, const Eigen::Ref<const Eigen::VectorXd>&,
+                  Eigen::Ref<Eigen::RowVectorXd> gradient) const override {
+    // Height of the right hand squared: a smooth function of q through FK.
+    const Index frame = model.frameIndexOrThrow("r_palm");
+    const Vector3 p = kinematics::frameTransform(model, data, frame).translation;
+    kinematics::addPointJacobianProjection(model, data, model.frames[frame].body, p, Vector3::UnitZ(), 2.0 * p.z(),
+                                           gradient);
+    return p.z() * p.z();
+  }
+};
+
+class PostureJacobianTest : public ::testing::TestWithParam<CatalogueEntry> {};
+
+TEST_P(PostureJacobianTest, RowsMatchFiniteDifferences) {
+  static const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  const CatalogueEntry& entry = GetParam();
+  PostureSettings settings;
+  settings.activationDistance = 10.0;  // every pair active: checks every collision row
+  PostureProblem problem(scene, settings);
+  PostureRequest request;
+  for (const auto& [robot, env] : entry.contacts) request.contacts.push_back(contact(scene, robot, env));
+  request.tasks.push_back(makeKeepAxisVerticalTask(hrp2c(), "glass"));
+  request.tasks.push_back(makeGazeAtPointTask(hrp2c(), "gaze", Vector3(1.0, 0.2, 0.5), 0.5));
+  request.tasks.push_back(makeLookAtNewContactTask(hrp2c(), "gaze", 0.6));
+  // One fixed contact where the start places it, to cover those rows too.
+  {
+    kinematics::Data data(hrp2c().model);
+    kinematics::forwardKinematics(hrp2c().model, data, entry.start);
+    request.contacts.front().fixed = true;
+    request.contacts.front().worldFromRobotSurface =
+        kinematics::frameTransform(hrp2c().model, data, hrp2c().surfaces[request.contacts.front().robotSurface].frame);
+  }
+  Potential potential;
+  request.criterion = &potential;
+  request.start = entry.start;
+  std::string message;
+  ASSERT_TRUE(problem.configure(request, message)) << message;
+  const sqp::Dimensions d = problem.dimensions();
+  std::mt19937_64 random(3);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  sqp::Evaluation analytic, plus, minus;
+  analytic.resize(d);
+  plus.resize(d);
+  minus.resize(d);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd x(d.variables);
+    problem.initialPoint(x);
+    for (int i = 0; i < d.variables; ++i) x[i] += noise(random);
+    x.tail(problem.forceVariableCount()) = x.tail(problem.forceVariableCount()).cwiseAbs();
+    ASSERT_TRUE(problem.evaluate(x, true, analytic));
+    // The test point must exercise every family of rows (a vacuous check is no check).
+    ASSERT_GT(analytic.equalityJacobian.cwiseAbs().sum(), 0.0);
+    ASSERT_GT(analytic.inequalityJacobian.bottomRows(50).cwiseAbs().sum(), 0.0);
+    const double h = 1e-6;
+    int kinks = 0;
+    for (int k = 0; k < d.variables; ++k) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[k] += h;
+      xm[k] -= h;
+      problem.evaluate(xp, false, plus);
+      problem.evaluate(xm, false, minus);
+      EXPECT_NEAR(analytic.objectiveGradient[k], (plus.objective - minus.objective) / (2 * h), 1e-6) << "column " << k;
+      for (int r = 0; r < d.equalities; ++r) {
+        EXPECT_NEAR(analytic.equalityJacobian(r, k), (plus.equalities[r] - minus.equalities[r]) / (2 * h), 1e-6)
+            << "equality row " << r << " column " << k;
+      }
+      for (int r = 0; r < d.inequalities; ++r) {
+        const double numeric = (plus.inequalities[r] - minus.inequalities[r]) / (2 * h);
+        // Collision distances are only piecewise smooth (parallel features): a
+        // one-sided mismatch there is a kink, not an error; count and bound them.
+        const double forward = (plus.inequalities[r] - analytic.inequalities[r]) / h;
+        const double backward = (analytic.inequalities[r] - minus.inequalities[r]) / h;
+        if (std::abs(forward - backward) > 1e-3) {
+          ++kinks;
+          continue;
+        }
+        EXPECT_NEAR(analytic.inequalityJacobian(r, k), numeric, 1e-6) << "inequality row " << r << " column " << k;
+      }
+    }
+    EXPECT_LE(kinks, d.variables) << "too many kinks for a smooth test point";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, PostureJacobianTest, ::testing::ValuesIn(postureCatalogue()),
+                         [](const ::testing::TestParamInfo<CatalogueEntry>& entry) { return entry.param.name; });
+
+}  // namespace
+}  // namespace stance::testing
