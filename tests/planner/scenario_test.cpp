@@ -1,0 +1,156 @@
+// Scenario loading: every shipped scenario loads and holds its start contacts; each
+// bad file gives an error naming the file, the line and the field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "stance/kinematics/kinematics.hpp"
+#include "stance/planner/scenario.hpp"
+
+namespace stance::planner {
+namespace {
+
+const std::string kRoot = STANCE_SOURCE_DIR;
+const std::string kData = kRoot + "/tests/planner/data/";
+
+TEST(ScenarioLoader, EveryShippedScenarioLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scenario s = loadScenario(entry.path().string());
+    ++count;
+    EXPECT_EQ(s.name, entry.path().stem().string());
+    ASSERT_NE(s.robot, nullptr);
+    EXPECT_EQ(s.robot->name, "hrp2c");
+    EXPECT_EQ(s.scene.robot, s.robot.get());
+    EXPECT_EQ(s.startPosture.size(), s.robot->model.nq);
+    EXPECT_GE(s.startContacts.size(), 2u);
+    ASSERT_GE(s.guide.size(), 2u);
+    for (const auto& q : s.guide) {
+      EXPECT_EQ(q.size(), s.robot->model.nq);
+      EXPECT_TRUE(kinematics::isWithinLimits(s.robot->model, q, 1e-6));
+    }
+    EXPECT_TRUE(s.guide.front().isApprox(s.startPosture));
+    EXPECT_FALSE(s.candidateRobotSurfaces.empty());
+    EXPECT_FALSE(s.candidateEnvironmentSurfaces.empty());
+    EXPECT_TRUE(!s.end.goalContacts.empty() || s.end.frameIndex != kinematics::kNoIndex);
+    // Start contacts are fixed where the start posture's kinematics puts them.
+    kinematics::Data data(s.robot->model);
+    kinematics::forwardKinematics(s.robot->model, data, s.startPosture);
+    for (const Contact& c : s.startContacts) {
+      EXPECT_TRUE(c.fixed);
+      const Transform placed =
+          kinematics::frameTransform(s.robot->model, data, s.robot->surfaces[c.robotSurface].frame);
+      EXPECT_TRUE(placed.isApprox(c.worldFromRobotSurface, 1e-12));
+      // On the surface: the soles of every shipped start touch their plane within 1e-9 m.
+      const auto& surface = s.scene.environment.surfaces()[c.environmentSurface];
+      EXPECT_NEAR(surface.worldFromSurface.actInverse(placed.translation).z(), 0.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(count, 5);
+}
+
+TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
+  const Scenario sit = loadScenario(kRoot + "/scenarios/sit_glass.yaml");
+  ASSERT_EQ(sit.tasks.size(), 1u);
+  EXPECT_GE(sit.scene.environment.surfaceIndex("seat"), 0);
+  EXPECT_GE(sit.scene.environment.surfaceIndex("table_top"), 0);
+  ASSERT_EQ(sit.end.goalContacts.size(), 3u);
+  EXPECT_EQ(sit.robot->surfaces[sit.end.goalContacts[0].robotSurface].name, "buttocks");
+
+  const Scenario under = loadScenario(kRoot + "/scenarios/under_table.yaml");
+  EXPECT_EQ(under.potential.bodyFields.size(), 6u);
+  for (const BodyField& field : under.potential.bodyFields) {
+    EXPECT_EQ(under.robot->model.frames[field.frameIndex].name, field.frame);
+  }
+  EXPECT_EQ(under.end.frame, "BODY");
+  EXPECT_DOUBLE_EQ(under.end.regionMin.x(), 2.6);
+
+  const Scenario stairs = loadScenario(kRoot + "/scenarios/stairs.yaml");
+  EXPECT_EQ(stairs.candidateEnvironmentSurfaces.size(), 4u);
+}
+
+TEST(ScenarioLoader, MinimalScenarioValuesAndDefaults) {
+  const Scenario s = loadScenario(kData + "minimal.yaml");
+  const Environment& env = s.scene.environment;
+  ASSERT_EQ(env.objects().size(), 2u);
+  EXPECT_EQ(env.objects()[0].kind, ObjectKind::Floor);
+  const int step = env.surfaceIndex("step_top");
+  ASSERT_GE(step, 0);
+  const EnvironmentSurface& top = env.surfaces()[step];
+  EXPECT_TRUE(top.worldFromSurface.translation.isApprox(Vector3(0.8, 0.0, 0.2), 1e-12));
+  EXPECT_TRUE(top.normal().isApprox(Vector3::UnitZ(), 1e-12));
+  EXPECT_DOUBLE_EQ(top.friction, 0.6);
+  EXPECT_NEAR(top.polygon[1].x(), 0.19, 1e-12);  // half of 0.4 minus the 0.01 inset
+  EXPECT_NEAR(top.polygon[1].y(), 0.29, 1e-12);
+  // Defaults: all surfaces are candidates; planner and posture settings untouched.
+  EXPECT_EQ(s.candidateRobotSurfaces.size(), s.robot->surfaces.size());
+  EXPECT_EQ(s.candidateEnvironmentSurfaces.size(), 2u);
+  EXPECT_EQ(s.planner.maxNodes, PlannerSettings{}.maxNodes);
+  EXPECT_EQ(s.posture.environmentMargin, PostureSettings{}.environmentMargin);
+  EXPECT_TRUE(s.tasks.empty());
+  // The guide's second posture: root moved and turned by yaw 0.1 about +z.
+  ASSERT_EQ(s.guide.size(), 2u);
+  EXPECT_TRUE(s.guide[1].head<3>().isApprox(Vector3(0.8, 0.0, 0.8486973981146498), 1e-15));
+  const kinematics::Quaternion yaw(s.guide[1].segment<4>(3));
+  EXPECT_TRUE(yaw.isApprox(kinematics::Quaternion(Eigen::AngleAxisd(0.1, Vector3::UnitZ())), 1e-12));
+  EXPECT_FALSE(s.end.goalContacts[0].fixed);
+}
+
+struct BadFile {
+  const char* file;
+  int line;
+  const char* field;  // a piece of the message that names the field or what went wrong
+};
+
+class BadScenario : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(BadScenario, ErrorNamesFileLineAndField) {
+  const BadFile bad = GetParam();
+  const std::string path = kData + bad.file;
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  try {
+    loadScenario(path);
+    FAIL() << bad.file << " loaded without an error";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path + ":" + std::to_string(bad.line) + ":"), std::string::npos) << message;
+    EXPECT_NE(message.find(bad.field), std::string::npos) << message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, BadScenario,
+    ::testing::Values(BadFile{"bad_unknown_key.yaml", 18, "scenario.potental: expected no unknown key"},
+                      BadFile{"bad_nested_unknown_key.yaml", 9, "environment.boxes[0].sise"},
+                      BadFile{"bad_wrong_type.yaml", 13, "start.root[1]: expected a number"},
+                      BadFile{"bad_unknown_surface.yaml", 14, "start_contacts[0][0]: expected a contact surface"},
+                      BadFile{"bad_unknown_environment_surface.yaml", 19, "got 'stair_top'"},
+                      BadFile{"bad_unknown_posture.yaml", 12, "start.posture: expected a named posture"},
+                      BadFile{"bad_negative_size.yaml", 9, "environment.boxes[0].size[1]"},
+                      BadFile{"bad_missing_field.yaml", 2, "goal: expected a key 'goal'"},
+                      BadFile{"bad_syntax.yaml", 9, "YAML syntax error"},
+                      BadFile{"bad_unknown_joint.yaml", 17, "guide[1].joints.RLEG_JOINT9"},
+                      BadFile{"bad_joint_limit.yaml", 17, "within the joint's limits"},
+                      BadFile{"bad_unknown_frame.yaml", 19, "potential.body_fields[0].frame"},
+                      BadFile{"bad_unknown_tool.yaml", 19, "got 'cup'"},
+                      BadFile{"bad_start_not_touching.yaml", 14, "start_contacts[0]: expected robot surface 'r_sole'"},
+                      BadFile{"bad_face.yaml", 10, "surfaces[0].face: expected one of +x"},
+                      BadFile{"bad_robot_path.yaml", 3, "robot: expected the path of a robot sidecar"}),
+    [](const ::testing::TestParamInfo<BadFile>& param) {
+      return std::filesystem::path(param.param.file).stem().string();
+    });
+
+TEST(ScenarioLoader, MissingFileNamesThePath) {
+  try {
+    loadScenario(kData + "no_such_scenario.yaml");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_scenario.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace stance::planner
