@@ -40,7 +40,7 @@ start:
   root: [0.0, 0.0, 0.6486973981146498]
   # Upper arm hanging (rolled out 0.1745 rad as in half-sitting), forearm forward; the
   # wrist yaw undoes the roll, so the glass axis (the hand's x) is exactly vertical.
-  joints: {RARM_JOINT0: 0.0, RARM_JOINT3: -1.5707963267948966, RARM_JOINT4: -0.1745}
+  joints: &glass_forward {RARM_JOINT0: 0.0, RARM_JOINT3: -1.5707963267948966, RARM_JOINT4: -0.1745}
 start_contacts:
   - [r_sole, floor]
   - [l_sole, floor]
@@ -48,11 +48,11 @@ start_contacts:
 guide:
   - start
   - {posture: half_sitting, root: [1.10, 0.60, 0.6486973981146498],
-     joints: {RARM_JOINT0: 0.0, RARM_JOINT3: -1.5707963267948966, RARM_JOINT4: -0.1745}}
+     joints: *glass_forward}
   - {posture: half_sitting, root: [2.05, 0.60, 0.6486973981146498],
-     joints: {RARM_JOINT0: 0.0, RARM_JOINT3: -1.5707963267948966, RARM_JOINT4: -0.1745}}
+     joints: *glass_forward}
   - {posture: half_sitting, root: [2.05, 0.0, 0.6486973981146498],
-     joints: {RARM_JOINT0: 0.0, RARM_JOINT3: -1.5707963267948966, RARM_JOINT4: -0.1745}}
+     joints: *glass_forward}
   # seated: a witness of the goal set found with the posture generator (rounded)
   - {posture: half_sitting, root: [1.87, 0.0, 0.50],
      joints: {RLEG_JOINT2: -1.2233, RLEG_JOINT3: 1.4424, RLEG_JOINT4: -0.2191,

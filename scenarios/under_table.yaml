@@ -35,20 +35,14 @@ start_contacts:
 guide:
   - start
   - {posture: half_sitting, root: [0.45, 0.0, 0.36], rpy: [0.0, 1.5708, 0.0],
-     joints: {RLEG_JOINT2: -1.5708, RLEG_JOINT3: 1.5708, RLEG_JOINT4: 0.7,
+     joints: &four_legged {RLEG_JOINT2: -1.5708, RLEG_JOINT3: 1.5708, RLEG_JOINT4: 0.7,
               LLEG_JOINT2: -1.5708, LLEG_JOINT3: 1.5708, LLEG_JOINT4: 0.7,
               RARM_JOINT0: -1.5708, RARM_JOINT1: -0.1745, RARM_JOINT3: -1.5, RARM_JOINT4: 1.5,
               LARM_JOINT0: -1.5708, LARM_JOINT1: 0.1745, LARM_JOINT3: -1.5, LARM_JOINT4: -1.5}}
   - {posture: half_sitting, root: [1.60, 0.0, 0.36], rpy: [0.0, 1.5708, 0.0],
-     joints: {RLEG_JOINT2: -1.5708, RLEG_JOINT3: 1.5708, RLEG_JOINT4: 0.7,
-              LLEG_JOINT2: -1.5708, LLEG_JOINT3: 1.5708, LLEG_JOINT4: 0.7,
-              RARM_JOINT0: -1.5708, RARM_JOINT1: -0.1745, RARM_JOINT3: -1.5, RARM_JOINT4: 1.5,
-              LARM_JOINT0: -1.5708, LARM_JOINT1: 0.1745, LARM_JOINT3: -1.5, LARM_JOINT4: -1.5}}
+     joints: *four_legged}
   - {posture: half_sitting, root: [2.45, 0.0, 0.36], rpy: [0.0, 1.5708, 0.0],
-     joints: {RLEG_JOINT2: -1.5708, RLEG_JOINT3: 1.5708, RLEG_JOINT4: 0.7,
-              LLEG_JOINT2: -1.5708, LLEG_JOINT3: 1.5708, LLEG_JOINT4: 0.7,
-              RARM_JOINT0: -1.5708, RARM_JOINT1: -0.1745, RARM_JOINT3: -1.5, RARM_JOINT4: 1.5,
-              LARM_JOINT0: -1.5708, LARM_JOINT1: 0.1745, LARM_JOINT3: -1.5, LARM_JOINT4: -1.5}}
+     joints: *four_legged}
   - {posture: half_sitting, root: [2.90, 0.0, 0.6486973981146498]}
 
 candidates:
