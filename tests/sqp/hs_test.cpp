@@ -152,8 +152,19 @@ TEST_P(HsTranscription, EvaluationAllocatesNothing) {
   EXPECT_EQ(scope.allocations(), 0u);
 }
 
-TEST_P(HsTranscription, HessianMatchesDifferencedLagrangianGradient) {
-  if (!problem_->hasHessian()) GTEST_SKIP() << "no exact Hessian";
+// Only the problems that carry an exact Hessian.
+std::vector<std::string> namesWithHessian() {
+  std::vector<std::string> names;
+  for (const auto& d : allDefinitions()) {
+    if (d.hessian != nullptr) names.push_back(d.name);
+  }
+  return names;
+}
+
+class HsHessian : public HsTranscription {};
+
+TEST_P(HsHessian, MatchesDifferencedLagrangianGradient) {
+  ASSERT_TRUE(problem_->hasHessian());
   const int n = dims_.variables;
   const Vector x = problem_->start().cwiseMax(lower_).cwiseMin(upper_);
   const double sigma = 0.7;
@@ -177,6 +188,7 @@ TEST_P(HsTranscription, HessianMatchesDifferencedLagrangianGradient) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, HsTranscription, ::testing::ValuesIn(allNames()), testName);
+INSTANTIATE_TEST_SUITE_P(WithHessian, HsHessian, ::testing::ValuesIn(namesWithHessian()), testName);
 
 TEST(HsRegistry, HasAtLeastFortyFiveDistinctProblemsIncludingHs071) {
   const std::vector<std::string> names = allNames();
