@@ -170,6 +170,14 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   return &r;
 }
 
+// v += scale J' lambda over the rows with a nonzero multiplier only: most of the
+// posture generator's inequality rows are inactive, and this keeps their cost out
+// of every iteration.
+void Solver::addActiveRows(const RowMatrix& jacobian, const Vector& multipliers, double scale, Vector& v) {
+  for (Eigen::Index i = 0; i < multipliers.size(); ++i)
+    if (multipliers[i] != 0.0) v.noalias() += (scale * multipliers[i]) * jacobian.row(i).transpose();
+}
+
 void Solver::measureKkt(const Evaluation& e, const QpResult& qp) {
   const int n = dims_.variables;
   result_.equalityMultipliers = qp.equalityMultipliers;
@@ -177,7 +185,7 @@ void Solver::measureKkt(const Evaluation& e, const QpResult& qp) {
   result_.boundMultipliers = qp.boundMultipliers.head(n);
   bs_ = e.objectiveGradient + result_.boundMultipliers;
   bs_.noalias() += e.equalityJacobian.transpose() * result_.equalityMultipliers;
-  bs_.noalias() += e.inequalityJacobian.transpose() * result_.inequalityMultipliers;
+  addActiveRows(e.inequalityJacobian, result_.inequalityMultipliers, 1.0, bs_);
   const double scale = std::max(1.0, maxAbs(e.objectiveGradient));
   result_.stationarity = maxAbs(bs_) / scale;
   result_.feasibility = std::max(maxAbs(e.equalities),
@@ -218,10 +226,10 @@ void Solver::rebuildLimitedMemory() {
 void Solver::updateHessian(const Evaluation& from, const Evaluation& to) {
   sVec_ = trialX_ - x_;
   yVec_ = to.objectiveGradient - from.objectiveGradient;
-  yVec_.noalias() += (to.equalityJacobian - from.equalityJacobian).transpose() *
-                     result_.equalityMultipliers;
-  yVec_.noalias() += (to.inequalityJacobian - from.inequalityJacobian).transpose() *
-                     result_.inequalityMultipliers;
+  yVec_.noalias() += to.equalityJacobian.transpose() * result_.equalityMultipliers;
+  yVec_.noalias() -= from.equalityJacobian.transpose() * result_.equalityMultipliers;
+  addActiveRows(to.inequalityJacobian, result_.inequalityMultipliers, 1.0, yVec_);
+  addActiveRows(from.inequalityJacobian, result_.inequalityMultipliers, -1.0, yVec_);
   const double sy = sVec_.dot(yVec_);
   if (!hessianScaled_ && sy > 0.0) {
     // Shanno-Phua initial scaling before the first update.
@@ -361,7 +369,9 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
 
     // l1 merit: phi = f + nu (|c_E|_1 + |max(0, c_I)|_1); its directional derivative
     // along d is at most D = grad f'd + nu (Vlin(d) - V) (Nocedal & Wright 18.29).
-    const double linearViolation = linearizedViolation(current_, step_);
+    // A solved regular QP satisfies its linearised constraints (to its tolerance):
+    // only Powell's relaxed step leaves a linearised violation worth an O(m n) product.
+    const double linearViolation = relaxed ? linearizedViolation(current_, step_) : 0.0;
     bs_.noalias() = hessian_ * step_;
     const double curvature = step_.dot(bs_);
     const double gradientStep = current_.objectiveGradient.dot(step_);

@@ -241,6 +241,52 @@ TEST(QpSolver, WarmStartGivesTheColdSolution) {
   }
 }
 
+TEST(QpSolver, NullSpaceFormNeedsConvexityOnTheEqualitiesOnly) {
+  // H = diag(1, -1, 2) is indefinite, but x2 = 1 leaves a convex QP in (x1, x3).
+  OwnedQp qp;
+  qp.hessian = Eigen::Vector3d(1.0, -1.0, 2.0).asDiagonal();
+  qp.gradient = Eigen::Vector3d(-1.0, 5.0, 2.0);
+  qp.equalityRows = RowMatrix::Zero(1, 3);
+  qp.equalityRows(0, 1) = 1.0;
+  qp.equalityValues = Vector::Ones(1);
+  qp.inequalityRows = RowMatrix::Ones(1, 3);
+  qp.inequalityLower = Vector::Constant(1, -kInfinity);
+  qp.inequalityUpper = Vector::Constant(1, 1.5);
+  qp.lowerBounds = Vector::Constant(3, -kInfinity);
+  qp.upperBounds = Vector::Constant(3, kInfinity);
+  QpSolver solver = solverFor(qp, KktBackend::Dense);
+  const QpResult& r = solver.solve(qp.view());
+  ASSERT_EQ(r.status, QpStatus::Solved);
+  EXPECT_TRUE(r.usedNullSpace);
+  // Unconstrained in (x1, x3): (1, -1), x1 + x2 + x3 = 1 <= 1.5 holds.
+  EXPECT_NEAR(r.x[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-12);
+  EXPECT_NEAR(r.x[2], -1.0, 1e-12);
+  EXPECT_LT(kktErrors(qp, r).worst(), 1e-12);
+  // Tightening the row to <= 0.5 makes it active: x1 + x3 = -0.5 on the null space.
+  qp.inequalityUpper[0] = 0.5;
+  const QpResult& tight = solver.solve(qp.view());
+  ASSERT_EQ(tight.status, QpStatus::Solved);
+  EXPECT_NEAR(tight.x[0] + tight.x[1] + tight.x[2], 0.5, 1e-12);
+  EXPECT_LT(kktErrors(qp, tight).worst(), 1e-12);
+}
+
+TEST(QpSolver, FarRowsSkippedByTheSlackBoundGiveTheSameSolution) {
+  // Many rows far from active (wide bounds) around a few tight ones: the skipping
+  // scan must pick exactly the violated rows a full scan would.
+  OwnedQp qp = makeHumanoidLikeQp(36, 30, 300, 4);
+  for (int i = 0; i < 300; i += 3) {
+    qp.inequalityLower[i] -= 50.0;
+    qp.inequalityUpper[i] += 50.0;
+  }
+  for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+    QpSolver solver = solverFor(qp, backend);
+    const QpResult& r = solver.solve(qp.view());
+    ASSERT_EQ(r.status, QpStatus::Solved);
+    EXPECT_LT(kktErrors(qp, r).worst(), 1e-7);
+  }
+}
+
 TEST(QpSolver, NonConvexAndNonFiniteDataGiveAStatus) {
   OwnedQp qp = randomSmallQp(4, 1, 2, 3);
   OwnedQp indefinite = qp;

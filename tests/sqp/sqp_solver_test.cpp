@@ -94,6 +94,80 @@ LambdaProblem infeasibleDiscAndHalfPlane() {
   return p;
 }
 
+// min (x1-1)(x1-2)(x1-3) + x3  s.t.  x3^2 >= x1^2 + x2^2,  x1^2 + x2^2 + x3^2 >= 4,
+// 0 <= x1, 0 <= x2, x3 <= 5 (Hock & Schittkowski no. 33). f and c are even in x2:
+// from a start with x2 = 0 no derivative points off that plane, where (0, 0, 2) is a
+// KKT point but a saddle; the minimum is (0, sqrt 2, sqrt 2), f = sqrt 2 - 6.
+LambdaProblem symmetricAtItsStart() {
+  LambdaProblem p;
+  p.dims = {3, 0, 2};
+  p.lower = Vector::Zero(3);
+  p.upper = Vector::Constant(3, kInfinity);
+  p.lower[2] = -kInfinity;
+  p.upper[2] = 5.0;
+  p.body = [](const Vector& x, Evaluation& e) {
+    e.objective = (x[0] - 1.0) * (x[0] - 2.0) * (x[0] - 3.0) + x[2];
+    e.objectiveGradient << 3.0 * x[0] * x[0] - 12.0 * x[0] + 11.0, 0.0, 1.0;
+    e.inequalities << x[0] * x[0] + x[1] * x[1] - x[2] * x[2], 4.0 - x.squaredNorm();
+    e.inequalityJacobian << 2.0 * x[0], 2.0 * x[1], -2.0 * x[2], -2.0 * x[0], -2.0 * x[1], -2.0 * x[2];
+    return true;
+  };
+  return p;
+}
+
+// Powell's Maratos example (Nocedal & Wright, example 15.4): min 2(x1^2 + x2^2 - 1) - x1
+// s.t. x1^2 + x2^2 = 1, optimum (1, 0). Near the solution the full SQP step raises
+// the l1 merit although it converges quadratically.
+LambdaProblem maratos() {
+  LambdaProblem p;
+  p.dims = {2, 1, 0};
+  p.lower = Vector::Constant(2, -kInfinity);
+  p.upper = Vector::Constant(2, kInfinity);
+  p.body = [](const Vector& x, Evaluation& e) {
+    e.objective = 2.0 * (x.squaredNorm() - 1.0) - x[0];
+    e.objectiveGradient << 4.0 * x[0] - 1.0, 4.0 * x[1];
+    e.equalities[0] = x.squaredNorm() - 1.0;
+    e.equalityJacobian << 2.0 * x[0], 2.0 * x[1];
+    return true;
+  };
+  return p;
+}
+
+TEST(SqpSolver, StartOnASymmetryPlaneIsPushedOffIt) {
+  LambdaProblem p = symmetricAtItsStart();
+  Vector x0(3);
+  x0 << 0.0, 0.0, 3.0;
+  Solver pushed;
+  const Result& r = pushed.solve(p, x0);
+  ASSERT_EQ(r.status, Status::Converged) << r.briefReport();
+  EXPECT_NEAR(r.objective, std::sqrt(2.0) - 6.0, 1e-7);
+  EXPECT_TRUE(p.boundsKept);
+  Settings asGiven;
+  asGiven.boundPush = 0.0;
+  Solver stuck(asGiven);
+  const Result& saddle = stuck.solve(p, x0);
+  EXPECT_NEAR(saddle.objective, -4.0, 1e-4);  // the saddle on x2 = 0
+  EXPECT_EQ(saddle.x[1], 0.0);
+}
+
+TEST(SqpSolver, MaratosExampleConvergesWithAndWithoutTheCorrection) {
+  LambdaProblem p = maratos();
+  Vector x0(2);
+  x0 << std::cos(0.5), std::sin(0.5);
+  for (bool correction : {false, true}) {
+    Settings settings;
+    settings.secondOrderCorrection = correction;
+    settings.optimalityTolerance = settings.feasibilityTolerance = 1e-10;
+    Solver solver(settings);
+    const Result& r = solver.solve(p, x0);
+    ASSERT_EQ(r.status, Status::Converged) << r.briefReport();
+    EXPECT_NEAR(r.x[0], 1.0, 1e-7);
+    EXPECT_NEAR(r.x[1], 0.0, 1e-7);
+    // Measured: 5 iterations with the correction, 14 without (backtracking).
+    EXPECT_LE(r.iterations, correction ? 8 : 20) << r.briefReport();
+  }
+}
+
 TEST(SqpSolver, UnconstrainedRosenbrock) {
   LambdaProblem p = rosenbrock(-kInfinity, kInfinity);
   Solver solver;

@@ -97,6 +97,7 @@ class Solver {
   double linearizedViolation(const Evaluation& e, const Vector& step);
   const QpResult* solveSubproblem(const Evaluation& e, bool secondOrder, const Evaluation* trial,
                                   bool& relaxed, double& relaxation);
+  static void addActiveRows(const RowMatrix& jacobian, const Vector& multipliers, double scale, Vector& v);
   void measureKkt(const Evaluation& e, const QpResult& qp);
   void updateHessian(const Evaluation& from, const Evaluation& to);
   void resetHessian(double scale);
