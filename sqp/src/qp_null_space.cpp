@@ -35,6 +35,7 @@ void QpNullSpace::reserve(int variables, int equalities) {
   j_.setZero(n_, n_);
   upper_.setZero(n_, n_);
   hz_.setZero(n_, n_);
+  symmetricHessian_.setZero(n_, n_);
   reduced_.setZero(n_, n_);
   d_.setZero(n_);
   scratch_.setZero(n_);
@@ -136,9 +137,17 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   }
 
   // Reduced Hessian Z'HZ = LL' (H's lower triangle read), Cholesky by columns.
-  hz_.leftCols(r).noalias() = hessian.selfadjointView<Eigen::Lower>() * z;
+  // H mirrored from its lower triangle: plain products then pick Eigen's small-size
+  // (coefficient-based) kernels, where selfadjoint/triangular products always block.
+  symmetricHessian_.triangularView<Eigen::Lower>() = hessian;
+  symmetricHessian_.triangularView<Eigen::StrictlyUpper>() = hessian.transpose();
   auto reduced = reduced_.topLeftCorner(r, r);
-  reduced.noalias() = z.transpose() * hz_.leftCols(r);
+  if (rank_ == 0) {
+    reduced = symmetricHessian_;  // Z = I: no products
+  } else {
+    hz_.leftCols(r).noalias() = symmetricHessian_ * z;
+    reduced.noalias() = z.transpose() * hz_.leftCols(r);
+  }
   const double scale = std::max(reduced.diagonal().cwiseAbs().maxCoeff(), 1e-300);
   for (int c = 0; c < r; ++c) {
     double pivot = reduced(c, c) - reduced.row(c).head(c).squaredNorm();
@@ -155,7 +164,7 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   }
 
   // Equality-constrained minimiser x_E = x_p - J J'(H x_p + g).
-  scratch_.noalias() = hessian.selfadjointView<Eigen::Lower>() * xEqualities;
+  scratch_.noalias() = symmetricHessian_ * xEqualities;
   scratch_ += gradient;
   small_.head(r).noalias() = j_.leftCols(r).transpose() * scratch_;
   xEqualities.noalias() -= j_.leftCols(r) * small_.head(r);

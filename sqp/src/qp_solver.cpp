@@ -301,7 +301,10 @@ void QpSolver::finish(QpStatus status) {
   r.activeCount = activeSize_;
   const bool sizesValid = problem.hessian.rows() == n_ && problem.gradient.size() == n_;
   if (sizesValid) {
-    scratchX_.noalias() = problem.hessian.selfadjointView<Eigen::Lower>() * x_;
+    if (nullSpace_ && factorized_)
+      scratchX_.noalias() = nullSpaceFactor_.symmetricHessian() * x_;
+    else
+      scratchX_.noalias() = problem.hessian.selfadjointView<Eigen::Lower>() * x_;
     r.objective = 0.5 * x_.dot(scratchX_) + problem.gradient.dot(x_);
   } else {
     r.objective = 0.0;

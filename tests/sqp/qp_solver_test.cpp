@@ -244,8 +244,10 @@ TEST(QpSolver, WarmStartGivesTheColdSolution) {
 TEST(QpSolver, NullSpaceFormNeedsConvexityOnTheEqualitiesOnly) {
   // H = diag(1, -1, 2) is indefinite, but x2 = 1 leaves a convex QP in (x1, x3).
   OwnedQp qp;
-  qp.hessian = Eigen::Vector3d(1.0, -1.0, 2.0).asDiagonal();
-  qp.gradient = Eigen::Vector3d(-1.0, 5.0, 2.0);
+  qp.hessian = Eigen::MatrixXd::Zero(3, 3);
+  qp.hessian.diagonal() << 1.0, -1.0, 2.0;
+  qp.gradient.resize(3);
+  qp.gradient << -1.0, 5.0, 2.0;
   qp.equalityRows = RowMatrix::Zero(1, 3);
   qp.equalityRows(0, 1) = 1.0;
   qp.equalityValues = Vector::Ones(1);

@@ -32,6 +32,8 @@ class QpNullSpace {
                     Vector& xEqualities);
 
   int reducedDimension() const { return r_; }
+  // H of the last factorize(), both triangles filled.
+  const Eigen::MatrixXd& symmetricHessian() const { return symmetricHessian_; }
   int activeCount() const { return q_; }
 
   // For the normal n_p: fills primal step z (n), dual step (first q entries),
@@ -58,6 +60,7 @@ class QpNullSpace {
   std::vector<int> pivot_;
   Eigen::MatrixXd j_;          // J_q (n x r), rotated in place
   Eigen::MatrixXd upper_;     // R (r x r), upper triangle used
+  Eigen::MatrixXd symmetricHessian_;  // H with its upper triangle mirrored
   Eigen::MatrixXd hz_;         // H Z (n x r)
   Eigen::MatrixXd reduced_;    // Z'HZ, then its Cholesky factor L (lower triangle)
   Vector d_, scratch_, small_;
