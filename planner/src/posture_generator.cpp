@@ -45,8 +45,34 @@ const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
   const int n = problem_->dimensions().variables;
   Eigen::VectorXd x0(n);
   problem_->initialPoint(x0);
-  const sqp::Result& solve = solver_.solve(*problem_, x0);
-  result_.solve = solve;
+  problem_->setCollisionsEnabled(true);
+  result_.solve = solver_.solve(*problem_, x0);
+  int solves = 1;
+  if (result_.solve.status != sqp::Status::Converged && settings_.stagedRetry) {
+    // Homotopy: from a start far from the contacts, collision rows (and their
+    // penetration gradients) steer the first iterations into local traps. Reach the
+    // contacts, stability and tasks first, then restore the margins from there.
+    const double firstSeconds = result_.solve.seconds;
+    const int firstIterations = result_.solve.iterations;
+    problem_->setCollisionsEnabled(false);
+    const sqp::Result& relaxed = solver_.solve(*problem_, x0);
+    double seconds = firstSeconds + relaxed.seconds;
+    int iterations = firstIterations + relaxed.iterations;
+    if (relaxed.status == sqp::Status::Converged) {
+      const Eigen::VectorXd x1 = relaxed.x;
+      problem_->setCollisionsEnabled(true);
+      result_.solve = solver_.solve(*problem_, x1);
+      solves = 3;
+    } else {
+      result_.solve = relaxed;  // infeasible even without collisions
+      problem_->setCollisionsEnabled(true);
+      solves = 2;
+    }
+    result_.solve.seconds += seconds;
+    result_.solve.iterations += iterations;
+  }
+  result_.solves = solves;
+  const sqp::Result& solve = result_.solve;
   const kinematics::Model& model = scene_->robot->model;
   result_.q.resize(model.nq);
   const Eigen::VectorXd& x = solve.x.size() == n ? solve.x : x0;

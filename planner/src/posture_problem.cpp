@@ -8,8 +8,9 @@ namespace stance::planner {
 namespace {
 
 constexpr double kGravity = 9.81;
-// n_r . n_e <= -kOpposition selects the opposed of the two aligned orientations.
-constexpr double kOpposition = 0.5;
+// n_r . n_e <= kAwayFromPole keeps the alignment rows away from their pole n_r = +n_e.
+constexpr double kAwayFromPole = 0.5;
+constexpr double kPoleGuard = 1e-3;
 
 bool isHorizontalUp(const EnvironmentSurface& s) { return s.normal().z() > 1.0 - 1e-9; }
 
@@ -273,23 +274,35 @@ void PostureProblem::addContactRows(const ContactLayout& c, bool derivatives, sq
     }
     return;
   }
-  // Free contact: normals aligned (two equalities) and opposed (one inequality), the
-  // reference point on the plane, every robot vertex inside the surface polygon.
+  // Free contact: normals opposed, the reference point on the plane, every robot
+  // vertex inside the surface polygon. Opposition is written through the
+  // stereographic projection of n_r from the pole +n_e,
+  //   g_k = (n_r . t_k) / (1 - n_r . n_e),  k = 1, 2,
+  // which is zero only at n_r = -n_e and has a full-rank Jacobian on the whole
+  // sphere but the pole. The plain n_r . t_k = 0 also vanishes at n_r = +n_e and its
+  // gradient is zero wherever n_r is along t_k (a palm facing sideways at the
+  // start): the QP then sees no way to turn the surface.
   const Transform& env = c.environment->worldFromSurface;
   const Vector3 centre = surface.act(onSurface(c.robot->centre));
   const Vector3 envNormal = env.rotation.col(2);
+  const double along = normal.dot(envNormal);
+  const double denominator = std::max(1.0 - along, kPoleGuard);
   for (int k = 0; k < 2; ++k) {
     const Vector3 tangent = env.rotation.col(k);
-    out.equalities[e + k] = normal.dot(tangent);
+    const double across = normal.dot(tangent);
+    out.equalities[e + k] = across / denominator;
     if (derivatives) {
-      kinematics::addAngularJacobianProjection(model, data_, c.body, normal.cross(tangent), 1.0, eqRow(e + k));
+      // d(n.t) = (n x t).w, d(n.n_e) = (n x n_e).w
+      const Vector3 direction =
+          normal.cross(tangent) / denominator + (across / (denominator * denominator)) * normal.cross(envNormal);
+      kinematics::addAngularJacobianProjection(model, data_, c.body, direction, 1.0, eqRow(e + k));
     }
   }
   out.equalities[e + 2] = envNormal.dot(centre - env.translation);
   if (derivatives) kinematics::addPointJacobianProjection(model, data_, c.body, centre, envNormal, 1.0, eqRow(e + 2));
 
   int r = c.inequalityRow;
-  out.inequalities[r] = normal.dot(envNormal) + kOpposition;
+  out.inequalities[r] = along - kAwayFromPole;
   if (derivatives) kinematics::addAngularJacobianProjection(model, data_, c.body, normal.cross(envNormal), 1.0, inRow(r));
   ++r;
   for (const Vector2& vertex : c.robot->polygon) {
@@ -359,13 +372,17 @@ void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, 
 
 void PostureProblem::addCollisionRows(bool derivatives, sqp::Evaluation& out) {
   const kinematics::Model& model = *model_;
-  collisionOptions_.computeJacobians = derivatives;
-  collision::evaluateCollisions(scene_->collision, model, data_, collisionData_, collisionOptions_);
   const int pairs = static_cast<int>(pairMargin_.size());
   const double far = settings_.activationDistance;
   // Inactive pairs sit at margin - activation distance: the value is continuous when
   // a pair enters the activation distance, and far from binding.
   for (int p = 0; p < pairs; ++p) out.inequalities[collisionRow_ + p] = pairMasked_[p] ? -1.0 : pairMargin_[p] - far;
+  if (!collisionsEnabled_) {
+    out.inequalities.segment(cornerRow_, 8 * static_cast<int>(cornerPairs_.size())).setConstant(-1.0);
+    return;
+  }
+  collisionOptions_.computeJacobians = derivatives;
+  collision::evaluateCollisions(scene_->collision, model, data_, collisionData_, collisionOptions_);
   for (int k = 0; k < collisionData_.activeCount; ++k) {
     const int p = collisionData_.activePair[k];
     if (pairMasked_[p]) continue;

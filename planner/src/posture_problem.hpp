@@ -42,6 +42,9 @@ class PostureProblem final : public sqp::Problem {
   void configuration(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> q) const;
   // World forces (newtons) at each vertex of each contact polygon for x.
   void vertexForces(const Eigen::Ref<const Eigen::VectorXd>& x, std::vector<std::vector<Vector3>>& out) const;
+  // Collision and box-corner rows as constants (inactive) or as constraints. Keeps the
+  // dimensions, so a solver's workspace is reused.
+  void setCollisionsEnabled(bool enabled) { collisionsEnabled_ = enabled; }
   bool usesSupportPolygon() const { return supportPolygon_; }
   int forceVariableCount() const { return forceCount_; }
   // Value of the criterion alone at x (objective without the force regularisation).
@@ -82,6 +85,7 @@ class PostureProblem final : public sqp::Problem {
   Eigen::VectorXd q0_;
   Eigen::VectorXd referenceChart_;
   bool supportPolygon_ = true;
+  bool collisionsEnabled_ = true;
   int forceCount_ = 0;
   int equilibriumRow_ = 0, equilibriumRows_ = 0;
   std::vector<int> taskEqualityRow_, taskInequalityRow_;

@@ -15,19 +15,23 @@ collision:
     capsule: {a: [0, 0, -0.03], b: [0, 0, -0.27], radius: 0.055}
   - link: RLEG_LINK3     # shank
     capsule: {a: [0, 0, -0.03], b: [0, 0, -0.25], radius: 0.05}
+  - link: RLEG_LINK3     # knee pad; its front face is the knee contact surface
+    box: {center: [0.085, 0, -0.02], rpy: [0, 0, 0], size: [0.07, 0.08, 0.08]}
   - link: RLEG_LINK5     # foot, offset 1 cm outward; its bottom face is the sole
     box: {center: [0.02, -0.01, -0.0725], rpy: [0, 0, 0], size: [0.23, 0.13, 0.065]}
   - link: LLEG_LINK2
     capsule: {a: [0, 0, -0.03], b: [0, 0, -0.27], radius: 0.055}
   - link: LLEG_LINK3
     capsule: {a: [0, 0, -0.03], b: [0, 0, -0.25], radius: 0.05}
+  - link: LLEG_LINK3     # knee pad; its front face is the knee contact surface
+    box: {center: [0.085, 0, -0.02], rpy: [0, 0, 0], size: [0.07, 0.08, 0.08]}
   - link: LLEG_LINK5
     box: {center: [0.02, 0.01, -0.0725], rpy: [0, 0, 0], size: [0.23, 0.13, 0.065]}
   - link: RARM_LINK2     # upper arm
     capsule: {a: [0, 0, -0.04], b: [0, 0, -0.22], radius: 0.05}
   - link: RARM_LINK3     # forearm
     capsule: {a: [0, 0, -0.03], b: [0, 0, -0.22], radius: 0.045}
-  - link: RARM_LINK5     # hand; the palm is its +y face
+  - link: RARM_LINK5     # hand; the palm is its -x face (normal across the wrist pitch axis)
     box: {center: [0, 0, -0.08], rpy: [0, 0, 0], size: [0.07, 0.06, 0.14]}
   - link: RHAND_LINK0    # gripper finger
     box: {center: [0, 0, -0.04], rpy: [0, 0, 0], size: [0.02, 0.02, 0.08]}
@@ -35,7 +39,7 @@ collision:
     capsule: {a: [0, 0, -0.04], b: [0, 0, -0.22], radius: 0.05}
   - link: LARM_LINK3
     capsule: {a: [0, 0, -0.03], b: [0, 0, -0.22], radius: 0.045}
-  - link: LARM_LINK5     # the palm is its -y face
+  - link: LARM_LINK5     # the palm is its -x face
     box: {center: [0, 0, -0.08], rpy: [0, 0, 0], size: [0.07, 0.06, 0.14]}
   - link: LHAND_LINK0
     box: {center: [0, 0, -0.04], rpy: [0, 0, 0], size: [0.02, 0.02, 0.08]}
@@ -60,10 +64,10 @@ contact_surfaces:   # polygons in the frame's xy-plane, CCW seen from +z (the ou
     polygon: [[0.135, -0.075], [0.135, 0.055], [-0.095, 0.055], [-0.095, -0.075]]
   - name: r_palm
     frame: r_palm
-    polygon: [[0.03, -0.04], [0.03, 0.04], [-0.03, 0.04], [-0.03, -0.04]]
+    polygon: [[0.03, -0.025], [0.03, 0.025], [-0.03, 0.025], [-0.03, -0.025]]
   - name: l_palm
     frame: l_palm
-    polygon: [[0.03, -0.04], [0.03, 0.04], [-0.03, 0.04], [-0.03, -0.04]]
+    polygon: [[0.03, -0.025], [0.03, 0.025], [-0.03, 0.025], [-0.03, -0.025]]
   - name: r_knee
     frame: r_knee
     polygon: [[0.03, -0.03], [0.03, 0.03], [-0.03, 0.03], [-0.03, -0.03]]

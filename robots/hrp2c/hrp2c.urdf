@@ -464,25 +464,25 @@
   <joint name="RARM_LINK5_to_r_palm" type="fixed">
     <parent link="RARM_LINK5"/>
     <child link="r_palm"/>
-    <origin xyz="0 0.03 -0.09" rpy="-1.5707963267948966 0 0"/>
+    <origin xyz="-0.035 0 -0.09" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="l_palm"/>
   <joint name="LARM_LINK5_to_l_palm" type="fixed">
     <parent link="LARM_LINK5"/>
     <child link="l_palm"/>
-    <origin xyz="0 -0.03 -0.09" rpy="1.5707963267948966 0 0"/>
+    <origin xyz="-0.035 0 -0.09" rpy="0 -1.5707963267948966 0"/>
   </joint>
   <link name="r_knee"/>
   <joint name="RLEG_LINK3_to_r_knee" type="fixed">
     <parent link="RLEG_LINK3"/>
     <child link="r_knee"/>
-    <origin xyz="0.05 0 -0.02" rpy="0 1.5707963267948966 0"/>
+    <origin xyz="0.12 0 -0.02" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="l_knee"/>
   <joint name="LLEG_LINK3_to_l_knee" type="fixed">
     <parent link="LLEG_LINK3"/>
     <child link="l_knee"/>
-    <origin xyz="0.05 0 -0.02" rpy="0 1.5707963267948966 0"/>
+    <origin xyz="0.12 0 -0.02" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="r_thigh"/>
   <joint name="RLEG_LINK2_to_r_thigh" type="fixed">

@@ -10,5 +10,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.cpp AND EXISTS ${CMAKE_CURRE
     SOURCES
       scenario_test.cpp
       plan_writer_test.cpp
-    DEPS stance::planner)
+    DEPS stance::planner yaml-cpp)
 endif()
+
+stance_add_test(planner_tests LABEL planner
+  SOURCES
+    planner_test.cpp
+  DEPS stance::planner)

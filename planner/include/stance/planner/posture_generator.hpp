@@ -51,6 +51,9 @@ struct PostureSettings {
   int frictionPyramidSides = 4;
   double rootRotationBound = 1.5;     // chart bound on each rotation-vector component (rad)
   double checkTolerance = 1e-6;       // acceptance of the independent re-check
+  // When the direct solve fails: solve without collision rows, then with them from
+  // there (see PostureGenerator::generate).
+  bool stagedRetry = true;
   sqp::Settings solver = defaultSolverSettings();
 
   static sqp::Settings defaultSolverSettings();
@@ -94,7 +97,8 @@ struct PostureResult {
   std::vector<std::vector<Vector3>> vertexForces;
   PostureViolations violations;
   double criterion = 0.0;
-  sqp::Result solve;  // iterations, evaluations, time, KKT residuals
+  sqp::Result solve;  // the last solve; iterations and seconds summed over all solves
+  int solves = 0;     // 1, or 2-3 with the staged retry
   std::string message;
 };
 
