@@ -12,7 +12,18 @@ stance_add_module(planner
     src/posture_problem.cpp
     src/posture_check.cpp
     src/posture_generator.cpp
+    src/potential.cpp
+    src/worker_pool.cpp
+    src/contact_planner.cpp
     src/scenario_loader.cpp
     src/plan_writer.cpp
   PUBLIC_DEPS stance::kinematics stance::collision stance::sqp Threads::Threads
   PRIVATE_DEPS yaml-cpp)
+
+# The stance command (build/stance).
+add_executable(stance app/stance.cpp app/reproduce.cpp)
+target_link_libraries(stance PRIVATE stance::planner)
+target_compile_definitions(stance PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(stance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+stance_target_options(stance)
+install(TARGETS stance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -79,6 +79,11 @@ potential:
 goal:
   contacts: [[buttocks, seat], [r_sole, floor], [l_sole, floor]]
 
+posture:
+  # A strong pull to the father's posture keeps each generation local (and the
+  # solver fast); the potential still moves the new contact forward.
+  reference_weight: 3.0
+
 limits:
   max_nodes: 6000
   max_seconds: 120

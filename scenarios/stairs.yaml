@@ -53,6 +53,11 @@ potential:
 goal:
   contacts: [[r_sole, landing_top], [l_sole, landing_top]]
 
+posture:
+  # A strong pull to the father's posture keeps each generation local (and the
+  # solver fast); the potential still moves the new contact forward.
+  reference_weight: 3.0
+
 limits:
   max_nodes: 2000
   max_seconds: 30

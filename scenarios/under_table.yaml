@@ -65,6 +65,11 @@ goal:
   frame: BODY
   region: {min: [2.6, -0.5, 0.5], max: [3.2, 0.5, 1.0]}
 
+posture:
+  # A strong pull to the father's posture keeps each generation local (and the
+  # solver fast); the potential still moves the new contact forward.
+  reference_weight: 3.0
+
 limits:
   max_nodes: 20000
   max_seconds: 300

@@ -38,6 +38,11 @@ goal:
   frame: BODY
   region: {min: [1.9, -0.3, 0.0], max: [2.3, 0.3, 2.0]}
 
+posture:
+  # A strong pull to the father's posture keeps each generation local (and the
+  # solver fast); the potential still moves the new contact forward.
+  reference_weight: 3.0
+
 limits:
   max_nodes: 4000
   max_seconds: 60

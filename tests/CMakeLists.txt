@@ -23,3 +23,10 @@ foreach(module IN LISTS STANCE_BUILT_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# find_package(stance) works after cmake --install (a robot's software links the libraries).
+add_test(NAME Package.InstallAndFindPackage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_consume.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Package.InstallAndFindPackage PROPERTIES LABELS kinematics TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "nq=37 mass=58")

@@ -1,0 +1,42 @@
+// Planner throughput: nodes and posture generations per second on the shipped
+// scenarios, with 1 and 2 threads (the plan is the same for both).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "stance/planner/contact_planner.hpp"
+
+namespace {
+
+using namespace stance::planner;
+
+void planScenario(benchmark::State& state, const std::string& name, int threads) {
+  Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  scenario.planner.threads = threads;
+  double nodes = 0, generations = 0, successes = 0, runs = 0;
+  for (auto _ : state) {
+    const Plan plan = planContacts(scenario);
+    nodes += plan.statistics.nodesGenerated;
+    generations += plan.statistics.postureGenerations;
+    successes += plan.statistics.success ? 1 : 0;
+    ++runs;
+    benchmark::DoNotOptimize(plan.nodes.data());
+  }
+  state.counters["nodes_per_second"] = benchmark::Counter(nodes, benchmark::Counter::kIsRate);
+  state.counters["generations_per_second"] = benchmark::Counter(generations, benchmark::Counter::kIsRate);
+  state.counters["success"] = successes / runs;
+}
+
+#define STANCE_PLAN_BENCHMARK(Operation, file)                                                        \
+  BENCHMARK_CAPTURE(planScenario, stance_threads1, std::string(file), 1)                            \
+      ->Name(#Operation "/stance_threads1")->Unit(benchmark::kMillisecond)->UseRealTime();          \
+  BENCHMARK_CAPTURE(planScenario, stance_threads2, std::string(file), 2)                            \
+      ->Name(#Operation "/stance_threads2")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+STANCE_PLAN_BENCHMARK(PlanDefault, "default")
+STANCE_PLAN_BENCHMARK(PlanWalkFlat, "walk_flat")
+STANCE_PLAN_BENCHMARK(PlanStairs, "stairs")
+
+}  // namespace
+
+BENCHMARK_MAIN();

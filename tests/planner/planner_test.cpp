@@ -1,0 +1,101 @@
+// The contact planner: plans of shipped scenarios re-verified node by node,
+// determinism across thread counts, limits honoured.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "stance/planner/contact_planner.hpp"
+#include "stance/planner/posture_check.hpp"
+
+namespace stance::planner {
+namespace {
+
+Scenario scenario(const std::string& name) {
+  return loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+int sharedContacts(const ContactSet& a, const ContactSet& b) {
+  return static_cast<int>(std::count_if(a.begin(), a.end(), [&](const Contact& c) {
+    return std::any_of(b.begin(), b.end(), [&](const Contact& d) { return c.sameSurfaces(d); });
+  }));
+}
+
+// Independent of the planner: each witness holds its contacts, is stable, keeps the
+// margins and satisfies the tasks; consecutive nodes differ by exactly one contact,
+// and contacts kept from one node to the next do not move.
+void verifyPlan(const Scenario& s, const Plan& plan) {
+  ASSERT_TRUE(plan.statistics.success) << plan.statistics.stopReason;
+  ASSERT_FALSE(plan.nodes.empty());
+  for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
+    const PlanNode& node = plan.nodes[i];
+    PostureCheckInput input{&s.scene, &s.posture, node.contacts, node.vertexForces, s.tasks, node.q};
+    const PostureViolations v = checkPosture(input);
+    EXPECT_LE(v.maximum(), 1e-6) << "node " << i << ": " << v.worst;
+    if (i == 0) continue;
+    const ContactSet& before = plan.nodes[i - 1].contacts;
+    const int shared = sharedContacts(before, node.contacts);
+    const int changed = static_cast<int>(before.size() + node.contacts.size()) - 2 * shared;
+    EXPECT_EQ(changed, 1) << "node " << i;
+    for (const Contact& c : node.contacts) {
+      for (const Contact& d : before) {
+        if (!c.sameSurfaces(d)) continue;
+        EXPECT_LE((c.worldFromRobotSurface.translation - d.worldFromRobotSurface.translation).norm(), 1e-6)
+            << "node " << i << ": a kept contact moved";
+      }
+    }
+  }
+}
+
+TEST(ContactPlanner, WalksOnFlatGroundAndEveryNodeVerifies) {
+  const Scenario s = scenario("default");
+  const Plan plan = planContacts(s);
+  verifyPlan(s, plan);
+  // The goal: the waist in the goal region with both feet down.
+  EXPECT_GE(plan.nodes.back().q[0], 1.1);
+}
+
+TEST(ContactPlanner, SamePlanForOneAndTwoThreads) {
+  Scenario one = scenario("default");
+  one.planner.threads = 1;
+  Scenario two = scenario("default");
+  two.planner.threads = 2;
+  const Plan a = planContacts(one);
+  const Plan b = planContacts(two);
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(a.statistics.nodesGenerated, b.statistics.nodesGenerated);
+  EXPECT_EQ(a.statistics.postureGenerations, b.statistics.postureGenerations);
+  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+    EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
+    EXPECT_EQ((a.nodes[i].q - b.nodes[i].q).cwiseAbs().maxCoeff(), 0.0) << "node " << i;
+  }
+}
+
+TEST(ContactPlanner, HonoursTheNodeLimit) {
+  Scenario s = scenario("default");
+  s.planner.maxNodes = 3;
+  const Plan plan = planContacts(s);
+  EXPECT_FALSE(plan.statistics.success);
+  EXPECT_EQ(plan.statistics.stopReason, "node limit");
+  EXPECT_LE(plan.statistics.nodesGenerated, 3 + 4);  // the last expansion may add its sons
+  EXPECT_TRUE(plan.nodes.empty());
+}
+
+TEST(ContactPlanner, HonoursTheTimeLimit) {
+  Scenario s = scenario("walk_flat");
+  s.planner.maxSeconds = 1e-9;
+  const Plan plan = planContacts(s);
+  EXPECT_FALSE(plan.statistics.success);
+  EXPECT_EQ(plan.statistics.stopReason, "time limit");
+}
+
+TEST(ContactPlanner, RecordsTheExplorationWhenAsked) {
+  Scenario s = scenario("default");
+  s.planner.recordExploration = true;
+  const Plan plan = planContacts(s);
+  EXPECT_GE(static_cast<int>(plan.exploration.size()), plan.statistics.nodesGenerated);
+  Scenario quiet = scenario("default");
+  EXPECT_TRUE(planContacts(quiet).exploration.empty());
+}
+
+}  // namespace
+}  // namespace stance::planner
