@@ -1,6 +1,7 @@
 // Null-space factors of the Goldfarb-Idnani QP (see qp_null_space.hpp).
 #include <stance/sqp/qp_null_space.hpp>
 
+#include <Eigen/Jacobi>
 #include <algorithm>
 #include <cmath>
 
@@ -12,15 +13,10 @@ namespace {
 // the largest equality row norm counts as zero (redundant, consistent rows).
 constexpr double kRankTolerance = 1e-10;
 
-// Rotates columns (a, b) of `m` by [c -s; s c] from the right.
+// Columns (a, b) of `m` become (c a + s b, -s a + c b); Eigen's plane rotation
+// is vectorised (a scalar loop here was a fifth of a 60-variable QP's time).
 void rotateColumns(Eigen::MatrixXd& m, int a, int b, double c, double s) {
-  auto first = m.col(a);
-  auto second = m.col(b);
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    const double t1 = first[i], t2 = second[i];
-    first[i] = c * t1 + s * t2;
-    second[i] = -s * t1 + c * t2;
-  }
+  m.applyOnTheRight(a, b, Eigen::JacobiRotation<double>(c, -s));
 }
 
 }  // namespace
@@ -40,7 +36,22 @@ void QpNullSpace::reserve(int variables, int equalities) {
   d_.setZero(n_);
   scratch_.setZero(n_);
   small_.setZero(std::max(n_, me_));
+  reflectWork_.setZero(std::max(n_, me_));
   rank_ = r_ = q_ = 0;
+}
+
+// Applies H_k to `block` (rows k..n-1 of some matrix): w' = v'B, B -= tau v w',
+// as one product and one rank-1 update rather than column by column.
+void QpNullSpace::reflect(int k, Eigen::Ref<Eigen::MatrixXd> block) {
+  const Eigen::Index cols = block.cols(), tail = block.rows() - 1;
+  if (cols == 0) return;
+  auto v = qr_.col(k).tail(tail);
+  auto w = reflectWork_.head(cols);
+  w = block.row(0).transpose();
+  w.noalias() += block.bottomRows(tail).transpose() * v;
+  w *= householder_[k];
+  block.row(0) -= w.transpose();
+  block.bottomRows(tail).noalias() -= v * w.transpose();
 }
 
 // v <- Q'v (transpose) or Q v, Q = H_0 H_1 ... H_{rank-1}, H_k = I - tau v v', v_k = 1.
@@ -94,12 +105,7 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
     householder_[k] = (beta - alpha) / beta;
     qr_.col(k).tail(tail) /= (alpha - beta);
     qr_(k, k) = beta;
-    for (int c = k + 1; c < me_; ++c) {
-      double w = qr_(k, c) + qr_.col(k).tail(tail).dot(qr_.col(c).tail(tail));
-      w *= householder_[k];
-      qr_(k, c) -= w;
-      qr_.col(c).tail(tail) -= w * qr_.col(k).tail(tail);
-    }
+    reflect(k, qr_.block(k, k + 1, n_ - k, me_ - k - 1));
     rank_ = k + 1;
   }
   r_ = n_ - rank_;
@@ -126,15 +132,7 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   auto z = j_.leftCols(r);
   z.setZero();
   for (int i = 0; i < r; ++i) z(rank_ + i, i) = 1.0;
-  for (int k = rank_ - 1; k >= 0; --k) {
-    const int tail = n_ - k - 1;
-    for (int c = 0; c < r; ++c) {
-      double w = z(k, c) + qr_.col(k).tail(tail).dot(z.col(c).tail(tail));
-      w *= householder_[k];
-      z(k, c) -= w;
-      z.col(c).tail(tail) -= w * qr_.col(k).tail(tail);
-    }
-  }
+  for (int k = rank_ - 1; k >= 0; --k) reflect(k, z.bottomRows(n_ - k));
 
   // Reduced Hessian Z'HZ = LL' (H's lower triangle read), Cholesky by columns.
   // H mirrored from its lower triangle: plain products then pick Eigen's small-size
@@ -189,7 +187,7 @@ bool QpNullSpace::append() {
   for (int j = r_ - 1; j > q; --j) {
     const double a = d_[j - 1], b = d_[j];
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);  // entries are O(|J||n|): no overflow
     const double c = a / h, s = b / h;
     d_[j - 1] = h;
     d_[j] = 0.0;
@@ -213,7 +211,7 @@ void QpNullSpace::drop(int position) {
   for (int j = position; j < q - 1; ++j) {
     const double a = upper_(j, j), b = upper_(j + 1, j);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);  // entries are O(|J||n|): no overflow
     const double c = a / h, s = b / h;
     for (int l = j; l < q - 1; ++l) {
       const double t1 = upper_(j, l), t2 = upper_(j + 1, l);

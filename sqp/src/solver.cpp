@@ -389,10 +389,11 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     penalty = std::max(required, 0.5 * (penalty + required));
     const double meritSlope = gradientStep - penalty * predictedDecrease;
     const double merit = current_.objective + penalty * currentViolation;
-    // Nonmonotone reference (Grippo, Lampariello & Lucidi 1986, as in Panier & Tits'
-    // FSQP-NM): the largest merit of the last few accepted points, re-priced with
-    // today's penalty. Full steps that the Maratos effect makes locally uphill are
-    // accepted as long as the merit keeps falling over a short window.
+    // Nonmonotone reference (Grippo, Lampariello & Lucidi 1986; FSQP's nonmonotone
+    // search is of this kind, Zhou & Tits 1993): the largest merit of the last few
+    // accepted points, re-priced with today's penalty. Full steps that the Maratos
+    // effect makes locally uphill are accepted while the merit keeps falling over a
+    // short window.
     double reference = merit;
     for (int j = 0; j < historyCount_; ++j)
       reference = std::max(reference, historyObjective_[j] + penalty * historyViolation_[j]);

@@ -85,7 +85,7 @@ OwnedQp makeHumanoidLikeQp(const HumanoidLikeQpOptions& o) {
 
   // Pull towards a far target so that several constraints become active.
   Vector target(n);
-  for (int j = 0; j < n; ++j) target[j] = feasible[j] + 3.0 * normal(rng);
+  for (int j = 0; j < n; ++j) target[j] = feasible[j] + o.targetSpread * normal(rng);
   qp.gradient = -(qp.hessian * target);
   return qp;
 }

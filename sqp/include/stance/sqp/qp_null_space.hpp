@@ -52,6 +52,7 @@ class QpNullSpace {
 
  private:
   void applyReflectors(Eigen::Ref<Vector> v, bool transpose) const;
+  void reflect(int k, Eigen::Ref<Eigen::MatrixXd> block);
 
   int n_ = 0, me_ = 0, rank_ = 0, r_ = 0, q_ = 0;
   // Householder QR of A_E' with column pivoting: reflectors below the diagonal.
@@ -63,7 +64,7 @@ class QpNullSpace {
   Eigen::MatrixXd symmetricHessian_;  // H with its upper triangle mirrored
   Eigen::MatrixXd hz_;         // H Z (n x r)
   Eigen::MatrixXd reduced_;    // Z'HZ, then its Cholesky factor L (lower triangle)
-  Vector d_, scratch_, small_;
+  Vector d_, scratch_, small_, reflectWork_;
 };
 
 }  // namespace stance::sqp

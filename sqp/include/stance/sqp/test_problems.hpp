@@ -33,6 +33,10 @@ struct HumanoidLikeQpOptions {
   // limb), the sparsity of a Gauss-Newton posture criterion; true: a dense SPD H,
   // as a BFGS model has.
   bool denseHessian = false;
+  // Standard deviation of the unconstrained minimiser around the feasible point:
+  // larger pulls more constraints active (3: QP36, ~6 active; 0.3: a few, the
+  // posture generator's case of rows mostly far from active).
+  double targetSpread = 3.0;
 };
 
 // QP36-like problem: every constraint row touches the 6 free-flyer columns and the
