@@ -30,11 +30,17 @@ struct LambdaProblem : Problem {
   }
 };
 
-LambdaProblem rosenbrock(double lowerX, double upperX) {
+// A problem without bounds (tests set some afterwards).
+LambdaProblem unbounded(Dimensions dims) {
   LambdaProblem p;
-  p.dims = {2, 0, 0};
-  p.lower = Vector::Constant(2, -kInfinity);
-  p.upper = Vector::Constant(2, kInfinity);
+  p.dims = dims;
+  p.lower = Vector::Constant(dims.variables, -kInfinity);
+  p.upper = Vector::Constant(dims.variables, kInfinity);
+  return p;
+}
+
+LambdaProblem rosenbrock(double lowerX, double upperX) {
+  LambdaProblem p = unbounded({2, 0, 0});
   p.lower[0] = lowerX;
   p.upper[0] = upperX;
   p.body = [](const Vector& x, Evaluation& e) {
@@ -48,10 +54,7 @@ LambdaProblem rosenbrock(double lowerX, double upperX) {
 
 // min x1 + x2  s.t.  x1^2 + x2^2 = 2: optimum (-1, -1), lambda = 1/2.
 LambdaProblem circleEquality() {
-  LambdaProblem p;
-  p.dims = {2, 1, 0};
-  p.lower = Vector::Constant(2, -kInfinity);
-  p.upper = Vector::Constant(2, kInfinity);
+  LambdaProblem p = unbounded({2, 1, 0});
   p.body = [](const Vector& x, Evaluation& e) {
     e.objective = x[0] + x[1];
     e.objectiveGradient << 1.0, 1.0;
@@ -64,10 +67,7 @@ LambdaProblem circleEquality() {
 
 // min (x-2)^2 + (y-1)^2  s.t.  x^2 - y <= 0,  x + y <= 2: optimum (1, 1), lambda = (2/3, 2/3).
 LambdaProblem parabolaInequalities() {
-  LambdaProblem p;
-  p.dims = {2, 0, 2};
-  p.lower = Vector::Constant(2, -kInfinity);
-  p.upper = Vector::Constant(2, kInfinity);
+  LambdaProblem p = unbounded({2, 0, 2});
   p.body = [](const Vector& x, Evaluation& e) {
     e.objective = std::pow(x[0] - 2.0, 2) + std::pow(x[1] - 1.0, 2);
     e.objectiveGradient << 2.0 * (x[0] - 2.0), 2.0 * (x[1] - 1.0);
@@ -99,11 +99,8 @@ LambdaProblem infeasibleDiscAndHalfPlane() {
 // from a start with x2 = 0 no derivative points off that plane, where (0, 0, 2) is a
 // KKT point but a saddle; the minimum is (0, sqrt 2, sqrt 2), f = sqrt 2 - 6.
 LambdaProblem symmetricAtItsStart() {
-  LambdaProblem p;
-  p.dims = {3, 0, 2};
-  p.lower = Vector::Zero(3);
-  p.upper = Vector::Constant(3, kInfinity);
-  p.lower[2] = -kInfinity;
+  LambdaProblem p = unbounded({3, 0, 2});
+  p.lower[0] = p.lower[1] = 0.0;
   p.upper[2] = 5.0;
   p.body = [](const Vector& x, Evaluation& e) {
     e.objective = (x[0] - 1.0) * (x[0] - 2.0) * (x[0] - 3.0) + x[2];
@@ -119,10 +116,7 @@ LambdaProblem symmetricAtItsStart() {
 // s.t. x1^2 + x2^2 = 1, optimum (1, 0). Near the solution the full SQP step raises
 // the l1 merit although it converges quadratically.
 LambdaProblem maratos() {
-  LambdaProblem p;
-  p.dims = {2, 1, 0};
-  p.lower = Vector::Constant(2, -kInfinity);
-  p.upper = Vector::Constant(2, kInfinity);
+  LambdaProblem p = unbounded({2, 1, 0});
   p.body = [](const Vector& x, Evaluation& e) {
     e.objective = 2.0 * (x.squaredNorm() - 1.0) - x[0];
     e.objectiveGradient << 4.0 * x[0] - 1.0, 4.0 * x[1];
