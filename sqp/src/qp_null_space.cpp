@@ -1,6 +1,7 @@
 // Null-space factors of the Goldfarb-Idnani QP (see qp_null_space.hpp).
 #include <stance/sqp/qp_null_space.hpp>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Jacobi>
 #include <algorithm>
 #include <cmath>
@@ -134,7 +135,7 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   for (int i = 0; i < r; ++i) z(rank_ + i, i) = 1.0;
   for (int k = rank_ - 1; k >= 0; --k) reflect(k, z.bottomRows(n_ - k));
 
-  // Reduced Hessian Z'HZ = LL' (H's lower triangle read), Cholesky by columns.
+  // Reduced Hessian Z'HZ = LL' (H's lower triangle read).
   // H mirrored from its lower triangle: plain products then pick Eigen's small-size
   // (coefficient-based) kernels, where selfadjoint/triangular products always block.
   symmetricHessian_.triangularView<Eigen::Lower>() = hessian;
@@ -146,20 +147,17 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
     hz_.leftCols(r).noalias() = symmetricHessian_ * z;
     reduced.noalias() = z.transpose() * hz_.leftCols(r);
   }
+  if (!reduced.allFinite()) return Outcome::NumericalFailure;
   const double scale = std::max(reduced.diagonal().cwiseAbs().maxCoeff(), 1e-300);
-  for (int c = 0; c < r; ++c) {
-    double pivot = reduced(c, c) - reduced.row(c).head(c).squaredNorm();
-    if (!(pivot > 1e-14 * scale)) return std::isfinite(pivot) ? Outcome::NonConvex : Outcome::NumericalFailure;
-    pivot = std::sqrt(pivot);
-    reduced(c, c) = pivot;
-    for (int i = c + 1; i < r; ++i)
-      reduced(i, c) = (reduced(i, c) - reduced.row(i).head(c).dot(reduced.row(c).head(c))) / pivot;
+  {
+    // In place, blocked (Eigen's LLT on a Ref); a pivot below 1e-14 of the
+    // largest diagonal entry counts as singular, i.e. not positive definite.
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factor(reduced);
+    if (factor.info() != Eigen::Success) return Outcome::NonConvex;
+    if (r > 0 && reduced.diagonal().minCoeff() <= std::sqrt(1e-14 * scale)) return Outcome::NonConvex;
   }
-  // J = Z L^-T:  J L' = Z, column by column.
-  for (int c = 0; c < r; ++c) {
-    for (int k = 0; k < c; ++k) j_.col(c) -= reduced(c, k) * j_.col(k);
-    j_.col(c) /= reduced(c, c);
-  }
+  // J = Z L^-T:  J L' = Z.
+  reduced.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(j_.leftCols(r));
 
   // Equality-constrained minimiser x_E = x_p - J J'(H x_p + g).
   scratch_.noalias() = symmetricHessian_ * xEqualities;

@@ -25,6 +25,14 @@ const char* toString(Status status) {
 
 namespace {
 double maxAbs(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+// x * 0 is 0 for finite x and NaN for +-inf or NaN, so one vectorised sum tells;
+// Eigen's allFinite() is a scalar loop, which on the posture generator's
+// Jacobians cost half as much as the evaluation itself (callgrind).
+template <class Matrix>
+bool finite(const Matrix& m) {
+  return !std::isnan((m.array() * 0.0).sum());
+}
 }  // namespace
 
 void Solver::setup(const Dimensions& d) {
@@ -87,9 +95,8 @@ Solver::Evaluated Solver::evaluate(Problem& problem, const Vector& x, Evaluation
     result_.message.assign("Problem::evaluate resized its output");
     return Evaluated::Threw;
   }
-  if (!ok || !std::isfinite(out.objective) || !out.objectiveGradient.allFinite() ||
-      !out.equalities.allFinite() || !out.inequalities.allFinite() ||
-      !out.equalityJacobian.allFinite() || !out.inequalityJacobian.allFinite())
+  if (!ok || !std::isfinite(out.objective) || !finite(out.objectiveGradient) || !finite(out.equalities) ||
+      !finite(out.inequalities) || !finite(out.equalityJacobian) || !finite(out.inequalityJacobian))
     return Evaluated::Failed;
   return Evaluated::Ok;
 }
