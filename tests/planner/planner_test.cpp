@@ -54,6 +54,21 @@ TEST(ContactPlanner, WalksOnFlatGroundAndEveryNodeVerifies) {
   EXPECT_GE(plan.nodes.back().q[0], 1.1);
 }
 
+// Every shipped scenario that plans today, re-verified node by node.
+class ShippedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenario, PlansAndEveryNodeVerifies) {
+  const Scenario s = scenario(GetParam());
+  const Plan plan = planContacts(s);
+  verifyPlan(s, plan);
+  const ContactSet& last = plan.nodes.back().contacts;
+  if (!s.end.goalContacts.empty()) {
+    EXPECT_EQ(sharedContacts(last, s.end.goalContacts), static_cast<int>(last.size()));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::Values("walk_flat", "stairs", "under_table"));
+
 TEST(ContactPlanner, SamePlanForOneAndTwoThreads) {
   Scenario one = scenario("default");
   one.planner.threads = 1;
