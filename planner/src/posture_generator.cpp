@@ -1,5 +1,8 @@
 #include "stance/planner/posture_generator.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "posture_problem.hpp"
 #include "stance/planner/posture_check.hpp"
 
@@ -35,43 +38,58 @@ PostureGenerator::PostureGenerator(PostureGenerator&&) noexcept = default;
 PostureGenerator& PostureGenerator::operator=(PostureGenerator&&) noexcept = default;
 
 const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
+  solve(request);
+  if (result_.status == PostureStatus::Failed && result_.violations.collision > settings_.checkTolerance &&
+      std::isfinite(settings_.reachDistance)) {
+    // A pair left out for being out of reach came into reach: every pair this time.
+    const double seconds = result_.solve.seconds;
+    const int iterations = result_.solve.iterations, solves = result_.solves;
+    problem_->setReachDistance(std::numeric_limits<double>::infinity());
+    solve(request);
+    problem_->setReachDistance(settings_.reachDistance);
+    result_.solve.seconds += seconds;
+    result_.solve.iterations += iterations;
+    result_.solves += solves;
+  }
+  return result_;
+}
+
+void PostureGenerator::solve(const PostureRequest& request) {
   result_ = PostureResult{};
   std::string message;
   if (!problem_->configure(request, message)) {
     result_.status = PostureStatus::InvalidRequest;
     result_.message = message;
-    return result_;
+    return;
   }
   const int n = problem_->dimensions().variables;
   Eigen::VectorXd x0(n);
   problem_->initialPoint(x0);
   problem_->setCollisionsEnabled(true);
   result_.solve = solver_.solve(*problem_, x0);
-  int solves = 1;
+  result_.solves = 1;
   if (result_.solve.status != sqp::Status::Converged && settings_.stagedRetry) {
     // Homotopy: from a start far from the contacts, collision rows (and their
     // penetration gradients) steer the first iterations into local traps. Reach the
     // contacts, stability and tasks first, then restore the margins from there.
-    const double firstSeconds = result_.solve.seconds;
-    const int firstIterations = result_.solve.iterations;
+    double seconds = result_.solve.seconds;
+    int iterations = result_.solve.iterations;
     problem_->setCollisionsEnabled(false);
     const sqp::Result& relaxed = solver_.solve(*problem_, x0);
-    double seconds = firstSeconds + relaxed.seconds;
-    int iterations = firstIterations + relaxed.iterations;
+    seconds += relaxed.seconds;
+    iterations += relaxed.iterations;
+    problem_->setCollisionsEnabled(true);
     if (relaxed.status == sqp::Status::Converged) {
       const Eigen::VectorXd x1 = relaxed.x;
-      problem_->setCollisionsEnabled(true);
       result_.solve = solver_.solve(*problem_, x1);
-      solves = 3;
+      result_.solves = 3;
     } else {
       result_.solve = relaxed;  // infeasible even without collisions
-      problem_->setCollisionsEnabled(true);
-      solves = 2;
+      result_.solves = 2;
     }
     result_.solve.seconds += seconds;
     result_.solve.iterations += iterations;
   }
-  result_.solves = solves;
   const sqp::Result& solve = result_.solve;
   const kinematics::Model& model = scene_->robot->model;
   result_.q.resize(model.nq);
@@ -110,7 +128,6 @@ const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
       if (!solve.message.empty()) result_.message += ": " + solve.message;
       break;
   }
-  return result_;
 }
 
 }  // namespace stance::planner

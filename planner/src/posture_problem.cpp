@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace stance::planner {
@@ -11,6 +12,8 @@ constexpr double kGravity = 9.81;
 // n_r . n_e <= kAwayFromPole keeps the alignment rows away from their pole n_r = +n_e.
 constexpr double kAwayFromPole = 0.5;
 constexpr double kPoleGuard = 1e-3;
+// Softness of the box-corner soft minimum (m): at most tau log 8 = 4 mm conservative.
+constexpr double kCornerSoftness = 0.002;
 
 bool isHorizontalUp(const EnvironmentSurface& s) { return s.normal().z() > 1.0 - 1e-9; }
 
@@ -45,6 +48,7 @@ PostureProblem::PostureProblem(const Scene& scene, const PostureSettings& settin
       scratchB_(3, nv_),
       scratchC_(3, nv_),
       criterionGradient_(nv_) {
+  reachDistance_ = settings.reachDistance;
   // Inactive collision rows sit at margin - activation distance, which must be < 0.
   settings_.activationDistance =
       std::max(settings.activationDistance, 2.0 * std::max(settings.environmentMargin, settings.selfMargin));
@@ -150,33 +154,47 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     equalities += task->equalityCount();
     inequalities += task->inequalityCount();
   }
-  collisionRow_ = inequalities;
+  // Collision rows. A robot body resting on an environment object touches it by
+  // design: those pairs are no constraints while the contact holds. Environment
+  // pairs farther apart at the start than the reach distance get no row (the
+  // re-check still measures every pair; see PostureGenerator::generate). Box-on-plane
+  // pairs get one row per box corner instead of one.
   const auto& pairs = scene_->collision.pairs();
-  inequalities += static_cast<int>(pairs.size());
-  cornerRow_ = inequalities;
-  cornerPairs_.clear();
   const auto& robotShapes = scene_->collision.robotShapes();
   const auto& environmentShapes = scene_->collision.environmentShapes();
+  kinematics::forwardKinematics(model, data_, q0_);
+  pairRow_.assign(pairs.size(), -1);
+  cornerPairs_.clear();
+  collisionRow_ = inequalities;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
-    if (pairs[p].environment && robotShapes[pairs[p].shapeA].shape.core == collision::CoreType::Box &&
-        environmentShapes[pairs[p].shapeB].shape.core == collision::CoreType::HalfSpace) {
-      cornerPairs_.push_back({static_cast<int>(p), inequalities});
-      inequalities += 8;
+    const collision::CollisionPair& pair = pairs[p];
+    const collision::RobotShape& a = robotShapes[pair.shapeA];
+    if (pair.environment) {
+      bool resting = false;
+      for (const ContactLayout& layout : contacts_) {
+        resting = resting || (pair.shapeB == scene_->objectShape[layout.environment->object] && a.body == layout.body);
+      }
+      if (resting) continue;
+      const collision::EnvironmentShape& b = environmentShapes[pair.shapeB];
+      if (std::isfinite(reachDistance_)) {
+        collision::DistanceResult distance;
+        collision::computeDistance(a.shape, data_.worldFromBody[a.body] * a.bodyFromShape, b.shape, b.worldFromShape,
+                                   distance);
+        if (distance.distance > reachDistance_) continue;
+      }
+      if (a.shape.core == collision::CoreType::Box && b.shape.core == collision::CoreType::HalfSpace) {
+        cornerPairs_.push_back({static_cast<int>(p), 0});
+        continue;
+      }
     }
+    pairRow_[p] = inequalities++;
   }
-
-  // A robot body resting on an environment object touches it by design: those
-  // pairs are not collision constraints while the contact holds.
-  pairMasked_.assign(pairs.size(), 0);
-  const auto& shapes = scene_->collision.robotShapes();
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    if (!pairs[p].environment) continue;
-    for (const ContactLayout& layout : contacts_) {
-      const int objectShape = scene_->objectShape[layout.environment->object];
-      if (pairs[p].shapeB == objectShape && shapes[pairs[p].shapeA].body == layout.body) pairMasked_[p] = 1;
-    }
+  collisionRows_ = inequalities - collisionRow_;
+  cornerRow_ = inequalities;
+  for (CornerPair& corner : cornerPairs_) {
+    corner.firstRow = inequalities;
+    inequalities += 1;
   }
-  for (const CornerPair& corner : cornerPairs_) pairMasked_[corner.pair] |= 2;  // rows replaced by corners
   dimensions_ = {nv_ + forceCount_, equalities, inequalities};
   return true;
 }
@@ -227,8 +245,9 @@ bool PostureProblem::evaluate(const Eigen::Ref<const sqp::Vector>& x, bool deriv
   kinematics::centerOfMass(model, data_);
   if (derivatives) {
     kinematics::centerOfMassJacobian(model, data_, comJacobian_);
+    // Collision and corner rows clear their own block (most of the matrix).
     out.equalityJacobian.setZero();
-    out.inequalityJacobian.setZero();
+    out.inequalityJacobian.topRows(collisionRow_).setZero();
   }
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     const ContactLayout& c = contacts_[i];
@@ -372,54 +391,78 @@ void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, 
 
 void PostureProblem::addCollisionRows(bool derivatives, sqp::Evaluation& out) {
   const kinematics::Model& model = *model_;
-  const int pairs = static_cast<int>(pairMargin_.size());
   const double far = settings_.activationDistance;
   // Inactive pairs sit at margin - activation distance: the value is continuous when
-  // a pair enters the activation distance, and far from binding.
-  for (int p = 0; p < pairs; ++p) out.inequalities[collisionRow_ + p] = pairMasked_[p] ? -1.0 : pairMargin_[p] - far;
+  // a pair enters the activation distance, and far from binding. Only these rows'
+  // Jacobian block is cleared, not the whole inequality Jacobian.
+  const auto& pairs = scene_->collision.pairs();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (pairRow_[p] >= 0) out.inequalities[pairRow_[p]] = pairMargin_[p] - far;
+  }
+  if (derivatives) out.inequalityJacobian.middleRows(collisionRow_, collisionRows_).setZero();
   if (!collisionsEnabled_) {
-    out.inequalities.segment(cornerRow_, 8 * static_cast<int>(cornerPairs_.size())).setConstant(-1.0);
+    out.inequalities.segment(cornerRow_, static_cast<int>(cornerPairs_.size())).setConstant(-1.0);
+    if (derivatives) out.inequalityJacobian.middleRows(cornerRow_, cornerPairs_.size()).setZero();
     return;
   }
   collisionOptions_.computeJacobians = derivatives;
   collision::evaluateCollisions(scene_->collision, model, data_, collisionData_, collisionOptions_);
   for (int k = 0; k < collisionData_.activeCount; ++k) {
     const int p = collisionData_.activePair[k];
-    if (pairMasked_[p]) continue;
+    const int row = pairRow_[p];
+    if (row < 0) continue;
     const double distance = collisionData_.activeResult[k].distance;
     if (distance >= far) continue;
-    out.inequalities[collisionRow_ + p] = pairMargin_[p] - distance;
-    if (derivatives) out.inequalityJacobian.row(collisionRow_ + p).head(nv_) = -collisionData_.jacobian.row(k);
+    out.inequalities[row] = pairMargin_[p] - distance;
+    if (derivatives) out.inequalityJacobian.row(row).head(nv_) = -collisionData_.jacobian.row(k);
   }
   addCornerRows(derivatives, out);
 }
 
 void PostureProblem::addCornerRows(bool derivatives, sqp::Evaluation& out) {
+  // One row per box over a plane: the margin minus a soft minimum of the corners'
+  // heights, d = h_min - tau log sum exp(-(h_c - h_min) / tau) <= min_c h_c, so the
+  // row is conservative by at most tau log 8. The exact minimum's gradient jumps where
+  // a face is parallel to the plane, and one row per corner makes the four corners
+  // of a face lying at the margin linearly dependent (degenerate QPs, stalls).
   const kinematics::Model& model = *model_;
   const auto& pairs = scene_->collision.pairs();
   const auto& robotShapes = scene_->collision.robotShapes();
   const auto& environmentShapes = scene_->collision.environmentShapes();
   const double far = settings_.activationDistance;
+  const double tau = kCornerSoftness;
   for (const CornerPair& corner : cornerPairs_) {
     const collision::RobotShape& box = robotShapes[pairs[corner.pair].shapeA];
     const collision::EnvironmentShape& plane = environmentShapes[pairs[corner.pair].shapeB];
-    const bool resting = pairMasked_[corner.pair] & 1;
     const Transform world = data_.worldFromBody[box.body] * box.bodyFromShape;
     const Vector3 normal = plane.worldFromShape.rotation.col(2);
-    const double margin = pairMargin_[corner.pair];
     const Vector3& half = box.shape.halfExtents;
+    const double offset = box.shape.radius + plane.shape.radius;
+    Vector3 points[8];
+    double heights[8];
+    double lowest = std::numeric_limits<double>::infinity();
     for (int c = 0; c < 8; ++c) {
-      const int row = corner.firstRow + c;
-      if (resting) {
-        out.inequalities[row] = -1.0;
-        continue;
-      }
       const Vector3 local((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(), (c & 4) ? half.z() : -half.z());
-      const Vector3 point = world.act(local);
-      const double height = normal.dot(point - plane.worldFromShape.translation) - box.shape.radius - plane.shape.radius;
-      out.inequalities[row] = margin - std::min(height, far);
-      if (derivatives && height < far) {
-        kinematics::addPointJacobianProjection(model, data_, box.body, point, normal, -1.0,
+      points[c] = world.act(local);
+      heights[c] = normal.dot(points[c] - plane.worldFromShape.translation) - offset;
+      lowest = std::min(lowest, heights[c]);
+    }
+    double sum = 0.0;
+    Vector3 weightedPoint = Vector3::Zero();
+    for (int c = 0; c < 8; ++c) {
+      const double w = std::exp(-(heights[c] - lowest) / tau);
+      sum += w;
+      weightedPoint += w * points[c];
+    }
+    const double height = lowest - tau * std::log(sum);
+    const int row = corner.firstRow;
+    out.inequalities[row] = pairMargin_[corner.pair] - std::min(height, far);
+    if (derivatives) {
+      out.inequalityJacobian.row(row).setZero();
+      // d height = sum_c (w_c / sum) n.dp_c = n.J(sum_c w_c p_c / sum): the point
+      // Jacobian of one body is affine in the point.
+      if (height < far) {
+        kinematics::addPointJacobianProjection(model, data_, box.body, weightedPoint / sum, normal, -1.0,
                                                out.inequalityJacobian.row(row).head(nv_));
       }
     }

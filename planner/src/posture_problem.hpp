@@ -8,12 +8,14 @@
 // columns with the SO(3) left Jacobian. Forces are in units of the robot's weight.
 //
 // Rows (all in this order, so callers can name them):
-//   equalities   free contacts (3 each: normal alignment x2, plane), fixed contacts
+//   equalities   free contacts (3 each: normal opposition x2 as the stereographic
+//                projection of n_r from the pole +n_e, plane), fixed contacts
 //                (6 each: position, orientation), equilibrium (3 or 6), tasks
-//   inequalities free contacts (1 + vertices x edges each: normal opposition, robot
+//   inequalities free contacts (1 + vertices x edges each: away from the pole, robot
 //                vertices inside the surface polygon), tasks, collision pairs (one per
-//                candidate pair of the collision model; inactive ones are constant),
-//                box-corner rows (8 per robot box over a plane)
+//                pair of the collision model within the reach distance at the start
+//                and not resting on a contact; inactive ones are constant), box-corner
+//                rows (one soft minimum of the corner heights per robot box over a plane)
 #include <string>
 #include <vector>
 
@@ -45,6 +47,9 @@ class PostureProblem final : public sqp::Problem {
   // Collision and box-corner rows as constants (inactive) or as constraints. Keeps the
   // dimensions, so a solver's workspace is reused.
   void setCollisionsEnabled(bool enabled) { collisionsEnabled_ = enabled; }
+  // Environment pairs farther apart than this at the start get no row (infinity:
+  // every pair). Takes effect at the next configure().
+  void setReachDistance(double distance) { reachDistance_ = distance; }
   bool usesSupportPolygon() const { return supportPolygon_; }
   int forceVariableCount() const { return forceCount_; }
   // Value of the criterion alone at x (objective without the force regularisation).
@@ -90,16 +95,18 @@ class PostureProblem final : public sqp::Problem {
   int equilibriumRow_ = 0, equilibriumRows_ = 0;
   std::vector<int> taskEqualityRow_, taskInequalityRow_;
   int collisionRow_ = 0;
-  // Box-on-plane pairs (feet and hands over the floor) get one smooth row per box
-  // corner instead of one min-over-corners row, whose gradient jumps exactly where
-  // a sole is parallel to the floor.
+  // Box-on-plane pairs (feet and hands over the floor) get a soft minimum of the
+  // corner heights instead of the distance, whose gradient jumps exactly where a
+  // sole is parallel to the floor.
   struct CornerPair {
     int pair = 0;
     int firstRow = 0;
   };
   std::vector<CornerPair> cornerPairs_;
   int cornerRow_ = 0;
-  std::vector<char> pairMasked_;
+  std::vector<int> pairRow_;  // inequality row of each collision pair, -1: none
+  int collisionRows_ = 0;
+  double reachDistance_ = 0.0;
   std::vector<double> pairMargin_;
   sqp::Dimensions dimensions_;
 

@@ -2,6 +2,7 @@
 // against central finite differences.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "../../planner/src/posture_problem.hpp"
@@ -30,6 +31,7 @@ TEST_P(PostureJacobianTest, RowsMatchFiniteDifferences) {
   const CatalogueEntry& entry = GetParam();
   PostureSettings settings;
   settings.activationDistance = 10.0;  // every pair active: checks every collision row
+  settings.reachDistance = std::numeric_limits<double>::infinity();  // and every pair has a row
   PostureProblem problem(scene, settings);
   PostureRequest request;
   for (const auto& [robot, env] : entry.contacts) request.contacts.push_back(contact(scene, robot, env));
