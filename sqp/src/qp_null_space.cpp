@@ -159,6 +159,8 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   // J = Z L^-T:  J L' = Z.
   reduced.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(j_.leftCols(r));
 
+  curvatureScale_ = r > 0 ? j_.leftCols(r).squaredNorm() / r : 1.0;
+
   // Equality-constrained minimiser x_E = x_p - J J'(H x_p + g).
   scratch_.noalias() = symmetricHessian_ * xEqualities;
   scratch_ += gradient;

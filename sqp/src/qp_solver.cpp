@@ -107,6 +107,10 @@ bool QpSolver::computeStep(int constraint, bool reuseBase) {
   if (nullSpace_) {
     fillNormal(constraint, normal_);
     stepCurvature_ = nullSpaceFactor_.direction(normal_, stepX_, stepDual_, unprojected);
+    // n_p in the span of the equality rows: J'n_p is round-off, and its square
+    // is no curvature (a step of slack / 1e-31 would follow).
+    if (unprojected <= settings_.dependenceTolerance * normal_.squaredNorm() * nullSpaceFactor_.curvatureScale())
+      return false;
   } else {
     // K [z0; w0] = [n_p; 0] depends on p only: after a drop the same p reuses it.
     if (!reuseBase) {
@@ -331,6 +335,12 @@ void QpSolver::finish(QpStatus status) {
 }
 
 const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
+  const bool nullSpace = !kkt_.prefersSparse(problem.hessian, problem.equalityRows);
+  solveOnce(problem, warmStart, nullSpace);
+  return result_;
+}
+
+void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace) {
   problem_ = &problem;
   factorized_ = false;
   referenceValid_ = false;
@@ -339,7 +349,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
   std::fill(isActive_.begin(), isActive_.end(), 0);
   x_.setZero();
   equalityWeights_.setZero();
-  nullSpace_ = !kkt_.prefersSparse(problem.hessian, problem.equalityRows);
+  nullSpace_ = nullSpace;
   if (problem.hessian.rows() != n_ || problem.hessian.cols() != n_ ||
       problem.equalityRows.rows() != me_ || problem.inequalityRows.rows() != mi_ ||
       problem.gradient.size() != n_ || problem.lowerBounds.size() != n_ ||
@@ -348,7 +358,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
       (me_ > 0 && problem.equalityRows.cols() != n_) ||
       (mi_ > 0 && problem.inequalityRows.cols() != n_)) {
     finish(QpStatus::NumericalFailure);
-    return result_;
+    return;
   }
   rowLower_ = problem.inequalityLower;
   rowUpper_ = problem.inequalityUpper;
@@ -359,7 +369,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
   if (!rowInverseNorm_.allFinite() || rowLower_.hasNaN() || rowUpper_.hasNaN() || boundLower_.hasNaN() ||
       boundUpper_.hasNaN()) {
     finish(QpStatus::NumericalFailure);
-    return result_;
+    return;
   }
   for (int i = 0; i < mi_; ++i) rowInverseNorm_[i] = rowInverseNorm_[i] > 0.0 ? 1.0 / rowInverseNorm_[i] : 1.0;
 
@@ -367,9 +377,9 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
     switch (nullSpaceFactor_.factorize(problem.hessian, problem.gradient, problem.equalityRows,
                                        problem.equalityValues, unconstrainedX_)) {
       case QpNullSpace::Outcome::Ok: break;
-      case QpNullSpace::Outcome::Infeasible: finish(QpStatus::Infeasible); return result_;
-      case QpNullSpace::Outcome::NonConvex: finish(QpStatus::NonConvex); return result_;
-      case QpNullSpace::Outcome::NumericalFailure: finish(QpStatus::NumericalFailure); return result_;
+      case QpNullSpace::Outcome::Infeasible: finish(QpStatus::Infeasible); return;
+      case QpNullSpace::Outcome::NonConvex: finish(QpStatus::NonConvex); return;
+      case QpNullSpace::Outcome::NumericalFailure: finish(QpStatus::NumericalFailure); return;
     }
     maxActive_ = nullSpaceFactor_.reducedDimension();
   } else {
@@ -381,14 +391,14 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
     if (!kkt_.factorize(problem.hessian, problem.equalityRows, regularization)) {
       finish(problem.hessian.allFinite() && problem.equalityRows.allFinite() ? QpStatus::NonConvex
                                                                               : QpStatus::NumericalFailure);
-      return result_;
+      return;
     }
     unconstrainedX_ = -problem.gradient;
     unconstrainedY_ = problem.equalityValues;
     kkt_.solve(unconstrainedX_, unconstrainedY_);
     if (!unconstrainedX_.allFinite() || !unconstrainedY_.allFinite()) {
       finish(QpStatus::NumericalFailure);
-      return result_;
+      return;
     }
     equalityWeights_ = unconstrainedY_;
     if (me_ > 0) {
@@ -397,7 +407,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
       scratchY_ -= problem.equalityValues;
       if (scratchY_.cwiseAbs().maxCoeff() > 1e-6 * bScale) {
         finish(QpStatus::Infeasible);
-        return result_;
+        return;
       }
     }
   }
@@ -417,7 +427,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
     const int violated = mostViolated();
     if (violated < 0) {
       finish(QpStatus::Solved);
-      return result_;
+      return;
     }
 
     // GI step 2: move along (z, -r) until p is satisfied or an active multiplier hits 0.
@@ -426,7 +436,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
     for (;;) {
       if (result_.iterations >= settings_.maxIterations) {
         finish(QpStatus::IterationLimit);
-        return result_;
+        return;
       }
       const bool primalStep = computeStep(violated, /*reuseBase=*/violatedMultiplier > 0.0 ||
                                                                   result_.iterations > stepsBefore);
@@ -448,7 +458,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
       ++result_.iterations;
       if (!std::isfinite(step)) {
         finish(QpStatus::Infeasible);  // GI step 2(c)(i)
-        return result_;
+        return;
       }
       activeMultipliers_.head(q) -= step * stepDual_.head(q);
       violatedMultiplier += step;
@@ -457,7 +467,7 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
       if (primalStep && fullStep <= partialStep) {
         if (!appendActive(violated)) {
           finish(QpStatus::NumericalFailure);
-          return result_;
+          return;
         }
         activeMultipliers_[activeSize_ - 1] = violatedMultiplier;
         break;

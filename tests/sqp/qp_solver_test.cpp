@@ -273,6 +273,31 @@ TEST(QpSolver, NullSpaceFormNeedsConvexityOnTheEqualitiesOnly) {
   EXPECT_LT(kktErrors(qp, tight).worst(), 1e-12);
 }
 
+// (The range-space form's soft equalities instead trade an equality residual for
+// the violated row; only the null-space form is held to the exact answer here.)
+TEST(QpSolver, InequalityInTheSpanOfTheEqualitiesIsDependentNotAHugeStep) {
+  // Row 0 = equality row 0 + 2 equality row 1: fixed at b0 + 2 b1 = 3 on the manifold.
+  OwnedQp qp = randomSmallQp(5, 2, 2, 21);
+  qp.equalityValues << 1.0, 1.0;
+  qp.inequalityRows.row(0) = qp.equalityRows.row(0) + 2.0 * qp.equalityRows.row(1);
+  qp.inequalityLower[0] = -kInfinity;
+  qp.lowerBounds.setConstant(-kInfinity);
+  qp.upperBounds.setConstant(kInfinity);
+  qp.inequalityLower[1] = -kInfinity;
+  qp.inequalityUpper[1] = kInfinity;
+  for (double upper : {4.0, 2.0}) {  // satisfied (3 <= 4), then violated (3 > 2)
+    qp.inequalityUpper[0] = upper;
+    QpSolver solver = solverFor(qp, KktBackend::Dense);
+    const QpResult& r = solver.solve(qp.view());
+    EXPECT_EQ(r.status, upper > 3.0 ? QpStatus::Solved : QpStatus::Infeasible) << "upper " << upper;
+    EXPECT_TRUE(r.x.allFinite());
+    EXPECT_LT(r.x.cwiseAbs().maxCoeff(), 1e6);
+    if (upper > 3.0) {
+      EXPECT_LT(kktErrors(qp, r).worst(), 1e-8);
+    }
+  }
+}
+
 TEST(QpSolver, FarRowsSkippedByTheSlackBoundGiveTheSameSolution) {
   // Many rows far from active (wide bounds) around a few tight ones: the skipping
   // scan must pick exactly the violated rows a full scan would.

@@ -121,6 +121,7 @@ class QpSolver {
   void dropActive(int position);
   void restoreFromActiveSet();
   int mostViolated();
+  void solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace);
   void finish(QpStatus status);
 
   QpSettings settings_;

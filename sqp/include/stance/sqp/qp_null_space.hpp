@@ -35,6 +35,8 @@ class QpNullSpace {
   // H of the last factorize(), both triangles filled.
   const Eigen::MatrixXd& symmetricHessian() const { return symmetricHessian_; }
   int activeCount() const { return q_; }
+  // |J|_F^2 / r: the mean curvature n'Mn of a unit normal in the null space.
+  double curvatureScale() const { return curvatureScale_; }
 
   // For the normal n_p: fills primal step z (n), dual step (first q entries),
   // returns the curvature n_p'z; `unprojected` = n_p'M n_p.
@@ -55,6 +57,7 @@ class QpNullSpace {
   void reflect(int k, Eigen::Ref<Eigen::MatrixXd> block);
 
   int n_ = 0, me_ = 0, rank_ = 0, r_ = 0, q_ = 0;
+  double curvatureScale_ = 1.0;
   // Householder QR of A_E' with column pivoting: reflectors below the diagonal.
   Eigen::MatrixXd qr_;
   Vector householder_, columnNorms_;
