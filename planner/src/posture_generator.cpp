@@ -1,5 +1,6 @@
 #include "stance/planner/posture_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -39,9 +40,11 @@ PostureGenerator& PostureGenerator::operator=(PostureGenerator&&) noexcept = def
 
 const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
   solve(request);
-  if (result_.status == PostureStatus::Failed && result_.violations.collision > settings_.checkTolerance &&
+  if (result_.status == PostureStatus::Failed &&
+      std::max(result_.violations.collision, result_.violations.contact) > settings_.checkTolerance &&
       std::isfinite(settings_.reachDistance)) {
-    // A pair left out for being out of reach came into reach: every pair this time.
+    // A pair or polygon edge left out for being out of reach came into reach: every
+    // one this time.
     const double seconds = result_.solve.seconds;
     const int iterations = result_.solve.iterations, solves = result_.solves;
     problem_->setReachDistance(std::numeric_limits<double>::infinity());

@@ -110,6 +110,7 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
   }
 
   int equalities = 0, inequalities = 0;
+  kinematics::forwardKinematics(model, data_, q0_);  // for what is within reach of the start
   forceCount_ = 0;
   contacts_.resize(request.contacts.size());
   contactPoints_.resize(request.contacts.size());
@@ -125,14 +126,21 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     layout.generators = pyramidGenerators(*layout.environment, settings_.frictionPyramidSides, supportPolygon_);
     layout.firstForce = nv_ + forceCount_;
     forceCount_ += static_cast<int>(layout.robot->polygon.size() * layout.generators.size());
+    // Edges of the environment polygon; one farther inside than the reach distance
+    // from the robot surface at the start (the floor's) gets no rows.
     const auto& polygon = layout.environment->polygon;
+    const Vector3 startCentre =
+        kinematics::frameTransform(model, data_, layout.surfaceFrame).act(onSurface(layout.robot->centre));
     layout.edgeNormals.clear();
     layout.edgePoints.clear();
     for (std::size_t k = 0; k < polygon.size(); ++k) {
       const Vector2 edge = polygon[(k + 1) % polygon.size()] - polygon[k];
       const Vector2 outward = Vector2(edge.y(), -edge.x()).normalized();
-      layout.edgeNormals.push_back(layout.environment->worldFromSurface.rotation * onSurface(outward));
-      layout.edgePoints.push_back(layout.environment->worldFromSurface.act(onSurface(polygon[k])));
+      const Vector3 normal = layout.environment->worldFromSurface.rotation * onSurface(outward);
+      const Vector3 point = layout.environment->worldFromSurface.act(onSurface(polygon[k]));
+      if (normal.dot(startCentre - point) < -reachDistance_) continue;
+      layout.edgeNormals.push_back(normal);
+      layout.edgePoints.push_back(point);
     }
     layout.equalityRow = equalities;
     layout.inequalityRow = inequalities;
@@ -140,7 +148,7 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       equalities += 6;
     } else {
       equalities += 3;
-      inequalities += 1 + static_cast<int>(layout.robot->polygon.size() * polygon.size());
+      inequalities += 1 + static_cast<int>(layout.robot->polygon.size() * layout.edgeNormals.size());
     }
   }
   equilibriumRow_ = equalities;
@@ -155,20 +163,26 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     inequalities += task->inequalityCount();
   }
   // Collision rows. A robot body resting on an environment object touches it by
-  // design: those pairs are no constraints while the contact holds. Environment
-  // pairs farther apart at the start than the reach distance get no row (the
+  // design: those pairs are no constraints while the contact holds. Pairs farther
+  // apart at the start than the reach distance get no row (the
   // re-check still measures every pair; see PostureGenerator::generate). Box-on-plane
   // pairs get one row per box corner instead of one.
   const auto& pairs = scene_->collision.pairs();
   const auto& robotShapes = scene_->collision.robotShapes();
   const auto& environmentShapes = scene_->collision.environmentShapes();
-  kinematics::forwardKinematics(model, data_, q0_);
   pairRow_.assign(pairs.size(), -1);
   cornerPairs_.clear();
   collisionRow_ = inequalities;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     const collision::CollisionPair& pair = pairs[p];
     const collision::RobotShape& a = robotShapes[pair.shapeA];
+    if (!pair.environment && std::isfinite(reachDistance_)) {
+      const collision::RobotShape& b = robotShapes[pair.shapeB];
+      collision::DistanceResult distance;
+      collision::computeDistance(a.shape, data_.worldFromBody[a.body] * a.bodyFromShape, b.shape,
+                                 data_.worldFromBody[b.body] * b.bodyFromShape, distance);
+      if (distance.distance > reachDistance_) continue;
+    }
     if (pair.environment) {
       bool resting = false;
       for (const ContactLayout& layout : contacts_) {

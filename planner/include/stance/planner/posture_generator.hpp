@@ -44,9 +44,10 @@ struct PostureSettings {
   double environmentMargin = 0.01;    // epsilon_ik of eq. 4 (m)
   double selfMargin = 0.005;          // epsilon_ij of eq. 3 (m)
   double activationDistance = 0.06;   // pairs farther than this are not constraints (m)
-  // Environment pairs farther apart than this in the start posture get no NLP row
-  // (m); if the re-check then finds a collision, the generator solves again with
-  // every pair. Infinity: every pair always.
+  // Collision pairs farther apart than this in the start posture, and edges of a
+  // contact's surface polygon farther inside it, get no NLP row (m); if the re-check
+  // then finds a collision or a contact outside its surface, the generator solves
+  // again with every row. Infinity: every row always.
   double reachDistance = 0.5;
   double contactInset = 0.0;          // robot polygon vertices this far inside the surface (m)
   double referenceWeight = 1.0;       // weight of 1/2 |q (-) q_ref|^2 in the criterion
