@@ -58,7 +58,10 @@ TEST(ContactPlanner, WalksOnFlatGroundAndEveryNodeVerifies) {
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenario, PlansAndEveryNodeVerifies) {
-  const Scenario s = scenario(GetParam());
+  Scenario s = scenario(GetParam());
+  // The search is deterministic: bound it by nodes, not by the speed of the build
+  // (the sanitizer build is about ten times slower).
+  s.planner.maxSeconds = 1e6;
   const Plan plan = planContacts(s);
   verifyPlan(s, plan);
   const ContactSet& last = plan.nodes.back().contacts;
