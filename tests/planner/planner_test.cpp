@@ -50,6 +50,7 @@ TEST(ContactPlanner, WalksOnFlatGroundAndEveryNodeVerifies) {
   const Scenario s = scenario("default");
   const Plan plan = planContacts(s);
   verifyPlan(s, plan);
+  if (HasFatalFailure()) return;
   // The goal: the waist in the goal region with both feet down.
   EXPECT_GE(plan.nodes.back().q[0], 1.1);
 }
@@ -64,6 +65,7 @@ TEST_P(ShippedScenario, PlansAndEveryNodeVerifies) {
   s.planner.maxSeconds = 1e6;
   const Plan plan = planContacts(s);
   verifyPlan(s, plan);
+  if (HasFatalFailure()) return;
   const ContactSet& last = plan.nodes.back().contacts;
   if (!s.end.goalContacts.empty()) {
     EXPECT_EQ(sharedContacts(last, s.end.goalContacts), static_cast<int>(last.size()));
