@@ -16,3 +16,8 @@ foreach(module IN LISTS STANCE_BUILT_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The posture generator's benchmark (label `posture`, built with the planner).
+if(TARGET stance_planner)
+  add_subdirectory(posture)
+endif()
