@@ -11,6 +11,13 @@ MujocoPeer& peer() {
   return instance;
 }
 
+// Body poses only: the state mj_comPos starts from.
+void preparePoses(int k) {
+  MujocoPeer& p = peer();
+  p.setConfiguration(k);
+  mj_kinematics(p.model(), p.data());
+}
+
 // Before any Jacobian or CoM query MuJoCo needs mj_kinematics and mj_comPos.
 void prepareSmoothState(int k) {
   MujocoPeer& p = peer();
@@ -37,10 +44,7 @@ void JointJacobiansMujoco(benchmark::State& state) {
   MujocoPeer& p = peer();
   runWithPreparedState(
       state,
-      [&](int k) {
-        p.setConfiguration(k);
-        mj_kinematics(p.model(), p.data());
-      },
+      preparePoses,
       [&] {
         mj_comPos(p.model(), p.data());
         benchmark::DoNotOptimize(p.data()->cdof);
@@ -68,10 +72,7 @@ void CenterOfMassMujoco(benchmark::State& state) {
   MujocoPeer& p = peer();
   runWithPreparedState(
       state,
-      [&](int k) {
-        p.setConfiguration(k);
-        mj_kinematics(p.model(), p.data());
-      },
+      preparePoses,
       [&] {
         mj_comPos(p.model(), p.data());
         benchmark::DoNotOptimize(p.data()->subtree_com);
