@@ -34,9 +34,15 @@ const std::vector<PostureInstance>& instances() {
   return all;
 }
 
-// entry -> solver -> (solved, feasible instances tried)
-std::map<std::string, std::map<std::string, std::pair<int, int>>>& table() {
-  static std::map<std::string, std::map<std::string, std::pair<int, int>>> t;
+// One catalogue entry's attempts by one solver.
+struct Cell {
+  int solved = 0, tried = 0;  // feasible instances
+  std::vector<double> milliseconds, iterations;
+  std::vector<std::string> failures;  // "perturbation k: message", feasible instances only
+};
+// entry -> solver -> cell
+std::map<std::string, std::map<std::string, Cell>>& table() {
+  static std::map<std::string, std::map<std::string, Cell>> t;
   return t;
 }
 
@@ -87,10 +93,14 @@ void runCatalogue(benchmark::State& state, const std::string& solver, bool peer,
       const PostureAttempt attempt = solve(instance);
       all.add(instance, attempt);
       if (inSubset) subset.add(instance, attempt);
+      Cell& cell = table()[instance.entry][solver];
+      cell.milliseconds.push_back(1e3 * attempt.seconds);
+      cell.iterations.push_back(attempt.iterations);
       if (!instance.feasible) continue;
-      auto& cell = table()[instance.entry][solver];
-      cell.first += attempt.solved;
-      cell.second += 1;
+      cell.solved += attempt.solved;
+      cell.tried += 1;
+      if (!attempt.solved && !attempt.failure.empty())
+        cell.failures.push_back("start " + std::to_string(instance.perturbation) + ": " + attempt.failure);
     }
   }
   all.report(state, "");
@@ -125,20 +135,29 @@ void printTable() {
       if (std::find(solvers.begin(), solvers.end(), solver) == solvers.end()) solvers.push_back(solver);
     }
   }
-  std::printf("\nsolved / feasible instances per catalogue entry\n%-28s", "entry");
-  for (const std::string& s : solvers) std::printf(" %8s", s.c_str());
+  std::printf("\nper catalogue entry and solver: solved / feasible instances, median ms, median iterations\n%-28s",
+              "entry");
+  for (const std::string& s : solvers) std::printf(" %24s", s.c_str());
   std::printf("\n");
   for (const auto& [entry, row] : table()) {
     std::printf("%-28s", entry.c_str());
     for (const std::string& s : solvers) {
       const auto it = row.find(s);
       if (it == row.end()) {
-        std::printf(" %8s", "-");
+        std::printf(" %24s", "-");
       } else {
-        std::printf(" %5d/%-2d", it->second.first, it->second.second);
+        const Cell& c = it->second;
+        std::printf(" %5d/%-2d %8.2f ms %5.0f it", c.solved, c.tried, quantile(c.milliseconds, 0.5),
+                    quantile(c.iterations, 0.5));
       }
     }
     std::printf("\n");
+  }
+  std::printf("\nfailures of feasible instances\n");
+  for (const auto& [entry, row] : table()) {
+    for (const auto& [solver, cell] : row) {
+      for (const std::string& f : cell.failures) std::printf("%-28s %-8s %s\n", entry.c_str(), solver.c_str(), f.c_str());
+    }
   }
 }
 

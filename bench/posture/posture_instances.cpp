@@ -62,7 +62,8 @@ PostureAttempt solveWithGenerator(planner::PostureGenerator& generator, const Po
   const auto begin = Clock::now();
   const planner::PostureResult& result = generator.generate(instance.request);
   const double seconds = std::chrono::duration<double>(Clock::now() - begin).count();
-  return {result.status == planner::PostureStatus::Solved, seconds, result.solve.iterations};
+  const bool solved = result.status == planner::PostureStatus::Solved;
+  return {solved, seconds, result.solve.iterations, solved ? std::string() : result.message + "; worst: " + result.violations.worst};
 }
 
 PostureAttempt solveWithPeer(SolverAdapter& peer, planner::PostureProblem& problem, const planner::Scene& scene,

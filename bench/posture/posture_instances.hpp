@@ -29,6 +29,7 @@ struct PostureAttempt {
   bool solved = false;
   double seconds = 0.0;
   int iterations = 0;
+  std::string failure;  // why a feasible instance was not solved (the generator's message)
 };
 
 // The posture generator (stance SQP, with its staged retry).
