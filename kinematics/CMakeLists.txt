@@ -9,6 +9,7 @@ stance_add_module(kinematics
     src/jacobians.cpp
     src/center_of_mass.cpp
     src/configuration.cpp
+    src/reach.cpp
     src/urdf_loader.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS urdfdom::urdfdom_model)

@@ -11,6 +11,7 @@ stance_add_module(planner
     src/task.cpp
     src/posture_problem.cpp
     src/posture_check.cpp
+    src/reach_check.cpp
     src/posture_generator.cpp
     src/potential.cpp
     src/worker_pool.cpp

@@ -4,7 +4,7 @@
 // first kPeerPerturbations starts of each entry, and stance's subset_* counters are
 // measured on exactly those instances for the comparison. Counters: the
 // success rate over feasible instances, infeasible instances wrongly "solved",
-// median and p95 time per solve (all instances, and the planner-shaped transitions
+// median and p95 thread CPU time per solve (all instances, and the planner-shaped transitions
 // alone). After the run, a table per catalogue entry and solver.
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 #include "posture_instances.hpp"
 
-#include <chrono>
+#include <ctime>
 #include <random>
 
 #include "posture_problem.hpp"
@@ -8,7 +8,13 @@
 namespace stance::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Per-solve times are the thread's CPU time: the machine is shared, and wall time
+// would count other processes' turns on the core.
+double threadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 Eigen::VectorXd perturbed(const kinematics::Model& model, const Eigen::VectorXd& q, std::mt19937_64& random) {
   std::normal_distribution<double> joint(0.0, 0.05), position(0.0, 0.02), angle(0.0, 0.03);
@@ -59,16 +65,16 @@ std::vector<PostureInstance> makePostureInstances(const planner::Scene& scene, i
 }
 
 PostureAttempt solveWithGenerator(planner::PostureGenerator& generator, const PostureInstance& instance) {
-  const auto begin = Clock::now();
+  const double begin = threadSeconds();
   const planner::PostureResult& result = generator.generate(instance.request);
-  const double seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+  const double seconds = threadSeconds() - begin;
   const bool solved = result.status == planner::PostureStatus::Solved;
   return {solved, seconds, result.solve.iterations, solved ? std::string() : result.message + "; worst: " + result.violations.worst};
 }
 
 PostureAttempt solveWithPeer(SolverAdapter& peer, planner::PostureProblem& problem, const planner::Scene& scene,
                              const planner::PostureSettings& settings, const PostureInstance& instance) {
-  const auto begin = Clock::now();
+  const double begin = threadSeconds();
   std::string message;
   PostureAttempt attempt;
   if (!problem.configure(instance.request, message)) return attempt;
@@ -89,7 +95,7 @@ PostureAttempt solveWithPeer(SolverAdapter& peer, planner::PostureProblem& probl
       attempt.solved = accepted(problem, scene, settings, instance.request, outcome.x);
     }
   }
-  attempt.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+  attempt.seconds = threadSeconds() - begin;
   return attempt;
 }
 

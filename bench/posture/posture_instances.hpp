@@ -27,7 +27,7 @@ std::vector<PostureInstance> makePostureInstances(const planner::Scene& scene, i
 
 struct PostureAttempt {
   bool solved = false;
-  double seconds = 0.0;
+  double seconds = 0.0;  // thread CPU time
   int iterations = 0;
   std::string failure;  // why a feasible instance was not solved (the generator's message)
 };

@@ -47,18 +47,6 @@ bool tooClose(const ContactSet& a, const ContactSet& b, double distance) {
   return true;
 }
 
-// Distance from a point to an environment surface polygon (its bounding rectangle).
-double distanceToSurface(const EnvironmentSurface& s, const Vector3& point) {
-  const Vector3 local = s.worldFromSurface.actInverse(point);
-  Vector2 lo = s.polygon.front(), hi = s.polygon.front();
-  for (const Vector2& v : s.polygon) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const Vector2 clamped = local.head<2>().cwiseMax(lo).cwiseMin(hi);
-  return std::hypot((local.head<2>() - clamped).norm(), local.z());
-}
-
 bool reachedGoal(const Scenario& scenario, const TreeNode& node, const kinematics::Data& data) {
   const EndCondition& end = scenario.end;
   if (!end.goalContacts.empty() && !sameSurfaceSet(end.goalContacts, node.contacts)) return false;
@@ -173,7 +161,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       }
       const Vector3 at = kinematics::frameTransform(model, data, robot.surfaces[rs].frame).translation;
       for (int es : scenario.candidateEnvironmentSurfaces) {
-        if (distanceToSurface(environment.surfaces()[es], at) > kReach) continue;
+        if (environment.surfaces()[es].distanceTo(at) > kReach) continue;
         ContactSet more = father.contacts;
         Contact added;
         added.robotSurface = rs;

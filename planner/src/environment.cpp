@@ -1,5 +1,6 @@
 #include "stance/planner/environment.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "polygon.hpp"
@@ -73,6 +74,11 @@ int Environment::addBoxFaceSurface(const std::string& surfaceName, const std::st
       box.worldFromObject * Transform(boxFromFace, (normal.cwiseAbs().array() * half.array()).matrix().norm() * normal);
   surface.polygon = {{hx, -hy}, {hx, hy}, {-hx, hy}, {-hx, -hy}};
   return addSurface(std::move(surface));
+}
+
+double EnvironmentSurface::distanceTo(const Vector3& point) const {
+  const Vector3 local = worldFromSurface.actInverse(point);
+  return std::hypot(detail::distanceToConvexPolygon(polygon, local.head<2>()), local.z());
 }
 
 int Environment::addSurface(EnvironmentSurface surface) {

@@ -45,4 +45,16 @@ double signedDistanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon
   return worst;
 }
 
+double distanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  if (signedDistanceToConvexPolygon(polygon, p) <= 0.0) return 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d edge = polygon[(i + 1) % polygon.size()] - a;
+    const double t = std::clamp(edge.dot(p - a) / std::max(edge.squaredNorm(), 1e-300), 0.0, 1.0);
+    nearest = std::min(nearest, (a + t * edge - p).norm());
+  }
+  return nearest;
+}
+
 }  // namespace stance::planner::detail

@@ -12,5 +12,7 @@ Eigen::Vector2d polygonCentroid(const std::vector<Eigen::Vector2d>& polygon);
 // Signed distance from a point to the boundary of a convex CCW polygon, negative
 // inside (the largest of the edge-line distances).
 double signedDistanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+// Euclidean distance from a point to a convex CCW polygon, 0 inside.
+double distanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 
 }  // namespace stance::planner::detail

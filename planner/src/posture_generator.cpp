@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "posture_problem.hpp"
+#include "reach_check.hpp"
 #include "stance/planner/posture_check.hpp"
 
 namespace stance::planner {
@@ -63,6 +64,13 @@ void PostureGenerator::solve(const PostureRequest& request) {
   if (!problem_->configure(request, message)) {
     result_.status = PostureStatus::InvalidRequest;
     result_.message = message;
+    return;
+  }
+  // Metres of slack over the exact reach bound: the re-check's contact tolerance.
+  const std::string conflict = detail::reachConflict(*scene_, request.contacts, 1e-3);
+  if (!conflict.empty()) {
+    result_.status = PostureStatus::Infeasible;
+    result_.message = "out of reach: " + conflict;
     return;
   }
   const int n = problem_->dimensions().variables;

@@ -8,6 +8,7 @@ stance_add_test(kinematics_tests LABEL kinematics
     jacobian_test.cpp
     center_of_mass_test.cpp
     configuration_test.cpp
+    reach_test.cpp
     urdf_loader_test.cpp
     allocation_test.cpp
   DEPS stance::kinematics urdfdom::urdfdom_model)

@@ -259,6 +259,9 @@ inline std::vector<CatalogueEntry> postureCatalogue() {
   }
   all.push_back(makeEntry("hand_on_far_table", {{"r_sole", "floor"}, {"l_sole", "floor"}, {"r_palm", "far_table"}},
                           halfSittingAt(0, 0, h), false, true));
+  // Within reach but without equilibrium: the wall can only push, never hold up.
+  all.push_back(makeEntry("feet_on_the_wall", {{"r_sole", "wall_face"}, {"l_sole", "wall_face"}},
+                          halfSittingAt(0, 2.0, h), false));
   all.push_back(makeEntry("feet_two_metres_apart", {{"r_sole", "floor"}, {"l_sole", "far_step"}},
                           halfSittingAt(0, 0, h), false, true));
   return all;

@@ -22,7 +22,7 @@ TEST_P(PostureCatalogueTest, SolvesFeasibleAndRefusesInfeasible) {
             << " " << result.violations.maximum() << "] | "
             << result.solve.briefReport() << "\n";
   if (!entry.feasible) {
-    EXPECT_NE(result.status, PostureStatus::Solved);
+    EXPECT_EQ(result.status, PostureStatus::Infeasible) << result.message;
     return;
   }
   if (!entry.knownIssue.empty() && result.status != PostureStatus::Solved) GTEST_SKIP() << entry.knownIssue;

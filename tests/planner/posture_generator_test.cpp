@@ -40,6 +40,26 @@ TEST(PostureGenerator, RejectsInvalidRequests) {
   EXPECT_EQ(generator.generate(request).status, PostureStatus::InvalidRequest);  // NaN
 }
 
+// A table 3 m from a fixed foot is beyond any stretch of the leg-torso-arm chain: the
+// reach bound refuses it before the solver runs.
+TEST(PostureGenerator, RefusesContactsOutOfReachWithoutSolving) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  PostureGenerator generator(scene);
+  PostureRequest request;
+  request.start = halfSittingAt(0, 0, 0.6487);
+  request.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "r_palm", "far_table")};
+  Contact& foot = request.contacts[0];
+  foot.fixed = true;
+  foot.worldFromRobotSurface = Transform(Vector3(1.0, -1.0, -1.0).asDiagonal().toDenseMatrix(), Vector3(0.0, -0.1, 0.0));
+  const PostureResult& result = generator.generate(request);
+  EXPECT_EQ(result.status, PostureStatus::Infeasible);
+  EXPECT_NE(result.message.find("out of reach: 'r_sole' and 'r_palm'"), std::string::npos) << result.message;
+  EXPECT_EQ(result.solves, 0);
+  // The same hand on the near table is within reach: the solver runs.
+  request.contacts[1] = contact(scene, "r_palm", "table");
+  EXPECT_EQ(generator.generate(request).message.find("out of reach"), std::string::npos);
+}
+
 TEST(PostureGenerator, BoxFacesHaveOutwardNormals) {
   Environment env;
   env.addBox("b", Transform(Matrix3::Identity(), Vector3(1, 2, 3)), Vector3(0.2, 0.4, 0.6));

@@ -5,5 +5,6 @@
 #include "stance/kinematics/forward_kinematics.hpp"
 #include "stance/kinematics/jacobians.hpp"
 #include "stance/kinematics/model.hpp"
+#include "stance/kinematics/reach.hpp"
 #include "stance/kinematics/spatial.hpp"
 #include "stance/kinematics/urdf_loader.hpp"

@@ -27,6 +27,8 @@ struct EnvironmentSurface {
   double friction = 0.7;  // Coulomb coefficient used by the equilibrium constraints
 
   Vector3 normal() const { return worldFromSurface.rotation.col(2); }
+  // Euclidean distance from a world point to the polygon (0 on it).
+  double distanceTo(const Vector3& point) const;
 };
 
 // Faces of a box, named by their outward normal in the box frame.

@@ -1,0 +1,21 @@
+#pragma once
+// Configuration-independent reach: an upper bound, over every configuration within
+// the joint limits, on the distance between two points fixed on two bodies.
+//
+// The bound follows the tree path between the bodies. A revolute or continuous
+// joint's origin is fixed in both its parent and its child, so consecutive origins on
+// the path are a constant distance apart; a prismatic joint adds its largest travel.
+// The triangle inequality along the path gives the bound, which is reached when the
+// chain can be stretched straight. The planner uses it to reject contact sets whose
+// surfaces are farther apart than the robot can span, before any solve.
+#include "stance/kinematics/model.hpp"
+
+namespace stance::kinematics {
+
+// Upper bound on |p_a(q) - p_b(q)| for pointInA fixed in bodyA's frame and pointInB
+// in bodyB's; the free-flyer's own motion does not matter (it moves both points).
+// Infinity when a prismatic joint on the path is unbounded.
+double maximumPointDistance(const Model& model, Index bodyA, const Vector3& pointInA, Index bodyB,
+                            const Vector3& pointInB);
+
+}  // namespace stance::kinematics
