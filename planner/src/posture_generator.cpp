@@ -23,9 +23,9 @@ const char* toString(PostureStatus status) {
 sqp::Settings PostureSettings::defaultSolverSettings() {
   sqp::Settings s;
   s.maxIterations = 150;
-  s.optimalityTolerance = 1e-5;
+  s.optimalityTolerance = 1e-4;
   s.feasibilityTolerance = 1e-8;
-  s.complementarityTolerance = 1e-5;
+  s.complementarityTolerance = 1e-4;
   return s;
 }
 

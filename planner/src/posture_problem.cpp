@@ -5,13 +5,14 @@
 #include <limits>
 #include <numbers>
 
+#include "stereographic.hpp"
+
 namespace stance::planner {
 namespace {
 
 constexpr double kGravity = 9.81;
 // n_r . n_e <= kAwayFromPole keeps the alignment rows away from their pole n_r = +n_e.
 constexpr double kAwayFromPole = 0.5;
-constexpr double kPoleGuard = 1e-3;
 // Softness of the box-corner soft minimum (m): at most tau log 8 = 4 mm conservative.
 constexpr double kCornerSoftness = 0.002;
 
@@ -307,29 +308,16 @@ void PostureProblem::addContactRows(const ContactLayout& c, bool derivatives, sq
     }
     return;
   }
-  // Free contact: normals opposed, the reference point on the plane, every robot
-  // vertex inside the surface polygon. Opposition is written through the
-  // stereographic projection of n_r from the pole +n_e,
-  //   g_k = (n_r . t_k) / (1 - n_r . n_e),  k = 1, 2,
-  // which is zero only at n_r = -n_e and has a full-rank Jacobian on the whole
-  // sphere but the pole. The plain n_r . t_k = 0 also vanishes at n_r = +n_e and its
-  // gradient is zero wherever n_r is along t_k (a palm facing sideways at the
-  // start): the QP then sees no way to turn the surface.
+  // Free contact: normals opposed (stereographic.hpp: from the pole +n_e), the
+  // reference point on the plane, every robot vertex inside the surface polygon.
   const Transform& env = c.environment->worldFromSurface;
   const Vector3 centre = surface.act(onSurface(c.robot->centre));
   const Vector3 envNormal = env.rotation.col(2);
   const double along = normal.dot(envNormal);
-  const double denominator = std::max(1.0 - along, kPoleGuard);
   for (int k = 0; k < 2; ++k) {
-    const Vector3 tangent = env.rotation.col(k);
-    const double across = normal.dot(tangent);
-    out.equalities[e + k] = across / denominator;
-    if (derivatives) {
-      // d(n.t) = (n x t).w, d(n.n_e) = (n x n_e).w
-      const Vector3 direction =
-          normal.cross(tangent) / denominator + (across / (denominator * denominator)) * normal.cross(envNormal);
-      kinematics::addAngularJacobianProjection(model, data_, c.body, direction, 1.0, eqRow(e + k));
-    }
+    const detail::StereographicRow row = detail::stereographicRow(normal, envNormal, env.rotation.col(k));
+    out.equalities[e + k] = row.value;
+    if (derivatives) kinematics::addAngularJacobianProjection(model, data_, c.body, row.angular, 1.0, eqRow(e + k));
   }
   out.equalities[e + 2] = envNormal.dot(centre - env.translation);
   if (derivatives) kinematics::addPointJacobianProjection(model, data_, c.body, centre, envNormal, 1.0, eqRow(e + 2));

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "stereographic.hpp"
+
 namespace stance::planner {
 namespace {
 
@@ -22,11 +24,12 @@ class KeepAxisVertical final : public Task {
     const Vector3 n = data.worldFromBody[frame.body].rotation * (frame.bodyFromFrame.rotation * tool_.axis);
     Matrix3X& angular = *context.scratchA;
     kinematics::angularJacobian(model, data, frame.body, angular);
-    // d(n.e)/dv = (n x e)' J_w, since dn = w x n.
+    // n.i = n.j = 0 of eq. 10 in stereographic form from the pole -k (stereographic.hpp):
+    // a glass lying along i at the start still gets a gradient that raises it.
     for (int i = 0; i < 2; ++i) {
-      const Vector3 e = Vector3::Unit(i);
-      g[i] = n.dot(e);
-      gRows.row(i) = n.cross(e).transpose() * angular;
+      const detail::StereographicRow row = detail::stereographicRow(n, -Vector3::UnitZ(), Vector3::Unit(i));
+      g[i] = row.value;
+      gRows.row(i) = row.angular.transpose() * angular;
     }
     h[0] = minimumUp_ - n.z();
     hRows.row(0) = -n.cross(Vector3::UnitZ()).transpose() * angular;

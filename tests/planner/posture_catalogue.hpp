@@ -217,6 +217,8 @@ inline std::vector<CatalogueEntry> postureCatalogue() {
     if (e.name == "four_legged") {
       // The hand holding the glass stays off the floor: a tripod. (Its palm on the
       // floor would repeat the glass rows: the palm's normal is the glass axis.)
+      // The start keeps the arm down the crawl: the glass lies along the forearm and
+      // must be raised (the stereographic rows of the task give it a gradient).
       withGlass.contacts = {{"r_knee", "floor"}, {"l_knee", "floor"}, {"l_palm", "floor"}};
     } else {
       withGlass.start = withGlassForward(e.start);  // the forearm-forward start of the scenarios
@@ -250,9 +252,6 @@ inline std::vector<CatalogueEntry> postureCatalogue() {
   transition("add_r_palm_on_table", "hand_on_table",
              {{"r_sole", "floor"}, {"l_sole", "floor"}, {"l_palm", "table"}, {"r_palm", "table"}}, false);
   for (CatalogueEntry& e : all) {
-    if (e.name == "four_legged_glass") {
-      e.knownIssue = "tripod (knees + left palm): restoration stalls from the crawling start (1/10 perturbed starts solve)";
-    }
     if (e.name == "four_legged_remove_r_palm") {
       e.knownIssue = "lifting the right hand off the floor: iteration limit from the unperturbed parent (9/10 perturbed solve)";
     }
