@@ -29,6 +29,13 @@ sqp::Settings PostureSettings::defaultSolverSettings() {
   return s;
 }
 
+PostureSettings PostureSettings::forPlanning() {
+  PostureSettings s;
+  s.solver.maxIterations = 60;
+  s.iterationBudget = 100;
+  return s;
+}
+
 PostureGenerator::PostureGenerator(const Scene& scene, PostureSettings settings)
     : scene_(&scene),
       settings_(std::move(settings)),
@@ -40,8 +47,9 @@ PostureGenerator::PostureGenerator(PostureGenerator&&) noexcept = default;
 PostureGenerator& PostureGenerator::operator=(PostureGenerator&&) noexcept = default;
 
 const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
+  budgetLeft_ = settings_.iterationBudget;
   solve(request);
-  if (result_.status == PostureStatus::Failed &&
+  if (result_.status == PostureStatus::Failed && budgetLeft_ > 0 &&
       std::max(result_.violations.collision, result_.violations.contact) > settings_.checkTolerance &&
       std::isfinite(settings_.reachDistance)) {
     // A pair or polygon edge left out for being out of reach came into reach: every
@@ -56,6 +64,13 @@ const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
     result_.solves += solves;
   }
   return result_;
+}
+
+const sqp::Result& PostureGenerator::budgetedSolve(const Eigen::VectorXd& x0) {
+  solver_.settings().maxIterations = std::min(settings_.solver.maxIterations, std::max(budgetLeft_, 1));
+  const sqp::Result& r = solver_.solve(*problem_, x0);
+  budgetLeft_ -= std::max(r.iterations, 1);
+  return r;
 }
 
 void PostureGenerator::solve(const PostureRequest& request) {
@@ -77,22 +92,26 @@ void PostureGenerator::solve(const PostureRequest& request) {
   Eigen::VectorXd x0(n);
   problem_->initialPoint(x0);
   problem_->setCollisionsEnabled(true);
-  result_.solve = solver_.solve(*problem_, x0);
+  result_.solve = budgetedSolve(x0);
   result_.solves = 1;
-  if (result_.solve.status != sqp::Status::Converged && settings_.stagedRetry) {
+  if (result_.solve.status != sqp::Status::Converged && settings_.stagedRetry && budgetLeft_ > 0) {
     // Homotopy: from a start far from the contacts, collision rows (and their
     // penetration gradients) steer the first iterations into local traps. Reach the
     // contacts, stability and tasks first, then restore the margins from there.
     double seconds = result_.solve.seconds;
     int iterations = result_.solve.iterations;
     problem_->setCollisionsEnabled(false);
-    const sqp::Result& relaxed = solver_.solve(*problem_, x0);
+    const sqp::Result& relaxed = budgetedSolve(x0);
     seconds += relaxed.seconds;
     iterations += relaxed.iterations;
     problem_->setCollisionsEnabled(true);
-    if (relaxed.status == sqp::Status::Converged) {
+    if (relaxed.status == sqp::Status::Converged && budgetLeft_ <= 0) {
+      result_.solve = relaxed;  // no iterations left to restore the margins
+      result_.solve.status = sqp::Status::IterationLimit;
+      result_.solves = 2;
+    } else if (relaxed.status == sqp::Status::Converged) {
       const Eigen::VectorXd x1 = relaxed.x;
-      result_.solve = solver_.solve(*problem_, x1);
+      result_.solve = budgetedSolve(x1);
       result_.solves = 3;
     } else {
       result_.solve = relaxed;  // infeasible even without collisions

@@ -465,8 +465,8 @@ class ScenarioReader {
     requireKeys(node, "posture",
                 {"environment_margin", "self_margin", "activation_distance", "contact_inset", "reference_weight",
                  "force_regularization", "stability", "friction_pyramid_sides", "root_rotation_bound",
-                 "check_tolerance", "solver"});
-    PostureSettings p;
+                 "check_tolerance", "iteration_budget", "solver"});
+    PostureSettings p = PostureSettings::forPlanning();
     auto set = [&](const char* key, double& out, bool strictlyPositive) {
       if (const YAML::Node value = node[key]) {
         const std::string element = std::string("posture.") + key;
@@ -490,6 +490,9 @@ class ScenarioReader {
       else if (value == "support_polygon") p.stability = StabilityModel::SupportPolygon;
       else if (value == "friction_cones") p.stability = StabilityModel::FrictionCones;
       else in_.fail(stability, "posture.stability", "one of automatic, support_polygon, friction_cones, got '" + value + "'");
+    }
+    if (node["iteration_budget"]) {
+      p.iterationBudget = integerAtLeast(node["iteration_budget"], "posture.iteration_budget", 1);
     }
     if (node["friction_pyramid_sides"]) {
       p.frictionPyramidSides = integerAtLeast(node["friction_pyramid_sides"], "posture.friction_pyramid_sides", 3);

@@ -59,9 +59,17 @@ struct PostureSettings {
   // When the direct solve fails: solve without collision rows, then with them from
   // there (see PostureGenerator::generate).
   bool stagedRetry = true;
+  // SQP iterations one generate() may spend over all its solves (the retries
+  // included): a set the solver cannot settle quickly is, for the planner, as good
+  // as infeasible, and the retries of hopeless sets dominated planning time.
+  int iterationBudget = 300;
   sqp::Settings solver = defaultSolverSettings();
 
   static sqp::Settings defaultSolverSettings();
+  // The planner's defaults: sons start from their father's witness posture, and one
+  // the solver cannot settle within 60 iterations (100 over all retries) is dropped;
+  // the father gets other sons. The catalogue's far starts need the general defaults.
+  static PostureSettings forPlanning();
 };
 
 struct PostureRequest {
@@ -123,12 +131,15 @@ class PostureGenerator {
 
  private:
   void solve(const PostureRequest& request);  // one configuration of the NLP, with the staged retry
+  // One SQP solve within what is left of the iteration budget.
+  const sqp::Result& budgetedSolve(const Eigen::VectorXd& x0);
 
   const Scene* scene_;
   PostureSettings settings_;
   std::unique_ptr<PostureProblem> problem_;
   sqp::Solver solver_;
   PostureResult result_;
+  int budgetLeft_ = 0;
 };
 
 }  // namespace stance::planner

@@ -63,7 +63,7 @@ struct Scenario {
   PotentialSettings potential;
   EndCondition end;
   PlannerSettings planner;
-  PostureSettings posture;
+  PostureSettings posture = PostureSettings::forPlanning();
 };
 
 // Throws std::runtime_error "<file>:<line>:<column>: <field>: expected ...".
