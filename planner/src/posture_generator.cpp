@@ -98,23 +98,21 @@ void PostureGenerator::solve(const PostureRequest& request) {
     // Homotopy: from a start far from the contacts, collision rows (and their
     // penetration gradients) steer the first iterations into local traps. Reach the
     // contacts, stability and tasks first, then restore the margins from there.
+    // The effort of the solves before the last, added to the last one's result.
     double seconds = result_.solve.seconds;
     int iterations = result_.solve.iterations;
     problem_->setCollisionsEnabled(false);
     const sqp::Result& relaxed = budgetedSolve(x0);
-    seconds += relaxed.seconds;
-    iterations += relaxed.iterations;
     problem_->setCollisionsEnabled(true);
-    if (relaxed.status == sqp::Status::Converged && budgetLeft_ <= 0) {
-      result_.solve = relaxed;  // no iterations left to restore the margins
-      result_.solve.status = sqp::Status::IterationLimit;
-      result_.solves = 2;
-    } else if (relaxed.status == sqp::Status::Converged) {
+    if (relaxed.status == sqp::Status::Converged && budgetLeft_ > 0) {
+      seconds += relaxed.seconds;
+      iterations += relaxed.iterations;
       const Eigen::VectorXd x1 = relaxed.x;
       result_.solve = budgetedSolve(x1);
       result_.solves = 3;
     } else {
-      result_.solve = relaxed;  // infeasible even without collisions
+      result_.solve = relaxed;  // infeasible even without collisions, or no budget left
+      if (relaxed.status == sqp::Status::Converged) result_.solve.status = sqp::Status::IterationLimit;
       result_.solves = 2;
     }
     result_.solve.seconds += seconds;

@@ -60,6 +60,24 @@ TEST(PostureGenerator, RefusesContactsOutOfReachWithoutSolving) {
   EXPECT_EQ(generator.generate(request).message.find("out of reach"), std::string::npos);
 }
 
+// A hopeless set (the wall cannot hold the robot up) costs at most the budget, over
+// the direct solve and every retry.
+TEST(PostureGenerator, SpendsAtMostTheIterationBudget) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  for (const int budget : {1, 7, 40}) {
+    PostureSettings settings;
+    settings.iterationBudget = budget;
+    PostureGenerator generator(scene, settings);
+    PostureRequest request;
+    request.start = halfSittingAt(0, 2.0, 0.6487);
+    request.contacts = {contact(scene, "r_sole", "wall_face"), contact(scene, "l_sole", "wall_face")};
+    const PostureResult& result = generator.generate(request);
+    EXPECT_NE(result.status, PostureStatus::Solved);
+    EXPECT_LE(result.solve.iterations, budget) << result.solve.briefReport();
+    EXPECT_GE(result.solves, 1);
+  }
+}
+
 TEST(PostureGenerator, BoxFacesHaveOutwardNormals) {
   Environment env;
   env.addBox("b", Transform(Matrix3::Identity(), Vector3(1, 2, 3)), Vector3(0.2, 0.4, 0.6));

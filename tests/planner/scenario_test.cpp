@@ -85,11 +85,14 @@ TEST(ScenarioLoader, MinimalScenarioValuesAndDefaults) {
   EXPECT_DOUBLE_EQ(top.friction, 0.6);
   EXPECT_NEAR(top.polygon[1].x(), 0.19, 1e-12);  // half of 0.4 minus the 0.01 inset
   EXPECT_NEAR(top.polygon[1].y(), 0.29, 1e-12);
-  // Defaults: all surfaces are candidates; planner and posture settings untouched.
+  // Defaults: all surfaces are candidates; planner and posture settings untouched...
   EXPECT_EQ(s.candidateRobotSurfaces.size(), s.robot->surfaces.size());
   EXPECT_EQ(s.candidateEnvironmentSurfaces.size(), 2u);
   EXPECT_EQ(s.planner.maxNodes, PlannerSettings{}.maxNodes);
   EXPECT_EQ(s.posture.environmentMargin, PostureSettings{}.environmentMargin);
+  // ...except the solver's effort per son: the planner's defaults.
+  EXPECT_EQ(s.posture.solver.maxIterations, PostureSettings::forPlanning().solver.maxIterations);
+  EXPECT_EQ(s.posture.iterationBudget, PostureSettings::forPlanning().iterationBudget);
   EXPECT_TRUE(s.tasks.empty());
   // The guide's second posture: root moved and turned by yaw 0.1 about +z.
   ASSERT_EQ(s.guide.size(), 2u);
