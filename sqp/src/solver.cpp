@@ -170,7 +170,10 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
                                  relaxedInequalityRows_,  relaxedInequalityLower_,
                                  relaxedInequalityUpper_, relaxedLower_,
                                  relaxedUpper_};
-  const QpResult& r = relaxedQp_.solve(relaxedProblem, false);
+  // Restoration steps follow each other: the previous relaxed active set is the
+  // best guess for the next one.
+  const QpResult& r = relaxedQp_.solve(relaxedProblem, relaxedWarm_);
+  relaxedWarm_ = r.status == QpStatus::Solved;
   result_.qpIterations += r.iterations;
   relaxed = true;
   relaxation = r.status == QpStatus::Solved ? std::clamp(r.x[n], 0.0, 1.0) : 0.0;
@@ -300,7 +303,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   r.equalityMultipliers.setZero();
   r.inequalityMultipliers.setZero();
   r.boundMultipliers.setZero();
-  qpWarm_ = false;
+  qpWarm_ = relaxedWarm_ = false;
   resetHessian(1.0);
   auto elapsed = [&] {
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -340,7 +343,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
       if (!freshHessian) {  // a worn model can make the QP fail: retry once from identity
         resetHessian(1.0);
         freshHessian = true;
-        qpWarm_ = false;
+        qpWarm_ = relaxedWarm_ = false;
         --r.iterations;
         continue;
       }

@@ -127,7 +127,7 @@ class Solver {
   int historyCount_ = 0, historyNext_ = 0;
   double memoryScale_ = 1.0;
   bool hessianScaled_ = false;
-  bool qpWarm_ = false;
+  bool qpWarm_ = false, relaxedWarm_ = false;
 };
 
 }  // namespace stance::sqp
