@@ -95,29 +95,33 @@ BodyPath::BodyPath(const kinematics::Model& model, const GuidePath& guide, Index
     points_.push_back(points_.front());
     cumulative_.push_back(0.0);
   }
+  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
+    const Vector3 segment = points_[i + 1] - points_[i];
+    lengths_.push_back(segment.norm());
+    directions_.push_back(lengths_.back() > 1e-9 ? Vector3(segment / lengths_.back()) : Vector3::Zero());
+  }
 }
 
 double BodyPath::addPotential(const kinematics::Model& model, const kinematics::Data& data, double k, double weight,
                               Eigen::Ref<Eigen::RowVectorXd> gradient) const {
   const kinematics::Frame& frame = model.frames[frame_];
   const Vector3 x = data.worldFromBody[frame.body].act(frame.bodyFromFrame.translation);
-  double best = std::numeric_limits<double>::infinity(), field = 0.0;
-  Vector3 direction = Vector3::Zero();
-  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
-    const Vector3 segment = points_[i + 1] - points_[i];
-    const double length2 = segment.squaredNorm();
-    const double raw = length2 > 1e-18 ? (x - points_[i]).dot(segment) / length2 : 0.0;
-    const double t = std::clamp(raw, 0.0, 1.0);
-    const Vector3 offset = x - (points_[i] + t * segment);
-    // d^2 - k l: gradient 2 offset - k tangent (tangent only while inside the segment).
-    const double value = offset.squaredNorm() - k * (cumulative_[i] + t * std::sqrt(length2));
-    if (offset.squaredNorm() < best) {
-      best = offset.squaredNorm();
-      field = value;
-      direction = 2.0 * offset;
-      if (raw > 0.0 && raw < 1.0) direction -= k * segment / std::sqrt(length2);
+  double best = std::numeric_limits<double>::infinity(), along = 0.0;
+  std::size_t nearest = 0;
+  for (std::size_t i = 0; i < lengths_.size(); ++i) {
+    const double s = std::clamp((x - points_[i]).dot(directions_[i]), 0.0, lengths_[i]);
+    const double d2 = (x - points_[i] - s * directions_[i]).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      along = s;
+      nearest = i;
     }
   }
+  // d^2 - k l: gradient 2 offset - k tangent (tangent only while inside the segment).
+  const Vector3 offset = x - points_[nearest] - along * directions_[nearest];
+  const double field = best - k * (cumulative_[nearest] + along);
+  Vector3 direction = 2.0 * offset;
+  if (along > 0.0 && along < lengths_[nearest]) direction -= k * directions_[nearest];
   kinematics::addPointJacobianProjection(model, data, frame.body, x, direction, weight, gradient);
   return weight * field;
 }

@@ -17,4 +17,5 @@ endif()
 stance_add_test(planner_tests LABEL planner
   SOURCES
     planner_test.cpp
+    potential_test.cpp
   DEPS stance::planner)

@@ -61,6 +61,10 @@ class BodyPath {
   Index frame_;
   std::vector<Vector3> points_;
   std::vector<double> cumulative_;
+  // Per segment i (points_[i] to points_[i + 1]): unit direction and length, so the
+  // nearest-segment search needs neither a division nor a square root.
+  std::vector<Vector3> directions_;
+  std::vector<double> lengths_;
 };
 
 // f'_T of eq. 12, usable as the posture generator's criterion.
