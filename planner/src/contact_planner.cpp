@@ -74,14 +74,12 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   const GuidePotential potential(model, scenario.guide, scenario.potential);
 
   detail::WorkerPool pool(threadCount(settings.threads));
-  // A fresh generator per generation: solver and collision warm starts then never
-  // carry over from whatever the same thread solved before, so results are
-  // bit-identical for any thread count (the cost, a few allocations, is small
-  // beside a solve).
-  auto generate = [&](const PostureRequest& request) {
-    PostureGenerator generator(scenario.scene, scenario.posture);
-    return generator.generate(request);
-  };
+  // One generator per worker: a generation depends on its request alone (the solver
+  // and the collision warm starts restart with every request), so the plan is
+  // bit-identical for any thread count, and workspaces are allocated once.
+  std::vector<PostureGenerator> generators;
+  for (int w = 0; w < pool.size(); ++w) generators.emplace_back(scenario.scene, scenario.posture);
+  auto generate = [&](const PostureRequest& request, int worker) { return generators[worker].generate(request); };
 
   Plan plan;
   plan.scenario = scenario.name;
@@ -97,7 +95,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     request.contacts = scenario.startContacts;
     request.tasks = scenario.tasks;
     request.start = scenario.startPosture;
-    const PostureResult root = generate(request);
+    const PostureResult root = generate(request, 0);
     ++stats.postureGenerations;
     if (root.status != PostureStatus::Solved) {
       throw std::runtime_error(scenario.path + ": the start posture cannot hold the start contacts (" +
@@ -172,9 +170,9 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
 
     results.assign(requests.size(), PostureResult{});
-    pool.run(static_cast<int>(requests.size()), [&](int index, int) {
+    pool.run(static_cast<int>(requests.size()), [&](int index, int worker) {
       try {
-        results[index] = generate(requests[index]);
+        results[index] = generate(requests[index], worker);
       } catch (const std::exception& e) {
         results[index].status = PostureStatus::Failed;
         results[index].message = e.what();

@@ -73,6 +73,10 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     message = "reference posture must be empty or hold " + std::to_string(model.nq) + " finite numbers";
     return false;
   }
+  // A solve depends on its request alone: no GJK warm start from an earlier request
+  // (the planner reuses one generator per thread and needs the same plan on any
+  // number of threads).
+  for (collision::DistanceCache& cache : collisionData_.caches) cache.reset();
   q0_ = request.start;
   kinematics::clampToLimits(model, q0_);
   referenceChart_.resize(nv_);

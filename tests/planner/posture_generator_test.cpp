@@ -78,6 +78,24 @@ TEST(PostureGenerator, SpendsAtMostTheIterationBudget) {
   }
 }
 
+// What the planner relies on for the same plan on any number of threads: a result
+// depends on the request alone, not on what the generator solved before.
+TEST(PostureGenerator, ResultDependsOnTheRequestAlone) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  PostureRequest feet, hand;
+  feet.start = hand.start = halfSittingAt(0.15, 0, 0.6487);
+  feet.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "l_sole", "floor")};
+  hand.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "l_sole", "floor"), contact(scene, "l_palm", "table")};
+  PostureGenerator fresh(scene), reused(scene);
+  const Eigen::VectorXd alone = fresh.generate(hand).q;
+  reused.generate(feet);
+  reused.generate(hand);
+  reused.generate(feet);
+  const PostureResult& again = reused.generate(hand);
+  ASSERT_EQ(again.status, PostureStatus::Solved) << again.message;
+  EXPECT_EQ(again.q, alone);  // bit for bit
+}
+
 TEST(PostureGenerator, BoxFacesHaveOutwardNormals) {
   Environment env;
   env.addBox("b", Transform(Matrix3::Identity(), Vector3(1, 2, 3)), Vector3(0.2, 0.4, 0.6));
