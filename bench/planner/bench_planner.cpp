@@ -25,17 +25,22 @@ void planScenario(benchmark::State& state, const std::string& name, int threads)
   state.counters["nodes_per_second"] = benchmark::Counter(nodes, benchmark::Counter::kIsRate);
   state.counters["generations_per_second"] = benchmark::Counter(generations, benchmark::Counter::kIsRate);
   state.counters["success"] = successes / runs;
+  state.counters["nodes"] = nodes / runs;
 }
 
-#define STANCE_PLAN_BENCHMARK(Operation, file)                                                        \
+// The optional tail goes on each registration: the paper's two experiments plan for
+// seconds, so they run once per thread count (`->Iterations(1)`).
+#define STANCE_PLAN_BENCHMARK(Operation, file, ...)                                                   \
   BENCHMARK_CAPTURE(planScenario, stance_threads1, std::string(file), 1)                            \
-      ->Name(#Operation "/stance_threads1")->Unit(benchmark::kMillisecond)->UseRealTime();          \
+      ->Name(#Operation "/stance_threads1")->Unit(benchmark::kMillisecond)->UseRealTime() __VA_ARGS__; \
   BENCHMARK_CAPTURE(planScenario, stance_threads2, std::string(file), 2)                            \
-      ->Name(#Operation "/stance_threads2")->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Name(#Operation "/stance_threads2")->Unit(benchmark::kMillisecond)->UseRealTime() __VA_ARGS__;
 
 STANCE_PLAN_BENCHMARK(PlanDefault, "default")
 STANCE_PLAN_BENCHMARK(PlanWalkFlat, "walk_flat")
 STANCE_PLAN_BENCHMARK(PlanStairs, "stairs")
+STANCE_PLAN_BENCHMARK(PlanUnderTable, "under_table", ->Iterations(1))
+STANCE_PLAN_BENCHMARK(PlanSitGlass, "sit_glass", ->Iterations(1))
 
 }  // namespace
 
