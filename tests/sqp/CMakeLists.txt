@@ -9,14 +9,15 @@ set(SQP_TEST_SOURCES
 )
 
 # === Hock-Schittkowski problem set (tests/sqp/hs_*): add its files here ===
-# hs_solve_test.cpp is left out until it can mark the known misses (HS016, HS020:
-# another local minimum from the standard start; see sqp/README.md): it would fail CI.
+# hs_solve_test.cpp holds the two known misses (HS016, HS020: another local minimum
+# from the standard start; see sqp/README.md) to the minimum they reach.
 set(SQP_HS_TEST_SOURCES
   hs_problems.cpp
   hs_problems_001_024.cpp
   hs_problems_026_053.cpp
   hs_problems_056_119.cpp
   hs_test.cpp
+  hs_solve_test.cpp
 )
 # === end of Hock-Schittkowski files ===
 
