@@ -30,6 +30,9 @@ void QpNullSpace::reserve(int variables, int equalities) {
   columnNorms_.setZero(std::max(me_, 1));
   pivot_.assign(static_cast<std::size_t>(std::max(me_, 1)), 0);
   j_.setZero(n_, n_);
+  wyVectors_.setZero(n_, std::max(me_, 1));
+  wyFactor_.setZero(std::max(me_, 1), std::max(me_, 1));
+  wyProduct_.setZero(std::max(me_, 1), n_);
   upper_.setZero(n_, n_);
   hz_.setZero(n_, n_);
   symmetricHessian_.setZero(n_, n_);
@@ -129,11 +132,30 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
     if (small_.head(me_).cwiseAbs().maxCoeff() > 1e-6 * bScale) return Outcome::Infeasible;
   }
 
-  // Z = Q[:, rank:], built in j_ by applying the reflectors to [0; I].
+  // Z = Q[:, rank:] = Q [0; I] in compact WY form (Schreiber & Van Loan 1989):
+  // Q = I - V T V' with V the unit lower-trapezoidal reflectors and T upper triangular
+  // (LAPACK dlarft), so Z = [0; I] - V (T V2') with V2 = V[rank:, :] is one matrix
+  // product instead of `rank` rank-one updates (a seventh of a posture solve).
   auto z = j_.leftCols(r);
-  z.setZero();
-  for (int i = 0; i < r; ++i) z(rank_ + i, i) = 1.0;
-  for (int k = rank_ - 1; k >= 0; --k) reflect(k, z.bottomRows(n_ - k));
+  auto v = wyVectors_.leftCols(rank_);
+  auto t = wyFactor_.topLeftCorner(rank_, rank_);
+  v.setZero();
+  for (int k = 0; k < rank_; ++k) {
+    v(k, k) = 1.0;
+    v.col(k).tail(n_ - k - 1) = qr_.col(k).tail(n_ - k - 1);
+  }
+  t.setZero();
+  for (int k = 0; k < rank_; ++k) {
+    // T(0:k, k) = -tau_k T(0:k, 0:k) V(:, 0:k)' v_k
+    auto column = t.col(k).head(k);
+    column.noalias() = v.leftCols(k).bottomRows(n_ - k).transpose() * v.col(k).tail(n_ - k);
+    column = -householder_[k] * (t.topLeftCorner(k, k).triangularView<Eigen::Upper>() * column).eval();
+    t(k, k) = householder_[k];
+  }
+  auto product = wyProduct_.topLeftCorner(rank_, r);
+  product.noalias() = t.triangularView<Eigen::Upper>() * v.bottomRows(r).transpose();
+  z.noalias() = -v * product;
+  z.bottomRows(r).diagonal().array() += 1.0;
 
   // Reduced Hessian Z'HZ = LL' (H's lower triangle read).
   // H mirrored from its lower triangle: plain products then pick Eigen's small-size

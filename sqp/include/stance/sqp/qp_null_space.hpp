@@ -62,6 +62,7 @@ class QpNullSpace {
   Eigen::MatrixXd qr_;
   Vector householder_, columnNorms_;
   std::vector<int> pivot_;
+  Eigen::MatrixXd wyVectors_, wyFactor_, wyProduct_;  // V, T and T V2' of Q's compact WY form
   Eigen::MatrixXd j_;          // J_q (n x r), rotated in place
   Eigen::MatrixXd upper_;     // R (r x r), upper triangle used
   Eigen::MatrixXd symmetricHessian_;  // H with its upper triangle mirrored
