@@ -77,6 +77,7 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
   // (the planner reuses one generator per thread and needs the same plan on any
   // number of threads).
   for (collision::DistanceCache& cache : collisionData_.caches) cache.reset();
+  firstValidTag_ = lastTag_ + 1;  // the row layout changes: forget what was written
   q0_ = request.start;
   kinematics::clampToLimits(model, q0_);
   referenceChart_.resize(nv_);
@@ -209,6 +210,7 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     pairRow_[p] = inequalities++;
   }
   collisionRows_ = inequalities - collisionRow_;
+  for (WrittenRows& w : writtenRows_) w.rows.reserve(static_cast<std::size_t>(collisionRows_));
   cornerRow_ = inequalities;
   for (CornerPair& corner : cornerPairs_) {
     corner.firstRow = inequalities;
@@ -405,7 +407,19 @@ void PostureProblem::addCollisionRows(bool derivatives, sqp::Evaluation& out) {
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     if (pairRow_[p] >= 0) out.inequalities[pairRow_[p]] = pairMargin_[p] - far;
   }
-  if (derivatives) out.inequalityJacobian.middleRows(collisionRow_, collisionRows_).setZero();
+  WrittenRows* written = nullptr;
+  if (derivatives) {
+    const WrittenRows& before = writtenRows_[out.problemTag % writtenRows_.size()];
+    if (out.problemTag >= firstValidTag_ && before.tag == out.problemTag) {
+      for (const int row : before.rows) out.inequalityJacobian.row(row).head(nv_).setZero();
+    } else {
+      out.inequalityJacobian.middleRows(collisionRow_, collisionRows_).setZero();
+    }
+    out.problemTag = ++lastTag_;
+    written = &writtenRows_[out.problemTag % writtenRows_.size()];
+    written->tag = out.problemTag;
+    written->rows.clear();
+  }
   if (!collisionsEnabled_) {
     out.inequalities.segment(cornerRow_, static_cast<int>(cornerPairs_.size())).setConstant(-1.0);
     if (derivatives) out.inequalityJacobian.middleRows(cornerRow_, cornerPairs_.size()).setZero();
@@ -420,7 +434,10 @@ void PostureProblem::addCollisionRows(bool derivatives, sqp::Evaluation& out) {
     const double distance = collisionData_.activeResult[k].distance;
     if (distance >= far) continue;
     out.inequalities[row] = pairMargin_[p] - distance;
-    if (derivatives) out.inequalityJacobian.row(row).head(nv_) = -collisionData_.jacobian.row(k);
+    if (derivatives) {
+      out.inequalityJacobian.row(row).head(nv_) = -collisionData_.jacobian.row(k);
+      written->rows.push_back(row);
+    }
   }
   addCornerRows(derivatives, out);
 }

@@ -16,6 +16,8 @@
 //                pair of the collision model within the reach distance at the start
 //                and not resting on a contact; inactive ones are constant), box-corner
 //                rows (one soft minimum of the corner heights per robot box over a plane)
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -105,6 +107,16 @@ class PostureProblem final : public sqp::Problem {
   std::vector<CornerPair> cornerPairs_;
   int cornerRow_ = 0;
   std::vector<int> pairRow_;  // inequality row of each collision pair, -1: none
+  // Collision rows whose Jacobian was written, per tagged Evaluation (its problemTag):
+  // only those need clearing at the next write into the same storage, instead of the
+  // whole block (a tenth of a solve). A tag not found here, or older than the last
+  // configure(), clears the whole block.
+  struct WrittenRows {
+    std::uint64_t tag = 0;
+    std::vector<int> rows;
+  };
+  std::array<WrittenRows, 8> writtenRows_;
+  std::uint64_t lastTag_ = 0, firstValidTag_ = 1;
   int collisionRows_ = 0;
   double reachDistance_ = 0.0;
   std::vector<double> pairMargin_;

@@ -97,6 +97,44 @@ TEST_P(PostureJacobianTest, RowsMatchFiniteDifferences) {
   }
 }
 
+// Storage written before (the problem clears only the collision rows it wrote there)
+// gives what fresh storage gives, with the default activation distance, so that pairs
+// active at the first point are inactive at the second: a row left over would differ
+// by O(1); the GJK warm start of the second evaluation differs by rounding.
+TEST_P(PostureJacobianTest, ReusedStorageMatchesFreshStorage) {
+  static const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  const CatalogueEntry& entry = GetParam();
+  PostureProblem problem(scene, PostureSettings{});
+  PostureRequest request;
+  for (const auto& [robot, env] : entry.contacts) request.contacts.push_back(contact(scene, robot, env));
+  request.start = entry.start;
+  std::string message;
+  ASSERT_TRUE(problem.configure(request, message)) << message;
+  const sqp::Dimensions d = problem.dimensions();
+  Eigen::VectorXd x0(d.variables), folded(d.variables);
+  problem.initialPoint(x0);
+  sqp::Evaluation reused, fresh;
+  reused.resize(d);
+  fresh.resize(d);
+  // Several folded postures (joints far from the start: other pairs come close).
+  std::mt19937_64 random(5);
+  std::normal_distribution<double> fold(0.0, 0.6);
+  int leftOver = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    folded = x0;
+    for (int i = 6; i < problem.dimensions().variables - problem.forceVariableCount(); ++i) folded[i] += fold(random);
+    ASSERT_TRUE(problem.evaluate(folded, true, reused));
+    ASSERT_TRUE(problem.evaluate(folded, true, fresh));
+    for (int r = 0; r < d.inequalities; ++r) leftOver += reused.inequalityJacobian.row(r).any() && !fresh.inequalityJacobian.row(r).any();
+    ASSERT_TRUE(problem.evaluate(x0, true, reused));
+    fresh.resize(d);
+    ASSERT_TRUE(problem.evaluate(x0, true, fresh));
+    EXPECT_LE((reused.inequalityJacobian - fresh.inequalityJacobian).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
+    EXPECT_LE((reused.equalityJacobian - fresh.equalityJacobian).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
+  }
+  EXPECT_EQ(leftOver, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Catalogue, PostureJacobianTest, ::testing::ValuesIn(postureCatalogue()),
                          [](const ::testing::TestParamInfo<CatalogueEntry>& entry) { return entry.param.name; });
 

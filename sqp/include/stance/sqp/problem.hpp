@@ -6,6 +6,7 @@
 // The solver owns all storage; a problem only fills what it is handed. sqp knows
 // nothing about robots: the posture generator, the Hock-Schittkowski test set and
 // the peer adapters (IPOPT, NLopt) all go through this interface.
+#include <cstdint>
 #include <Eigen/Core>
 #include <limits>
 #include <vector>
@@ -32,8 +33,13 @@ struct Evaluation {
   Vector inequalities;
   RowMatrix equalityJacobian;
   RowMatrix inequalityJacobian;
+  // The problem's own: the solver never changes it and moves it with the contents
+  // (swaps), and resize() zeroes it. A problem may use it to recognise what it wrote
+  // into this storage before (e.g. which rows it must clear).
+  std::uint64_t problemTag = 0;
 
   void resize(const Dimensions& d) {
+    problemTag = 0;
     objectiveGradient.setZero(d.variables);
     equalities.setZero(d.equalities);
     inequalities.setZero(d.inequalities);
