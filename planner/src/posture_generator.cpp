@@ -88,6 +88,11 @@ void PostureGenerator::solve(const PostureRequest& request) {
     result_.message = "out of reach: " + conflict;
     return;
   }
+  if (!problem_->forcesCanHoldTheWeight()) {
+    result_.status = PostureStatus::Infeasible;
+    result_.message = "no combination of the contacts' friction cones holds the weight";
+    return;
+  }
   const int n = problem_->dimensions().variables;
   Eigen::VectorXd x0(n);
   problem_->initialPoint(x0);

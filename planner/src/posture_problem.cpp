@@ -220,6 +220,36 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
   return true;
 }
 
+bool PostureProblem::forcesCanHoldTheWeight() const {
+  if (supportPolygon_) return true;  // vertical forces on horizontal surfaces
+  std::vector<Vector3> all;
+  for (const ContactLayout& c : contacts_) all.insert(all.end(), c.generators.begin(), c.generators.end());
+  // Caratheodory: +z is in the cone iff it is in the cone of at most three generators.
+  const Vector3 up = Vector3::UnitZ();
+  constexpr double kTolerance = 1e-9;
+  const std::size_t m = all.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    if (all[i].cross(up).norm() <= kTolerance && all[i].dot(up) > 0.0) return true;
+    for (std::size_t j = i + 1; j < m; ++j) {
+      const Vector3 normal = all[i].cross(all[j]);
+      if (std::abs(normal.dot(up)) <= kTolerance && normal.norm() > kTolerance) {
+        // +z in the plane of g_i and g_j: inside their angle?
+        const Vector3 ni = normal.cross(all[i]), nj = all[j].cross(normal);  // inward normals of the angle's sides
+        if (ni.dot(up) >= -kTolerance && nj.dot(up) >= -kTolerance) return true;
+      }
+      for (std::size_t k = j + 1; k < m; ++k) {
+        Matrix3 g;
+        g << all[i], all[j], all[k];
+        const double det = g.determinant();
+        if (std::abs(det) <= kTolerance) continue;
+        const Vector3 weights = g.inverse() * up;
+        if (weights.minCoeff() >= -kTolerance) return true;
+      }
+    }
+  }
+  return false;
+}
+
 void PostureProblem::bounds(Eigen::Ref<sqp::Vector> lower, Eigen::Ref<sqp::Vector> upper) const {
   const kinematics::Model& model = *model_;
   lower.setConstant(-sqp::kInfinity);

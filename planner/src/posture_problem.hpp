@@ -54,6 +54,10 @@ class PostureProblem final : public sqp::Problem {
   void setReachDistance(double distance) { reachDistance_ = distance; }
   bool usesSupportPolygon() const { return supportPolygon_; }
   int forceVariableCount() const { return forceCount_; }
+  // A necessary condition of equilibrium, exact for the NLP's own pyramids: the
+  // weight's opposite lies in the cone of all contact force generators (torques
+  // aside). False: no posture with these contacts can stand (feet on a wall).
+  bool forcesCanHoldTheWeight() const;
   // Value of the criterion alone at x (objective without the force regularisation).
   double criterion(const Eigen::Ref<const Eigen::VectorXd>& x);
 

@@ -60,8 +60,7 @@ TEST(PostureGenerator, RefusesContactsOutOfReachWithoutSolving) {
   EXPECT_EQ(generator.generate(request).message.find("out of reach"), std::string::npos);
 }
 
-// A hopeless set (the wall cannot hold the robot up) costs at most the budget, over
-// the direct solve and every retry.
+// A generation costs at most its budget, over the direct solve and every retry.
 TEST(PostureGenerator, SpendsAtMostTheIterationBudget) {
   const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
   for (const int budget : {1, 7, 40}) {
@@ -69,13 +68,30 @@ TEST(PostureGenerator, SpendsAtMostTheIterationBudget) {
     settings.iterationBudget = budget;
     PostureGenerator generator(scene, settings);
     PostureRequest request;
-    request.start = halfSittingAt(0, 2.0, 0.6487);
-    request.contacts = {contact(scene, "r_sole", "wall_face"), contact(scene, "l_sole", "wall_face")};
+    request.start = halfSittingAt(-0.3, 0.0, 0.6487);  // the hand far from the table
+    request.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "l_sole", "floor"),
+                        contact(scene, "l_palm", "table")};
     const PostureResult& result = generator.generate(request);
-    EXPECT_NE(result.status, PostureStatus::Solved);
+    if (budget < 10) EXPECT_NE(result.status, PostureStatus::Solved);
     EXPECT_LE(result.solve.iterations, budget) << result.solve.briefReport();
     EXPECT_GE(result.solves, 1);
   }
+}
+
+// Feet on a wall: no combination of the two friction cones holds the weight up,
+// which the generator sees before any solve.
+TEST(PostureGenerator, RefusesContactsThatCannotHoldTheWeight) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  PostureGenerator generator(scene);
+  PostureRequest request;
+  request.start = halfSittingAt(0, 2.0, 0.6487);
+  request.contacts = {contact(scene, "r_sole", "wall_face"), contact(scene, "l_sole", "wall_face")};
+  const PostureResult& result = generator.generate(request);
+  EXPECT_EQ(result.status, PostureStatus::Infeasible);
+  EXPECT_EQ(result.solves, 0) << result.message;
+  // One foot on the floor instead: the cones hold the weight, the solver runs.
+  request.contacts[0] = contact(scene, "r_sole", "floor");
+  EXPECT_GE(generator.generate(request).solves, 1);
 }
 
 // What the planner relies on for the same plan on any number of threads: a result
