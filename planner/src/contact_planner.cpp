@@ -78,6 +78,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   // and the collision warm starts restart with every request), so the plan is
   // bit-identical for any thread count, and workspaces are allocated once.
   std::vector<PostureGenerator> generators;
+  generators.reserve(static_cast<std::size_t>(pool.size()));  // never moved: Eigen's LLT inside
   for (int w = 0; w < pool.size(); ++w) generators.emplace_back(scenario.scene, scenario.posture);
   auto generate = [&](const PostureRequest& request, int worker) { return generators[worker].generate(request); };
 
