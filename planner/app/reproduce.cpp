@@ -1,11 +1,17 @@
 #include "reproduce.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "stance/planner/contact_planner.hpp"
+#include "stance/planner/plan.hpp"
+#include "stance/viewer/figures.hpp"
 
 namespace stance::app {
 namespace {
@@ -26,12 +32,73 @@ const Experiment kExperiments[] = {
     {"under table, body fields", "under_table.yaml", true, "2916 nodes, 1.3 h, 141-node plan", 1.3 * 3600.0},
 };
 
+// With --figures DIR: each successful plan (JSON) and its filmstrip, and per
+// scenario the scatter of both runs' explorations (Fig. 6: without above, with below).
+class FigureWriter {
+ public:
+  explicit FigureWriter(std::string directory)
+      : directory_(std::move(directory)), tools_(viewer::figureToolsFromEnvironment(STANCE_SOURCE_DIR)) {
+    std::filesystem::create_directories(directory_);
+    view_.robotsDirectory = std::string(STANCE_SOURCE_DIR) + "/robots";
+  }
+
+  void add(const Experiment& e, const planner::Scenario& scenario, const planner::Plan& plan) {
+    const std::string stem = directory_ + "/" + scenario.name + (e.bodyFields ? "-body-fields" : "-no-body-fields");
+    if (plan.statistics.success) {
+      planner::writePlanJson(plan, scenario, stem + ".json");
+      viewer::FilmstripOptions filmstrip;
+      filmstrip.every = std::max<int>(1, static_cast<int>(plan.nodes.size() + 10) / 11);  // about 12 tiles
+      filmstrip.tileWidth = 240;
+      filmstrip.tileHeight = 300;
+      viewer::writeFilmstrip(stem + ".json", stem + "-filmstrip.png", filmstrip, view_, tools_);
+      std::cerr << "  filmstrip: " << stem << "-filmstrip.png\n";
+    }
+    Scatter& scatter = scatters_[scenario.name];
+    if (scatter.objects.empty()) scatter.objects = objectsOf(scenario);
+    std::vector<viewer::ExploredWaist> waists;
+    for (const planner::ExploredNode& node : plan.exploration) waists.push_back({node.waist, node.kept});
+    scatter.runs.push_back({std::string(e.bodyFields ? "with" : "without") + " body fields, " +
+                                (plan.statistics.success ? "success" : plan.statistics.stopReason),
+                            std::move(waists)});
+  }
+
+  void finish() const {
+    for (const auto& [name, scatter] : scatters_) {
+      const std::string path = directory_ + "/" + name + "-exploration.svg";
+      viewer::writeExplorationScatter(name + ": waist position of every generated node", scatter.runs,
+                                      scatter.objects, path, tools_);
+      std::cerr << "  exploration scatter: " << path << "\n";
+    }
+  }
+
+ private:
+  struct Scatter {
+    std::vector<viewer::ExplorationRun> runs;
+    std::vector<viewer::PlanFileObject> objects;
+  };
+
+  static std::vector<viewer::PlanFileObject> objectsOf(const planner::Scenario& scenario) {
+    std::vector<viewer::PlanFileObject> objects;
+    for (const planner::EnvironmentObject& o : scenario.scene.environment.objects()) {
+      objects.push_back({o.name, o.kind == planner::ObjectKind::Floor, o.worldFromObject, o.size});
+    }
+    return objects;
+  }
+
+  std::string directory_;
+  viewer::FigureTools tools_;
+  viewer::ViewOptions view_;
+  std::map<std::string, Scatter> scatters_;
+};
+
 }  // namespace
 
 int reproduce(const std::vector<std::string>& args) {
   std::string output = "reproduce.md";
   std::string directory = std::string(STANCE_SOURCE_DIR) + "/scenarios/";
   double maxSeconds = 0.0;
+  std::unique_ptr<FigureWriter> figures;
+  std::string only;  // a scenario name: run its two experiments only
   for (std::size_t i = 0; i < args.size(); ++i) {
     if ((args[i] == "-o" || args[i] == "--output") && i + 1 < args.size()) {
       output = args[++i];
@@ -39,6 +106,10 @@ int reproduce(const std::vector<std::string>& args) {
       directory = args[++i] + "/";
     } else if (args[i] == "--max-seconds" && i + 1 < args.size()) {
       maxSeconds = std::atof(args[++i].c_str());
+    } else if (args[i] == "--figures" && i + 1 < args.size()) {
+      figures = std::make_unique<FigureWriter>(args[++i]);
+    } else if (args[i] == "--only" && i + 1 < args.size()) {
+      only = args[++i];
     } else {
       std::cerr << "stance reproduce: unknown argument '" << args[i] << "'\n";
       return 2;
@@ -48,9 +119,11 @@ int reproduce(const std::vector<std::string>& args) {
   table << "| experiment | paper (2009, FSQP) | stance: result | nodes | plan length | wall time | speed-up |\n"
         << "|---|---|---|---|---|---|---|\n";
   for (const Experiment& e : kExperiments) {
+    if (!only.empty() && std::filesystem::path(e.scenario).stem() != only) continue;
     planner::Scenario scenario = planner::loadScenario(directory + e.scenario);
     scenario.potential.useBodyFields = e.bodyFields;
     if (maxSeconds > 0.0) scenario.planner.maxSeconds = maxSeconds;
+    if (figures) scenario.planner.recordExploration = true;
     std::cerr << e.name << " ...\n";
     const planner::Plan plan = planner::planContacts(scenario);
     const planner::PlanStatistics& s = plan.statistics;
@@ -62,7 +135,9 @@ int reproduce(const std::vector<std::string>& args) {
                   speedup);
     table << line;
     std::cout << line << std::flush;
+    if (figures) figures->add(e, scenario, plan);
   }
+  if (figures) figures->finish();
   std::ofstream file(output);
   if (!file || !(file << table.str())) {
     std::cerr << "stance reproduce: cannot write " << output << "\n";

@@ -1,14 +1,22 @@
 // The stance command:
 //   stance plan SCENARIO.yaml -o PLAN.json [--threads N] [--seed S] [--max-nodes N]
 //                                          [--max-seconds T] [--no-body-fields] [--quiet]
-//   stance reproduce [-o TABLE.md] [--max-seconds T]   the paper's experiments, side by side
+//                                          [--record-exploration]
+//   stance view PLAN.json -o PLAN.html [--robots DIR]   the plan in 3D, one self-contained page
+//   stance figures PLAN.json [MORE.json ...] -o DIR [--every K] [--columns C] [--format svg|png]
+//                                             filmstrip of the first plan, exploration scatter of all
+//   stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]
+//                                             the paper's experiments, side by side
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "reproduce.hpp"
+#include "stance/viewer/figures.hpp"
+#include "stance/viewer/viewer.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/plan.hpp"
 #include "stance/planner/scenario.hpp"
@@ -22,7 +30,11 @@ int usage(const char* why) {
   std::cerr << "usage:\n"
                "  stance plan SCENARIO.yaml -o PLAN.json [--threads N] [--seed S] [--max-nodes N]\n"
                "                                         [--max-seconds T] [--no-body-fields] [--quiet]\n"
-               "  stance reproduce [-o TABLE.md] [--max-seconds T]\n";
+               "                                         [--record-exploration]\n"
+               "  stance view PLAN.json -o PLAN.html [--robots DIR]\n"
+               "  stance figures PLAN.json [MORE.json ...] -o DIR [--every K] [--columns C] [--format svg|png]\n"
+               "                                                  [--robots DIR]\n"
+               "  stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]\n";
   return 2;
 }
 
@@ -54,7 +66,7 @@ void printSummary(const Plan& plan) {
 int plan(const std::vector<std::string>& args) {
   std::string scenarioPath, output;
   double threads = -1, seed = -1, maxNodes = -1, maxSeconds = -1;
-  bool noBodyFields = false, quiet = false;
+  bool noBodyFields = false, quiet = false, recordExploration = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](double& out) {
@@ -76,6 +88,8 @@ int plan(const std::vector<std::string>& args) {
       noBodyFields = true;
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--record-exploration") {
+      recordExploration = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage(("unknown option " + a).c_str());
     } else if (scenarioPath.empty()) {
@@ -92,6 +106,7 @@ int plan(const std::vector<std::string>& args) {
   if (maxNodes > 0) scenario.planner.maxNodes = static_cast<int>(maxNodes);
   if (maxSeconds > 0) scenario.planner.maxSeconds = maxSeconds;
   if (noBodyFields) scenario.potential.useBodyFields = false;
+  if (recordExploration) scenario.planner.recordExploration = true;
   const Plan result = planContacts(scenario, quiet ? ProgressCallback{} : ProgressCallback(printProgress));
   printSummary(result);
   if (!result.statistics.success) {
@@ -103,6 +118,87 @@ int plan(const std::vector<std::string>& args) {
   return 0;
 }
 
+int view(const std::vector<std::string>& args) {
+  std::string planPath, output;
+  stance::viewer::ViewOptions options;
+  options.robotsDirectory = std::string(STANCE_SOURCE_DIR) + "/robots";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-o" || a == "--output" || a == "--robots") {
+      if (i + 1 >= args.size()) return usage((a + " expects a path").c_str());
+      (a == "--robots" ? options.robotsDirectory : output) = args[++i];
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(("unknown option " + a).c_str());
+    } else if (planPath.empty()) {
+      planPath = a;
+    } else {
+      return usage("only one plan file may be given");
+    }
+  }
+  if (planPath.empty()) return usage("view needs a plan file");
+  if (output.empty()) return usage("view needs -o PLAN.html");
+  stance::viewer::writeViewer(planPath, output, options);
+  std::cerr << "viewer written to " << output << "\n";
+  return 0;
+}
+
+// Filmstrip of the first plan; scatter of the waists of every plan that recorded
+// its exploration (run them with and without --no-body-fields for Fig. 6).
+int figures(const std::vector<std::string>& args) {
+  std::vector<std::string> plans;
+  std::string directory, format = "svg";
+  stance::viewer::FilmstripOptions filmstrip;
+  stance::viewer::ViewOptions view;
+  view.robotsDirectory = std::string(STANCE_SOURCE_DIR) + "/robots";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    double number = 0;
+    if (a == "-o" || a == "--output" || a == "--robots" || a == "--format") {
+      if (i + 1 >= args.size()) return usage((a + " expects a value").c_str());
+      (a == "--robots" ? view.robotsDirectory : a == "--format" ? format : directory) = args[++i];
+    } else if (a == "--every" || a == "--columns") {
+      if (i + 1 >= args.size() || !parseNumber(a, args[++i].c_str(), number) || number < 1) {
+        return usage((a + " expects a positive integer").c_str());
+      }
+      (a == "--every" ? filmstrip.every : filmstrip.columns) = static_cast<int>(number);
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(("unknown option " + a).c_str());
+    } else {
+      plans.push_back(a);
+    }
+  }
+  if (plans.empty()) return usage("figures needs a plan file");
+  if (directory.empty()) return usage("figures needs -o DIR");
+  if (format != "svg" && format != "png") return usage("--format expects svg or png");
+  std::filesystem::create_directories(directory);
+  const stance::viewer::FigureTools tools = stance::viewer::figureToolsFromEnvironment(STANCE_SOURCE_DIR);
+  const std::string stem = directory + "/" + std::filesystem::path(plans.front()).stem().string();
+  stance::viewer::writeFilmstrip(plans.front(), stem + "-filmstrip.png", filmstrip, view, tools);
+  std::cerr << "filmstrip written to " << stem << "-filmstrip.png\n";
+
+  std::vector<stance::viewer::ExplorationRun> runs;
+  std::vector<stance::viewer::PlanFileObject> objects;
+  std::string title;
+  for (const std::string& path : plans) {
+    const stance::viewer::PlanFile plan = stance::viewer::readPlanFile(path);
+    if (plan.exploration.empty()) continue;
+    if (runs.empty()) {
+      objects = plan.objects;
+      title = plan.scenario + ": waist position of every generated node";
+    }
+    runs.push_back({std::string(plan.bodyFields ? "with" : "without") + " body fields (" +
+                        std::filesystem::path(path).filename().string() + ")",
+                    plan.exploration});
+  }
+  if (runs.empty()) {
+    std::cerr << "no exploration scatter: no plan recorded one (stance plan --record-exploration)\n";
+    return 0;
+  }
+  stance::viewer::writeExplorationScatter(title, runs, objects, stem + "-exploration." + format, tools);
+  std::cerr << "exploration scatter written to " << stem << "-exploration." << format << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,6 +207,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   try {
     if (command == "plan") return plan(args);
+    if (command == "view") return view(args);
+    if (command == "figures") return figures(args);
     if (command == "reproduce") return stance::app::reproduce(args);
     if (command == "--help" || command == "-h" || command == "help") {
       usage(nullptr);

@@ -1,0 +1,34 @@
+#include "fixture_plan.hpp"
+
+#include "stance/kinematics/kinematics.hpp"
+#include "stance/planner/plan.hpp"
+
+namespace stance::viewer::testing {
+
+std::string writeGlassPlan(const std::string& path) {
+  const planner::Scenario scenario = planner::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/sit_glass.yaml");
+  const kinematics::Model& model = scenario.robot->model;
+  kinematics::Data data(model);
+  planner::Plan plan;
+  plan.scenario = scenario.name;
+  plan.statistics.success = true;
+  plan.statistics.stopReason = "goal reached";
+  for (int i = 0; i < 2; ++i) {
+    planner::PlanNode node;
+    node.id = i;
+    node.parent = i - 1;
+    node.contacts = scenario.startContacts;
+    node.contacts.back().fixed = i == 0;  // node 1 "creates" its last contact
+    node.q = scenario.startPosture;
+    node.q[0] += 0.3 * i;
+    kinematics::forwardKinematics(model, data, node.q);
+    node.centerOfMass = kinematics::centerOfMass(model, data);
+    plan.nodes.push_back(node);
+    plan.exploration.push_back({node.q.head<3>(), true});
+  }
+  plan.exploration.push_back({kinematics::Vector3(0.1, 0.05, 0.64), false});
+  planner::writePlanJson(plan, scenario, path);
+  return path;
+}
+
+}  // namespace stance::viewer::testing

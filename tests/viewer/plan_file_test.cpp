@@ -1,0 +1,109 @@
+// Reading PLAN.json back: the fields the viewer needs, and errors that name the
+// file and the field for a missing file, malformed JSON and missing or mistyped
+// fields.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "stance/viewer/plan_file.hpp"
+#include "viewer_test_support.hpp"
+
+namespace stance::viewer {
+namespace {
+
+using testing::glassPlanPath;
+using testing::glassPlanText;
+using Json = nlohmann::json;
+
+// The error message of parsing `text` as a plan, "" when it parses.
+std::string parseError(const std::string& text) {
+  try {
+    parsePlanText(text, "edited.json");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string editedPlanError(void (*edit)(Json&)) {
+  Json plan = Json::parse(glassPlanText());
+  edit(plan);
+  return parseError(plan.dump());
+}
+
+TEST(PlanFile, ReadsWhatThePlannerWrote) {
+  const PlanFile plan = readPlanFile(glassPlanPath());
+  EXPECT_EQ(plan.path, glassPlanPath());
+  EXPECT_EQ(plan.scenario, "sit_glass");
+  EXPECT_EQ(plan.robot, "hrp2c");
+  EXPECT_EQ(plan.qNames.size(), 37u);
+  ASSERT_EQ(plan.heldTools.size(), 1u);
+  EXPECT_EQ(plan.heldTools[0], "glass");
+  ASSERT_EQ(plan.nodes.size(), 2u);
+  EXPECT_EQ(plan.nodes[1].id, 1);
+  EXPECT_EQ(plan.nodes[1].q.size(), 37);
+  ASSERT_EQ(plan.nodes[1].contacts.size(), 2u);
+  EXPECT_EQ(plan.nodes[1].contacts[0].robotSurface, "r_sole");
+  EXPECT_EQ(plan.nodes[1].contacts[0].environmentSurface, "floor");
+  EXPECT_TRUE(plan.nodes[1].contacts[0].fixed);
+  EXPECT_FALSE(plan.nodes[1].contacts[1].fixed);
+  ASSERT_EQ(plan.exploration.size(), 3u);
+  EXPECT_FALSE(plan.exploration[2].kept);
+  EXPECT_NEAR(plan.exploration[2].waist.y(), 0.05, 1e-15);
+  ASSERT_EQ(plan.objects.size(), 3u);  // floor, chair, table
+  EXPECT_TRUE(plan.objects[0].floor);
+  EXPECT_EQ(plan.objects[1].name, "chair");
+  EXPECT_NEAR(plan.objects[1].size.z(), 0.42, 1e-15);
+  EXPECT_EQ(plan.surfaces.size(), 3u);  // floor, seat, table_top
+}
+
+TEST(PlanFile, MissingFileNamesIt) {
+  try {
+    readPlanFile("/nonexistent/plan.json");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/plan.json"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PlanFile, MalformedJsonNamesFileLineAndColumn) {
+  const std::string error = parseError("{\n  \"format\": \"stance-plan\",\n  \"version\": ]\n}");
+  EXPECT_NE(error.find("edited.json: not valid JSON"), std::string::npos) << error;
+  EXPECT_NE(error.find("line 3"), std::string::npos) << error;
+  EXPECT_NE(parseError("").find("edited.json"), std::string::npos);
+  EXPECT_NE(parseError("[1, 2]").find("expected a JSON object"), std::string::npos);
+}
+
+TEST(PlanFile, MissingFieldIsNamedWithItsPath) {
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][1].erase("q"); }), "edited.json: nodes[1].q: missing");
+  EXPECT_EQ(editedPlanError([](Json& p) { p.erase("robot"); }), "edited.json: robot: missing");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["environment"]["objects"][1].erase("size"); }),
+            "edited.json: environment.objects[1].size: missing");
+}
+
+TEST(PlanFile, MistypedFieldIsNamedWithWhatWasExpected) {
+  EXPECT_EQ(editedPlanError([](Json& p) { p["version"] = "1"; }), "edited.json: version: expected an integer");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][0]["q"][7] = "x"; }),
+            "edited.json: nodes[0].q[7]: expected a number");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][0]["contacts"][1]["fixed"] = 1; }),
+            "edited.json: nodes[0].contacts[1].fixed: expected true or false");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["environment"]["objects"][1]["kind"] = "cone"; }),
+            "edited.json: environment.objects[1].kind: expected \"floor\" or \"box\", got \"cone\"");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["environment"]["surfaces"][1]["quaternion"] = {0, 0, 0, 2}; }),
+            "edited.json: environment.surfaces[1].quaternion: expected a unit quaternion");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["format"] = "other"; }),
+            "edited.json: format: expected \"stance-plan\", got \"other\"");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"] = Json::array(); }), "edited.json: nodes: expected at least one node");
+}
+
+TEST(PlanFile, HeldToolsAndExplorationAreOptional) {
+  Json plan = Json::parse(glassPlanText());
+  plan.erase("held_tools");
+  plan.erase("exploration");
+  const PlanFile read = parsePlanText(plan.dump(), "old.json");
+  EXPECT_TRUE(read.heldTools.empty());
+  EXPECT_TRUE(read.exploration.empty());
+}
+
+}  // namespace
+}  // namespace stance::viewer

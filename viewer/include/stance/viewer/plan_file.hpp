@@ -1,0 +1,67 @@
+#pragma once
+// A plan file (docs/plan-schema.md) as the viewer reads it back: only what the
+// viewer and the figures draw, with every field checked on the way in.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "stance/kinematics/spatial.hpp"
+
+namespace stance::viewer {
+
+using kinematics::Transform;
+using kinematics::Vector3;
+
+struct PlanContact {
+  std::string robotSurface;
+  std::string environmentSurface;
+  bool fixed = true;  // false: the contact created at this node
+};
+
+struct PlanFileNode {
+  int id = 0;
+  double potential = 0.0;
+  std::vector<PlanContact> contacts;
+  Eigen::VectorXd q;
+};
+
+struct PlanFileObject {
+  std::string name;
+  bool floor = false;  // the plane z = position.z, solid below; else a box
+  Transform worldFromObject;
+  Vector3 size = Vector3::Zero();  // box full edge lengths
+};
+
+struct PlanFileSurface {
+  std::string name;
+  Transform worldFromSurface;
+  std::vector<Eigen::Vector2d> polygon;  // in the surface frame
+};
+
+struct ExploredWaist {
+  Vector3 waist = Vector3::Zero();
+  bool kept = true;
+};
+
+struct PlanFile {
+  std::string path;
+  std::string scenario;
+  std::string robot;
+  std::vector<std::string> qNames;
+  std::vector<std::string> heldTools;
+  bool bodyFields = true;
+  int nodesGenerated = 0;
+  double seconds = 0.0;
+  std::vector<PlanFileNode> nodes;
+  std::vector<ExploredWaist> exploration;
+  std::vector<PlanFileObject> objects;
+  std::vector<PlanFileSurface> surfaces;
+};
+
+// Reads PLAN.json. Throws std::runtime_error "<path>: <field>: expected ..." for a
+// missing file, malformed JSON (with line and column) or a missing or mistyped field.
+PlanFile readPlanFile(const std::string& path);
+PlanFile parsePlanText(const std::string& text, const std::string& path);
+
+}  // namespace stance::viewer

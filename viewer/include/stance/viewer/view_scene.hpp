@@ -1,0 +1,57 @@
+#pragma once
+// What the viewer page draws, computed in C++ from a plan: the robot's collision
+// shapes placed by forward kinematics at every node, the active contacts, the
+// support polygon, the centre of mass and the axes of held tools.
+#include <string>
+#include <vector>
+
+#include "stance/collision/collision_model.hpp"
+#include "stance/planner/robot.hpp"
+#include "stance/viewer/plan_file.hpp"
+
+namespace stance::viewer {
+
+struct ViewContact {
+  std::string robotSurface;
+  std::string environmentSurface;
+  bool created = false;          // the contact made at this node
+  std::vector<Vector3> polygon;  // the robot surface's polygon, world
+  std::vector<int> shapes;       // robot shapes on the body that carries the surface
+};
+
+struct ToolAxis {
+  std::string name;
+  Vector3 origin = Vector3::Zero();
+  Vector3 axis = Vector3::UnitZ();  // unit, world
+};
+
+struct ViewNode {
+  int id = 0;
+  double potential = 0.0;
+  std::vector<Transform> worldFromShape;  // per collision::CollisionModel::robotShapes()
+  Vector3 centerOfMass = Vector3::Zero();
+  std::vector<ViewContact> contacts;
+  // Convex hull of the contact polygons seen from above (CCW, xy), drawn at height
+  // supportHeight (the lowest contact vertex): the static support region on flat
+  // ground, and its horizontal shadow when hands or knees help.
+  std::vector<Eigen::Vector2d> supportPolygon;
+  double supportHeight = 0.0;
+  std::vector<ToolAxis> tools;
+};
+
+struct ViewScene {
+  const PlanFile* plan = nullptr;
+  const collision::CollisionModel* collision = nullptr;
+  std::vector<ViewNode> nodes;
+};
+
+// Checks the plan against the robot (q names and sizes, surface and tool names) and
+// runs forward kinematics for every node. Throws std::runtime_error naming the plan
+// file and the field. The plan and the collision model must outlive the scene.
+ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot,
+                         const collision::CollisionModel& collision);
+
+// The scene as compact JSON for the page (the format is private to viewer/web).
+std::string viewSceneJson(const ViewScene& scene);
+
+}  // namespace stance::viewer

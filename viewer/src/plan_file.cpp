@@ -1,0 +1,185 @@
+// Reads PLAN.json with nlohmann::json. Every access goes through Reader, so an
+// error always names the file and the field's path (nodes[3].q[7]).
+#include "stance/viewer/plan_file.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace stance::viewer {
+namespace {
+
+using Json = nlohmann::json;
+
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw std::runtime_error(path_ + ": " + field + ": " + what);
+  }
+
+  const Json& member(const Json& object, const std::string& field, const char* key) const {
+    if (!object.is_object()) fail(field, "expected an object");
+    const auto it = object.find(key);
+    if (it == object.end()) fail(join(field, key), "missing");
+    return *it;
+  }
+  const Json* optional(const Json& object, const char* key) const {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+
+  std::string text(const Json& value, const std::string& field) const {
+    if (!value.is_string()) fail(field, "expected a string");
+    return value.get<std::string>();
+  }
+  double number(const Json& value, const std::string& field) const {
+    if (!value.is_number()) fail(field, "expected a number");
+    return value.get<double>();
+  }
+  int integer(const Json& value, const std::string& field) const {
+    if (!value.is_number_integer()) fail(field, "expected an integer");
+    return value.get<int>();
+  }
+  bool boolean(const Json& value, const std::string& field) const {
+    if (!value.is_boolean()) fail(field, "expected true or false");
+    return value.get<bool>();
+  }
+  const Json& array(const Json& value, const std::string& field) const {
+    if (!value.is_array()) fail(field, "expected an array");
+    return value;
+  }
+  Eigen::VectorXd numbers(const Json& value, const std::string& field, int size = -1) const {
+    array(value, field);
+    if (size >= 0 && static_cast<int>(value.size()) != size) {
+      fail(field, "expected " + std::to_string(size) + " numbers, got " + std::to_string(value.size()));
+    }
+    Eigen::VectorXd out(static_cast<Eigen::Index>(value.size()));
+    for (std::size_t i = 0; i < value.size(); ++i) out[static_cast<Eigen::Index>(i)] = number(value[i], at(field, i));
+    return out;
+  }
+  Vector3 vector3(const Json& value, const std::string& field) const { return numbers(value, field, 3); }
+  Transform pose(const Json& object, const std::string& field) const {
+    const Eigen::VectorXd xyzw = numbers(member(object, field, "quaternion"), join(field, "quaternion"), 4);
+    const Eigen::Quaterniond quaternion(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+    if (std::abs(quaternion.norm() - 1.0) > 1e-6) fail(join(field, "quaternion"), "expected a unit quaternion");
+    return {quaternion.normalized().toRotationMatrix(), vector3(member(object, field, "position"), join(field, "position"))};
+  }
+
+  static std::string join(const std::string& field, const char* key) {
+    return field.empty() ? key : field + "." + key;
+  }
+  static std::string at(const std::string& field, std::size_t index) {
+    return field + "[" + std::to_string(index) + "]";
+  }
+
+ private:
+  std::string path_;
+};
+
+PlanFileNode readNode(const Reader& r, const Json& value, const std::string& field) {
+  PlanFileNode node;
+  node.id = r.integer(r.member(value, field, "id"), Reader::join(field, "id"));
+  node.potential = r.number(r.member(value, field, "potential"), Reader::join(field, "potential"));
+  node.q = r.numbers(r.member(value, field, "q"), Reader::join(field, "q"));
+  const std::string contactsField = Reader::join(field, "contacts");
+  const Json& contacts = r.array(r.member(value, field, "contacts"), contactsField);
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const std::string cf = Reader::at(contactsField, c);
+    PlanContact contact;
+    contact.robotSurface = r.text(r.member(contacts[c], cf, "robot_surface"), Reader::join(cf, "robot_surface"));
+    contact.environmentSurface =
+        r.text(r.member(contacts[c], cf, "environment_surface"), Reader::join(cf, "environment_surface"));
+    contact.fixed = r.boolean(r.member(contacts[c], cf, "fixed"), Reader::join(cf, "fixed"));
+    node.contacts.push_back(std::move(contact));
+  }
+  return node;
+}
+
+void readEnvironment(const Reader& r, const Json& environment, PlanFile& plan) {
+  const Json& objects = r.array(r.member(environment, "environment", "objects"), "environment.objects");
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const std::string field = Reader::at("environment.objects", i);
+    PlanFileObject object;
+    object.name = r.text(r.member(objects[i], field, "name"), Reader::join(field, "name"));
+    const std::string kind = r.text(r.member(objects[i], field, "kind"), Reader::join(field, "kind"));
+    if (kind != "floor" && kind != "box") r.fail(Reader::join(field, "kind"), "expected \"floor\" or \"box\", got \"" + kind + "\"");
+    object.floor = kind == "floor";
+    object.worldFromObject = r.pose(objects[i], field);
+    object.size = r.vector3(r.member(objects[i], field, "size"), Reader::join(field, "size"));
+    plan.objects.push_back(std::move(object));
+  }
+  const Json& surfaces = r.array(r.member(environment, "environment", "surfaces"), "environment.surfaces");
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    const std::string field = Reader::at("environment.surfaces", i);
+    PlanFileSurface surface;
+    surface.name = r.text(r.member(surfaces[i], field, "name"), Reader::join(field, "name"));
+    surface.worldFromSurface = r.pose(surfaces[i], field);
+    const std::string pf = Reader::join(field, "polygon");
+    const Json& polygon = r.array(r.member(surfaces[i], field, "polygon"), pf);
+    for (std::size_t v = 0; v < polygon.size(); ++v) surface.polygon.push_back(r.numbers(polygon[v], Reader::at(pf, v), 2));
+    plan.surfaces.push_back(std::move(surface));
+  }
+}
+
+}  // namespace
+
+PlanFile parsePlanText(const std::string& text, const std::string& path) {
+  const Reader r(path);
+  Json root;
+  try {
+    root = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  }
+  if (!root.is_object()) r.fail("(document)", "expected a JSON object");
+  const std::string format = r.text(r.member(root, "", "format"), "format");
+  if (format != "stance-plan") r.fail("format", "expected \"stance-plan\", got \"" + format + "\"");
+  const int version = r.integer(r.member(root, "", "version"), "version");
+  if (version != 1) r.fail("version", "expected 1, got " + std::to_string(version));
+
+  PlanFile plan;
+  plan.path = path;
+  plan.scenario = r.text(r.member(root, "", "scenario"), "scenario");
+  plan.robot = r.text(r.member(root, "", "robot"), "robot");
+  const Json& names = r.array(r.member(root, "", "q_names"), "q_names");
+  for (std::size_t i = 0; i < names.size(); ++i) plan.qNames.push_back(r.text(names[i], Reader::at("q_names", i)));
+  if (const Json* tools = r.optional(root, "held_tools")) {  // absent in plans written before it existed
+    r.array(*tools, "held_tools");
+    for (std::size_t i = 0; i < tools->size(); ++i) plan.heldTools.push_back(r.text((*tools)[i], Reader::at("held_tools", i)));
+  }
+  const Json& statistics = r.member(root, "", "statistics");
+  plan.bodyFields = r.boolean(r.member(statistics, "statistics", "body_fields"), "statistics.body_fields");
+  plan.nodesGenerated = r.integer(r.member(statistics, "statistics", "nodes_generated"), "statistics.nodes_generated");
+  plan.seconds = r.number(r.member(statistics, "statistics", "seconds"), "statistics.seconds");
+
+  const Json& nodes = r.array(r.member(root, "", "nodes"), "nodes");
+  if (nodes.empty()) r.fail("nodes", "expected at least one node");
+  for (std::size_t i = 0; i < nodes.size(); ++i) plan.nodes.push_back(readNode(r, nodes[i], Reader::at("nodes", i)));
+
+  if (const Json* exploration = r.optional(root, "exploration")) {
+    r.array(*exploration, "exploration");
+    for (std::size_t i = 0; i < exploration->size(); ++i) {
+      const std::string field = Reader::at("exploration", i);
+      const Json& entry = (*exploration)[i];
+      plan.exploration.push_back({r.vector3(r.member(entry, field, "waist"), Reader::join(field, "waist")),
+                                  r.boolean(r.member(entry, field, "kept"), Reader::join(field, "kept"))});
+    }
+  }
+  readEnvironment(r, r.member(root, "", "environment"), plan);
+  return plan;
+}
+
+PlanFile readPlanFile(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error(path + ": cannot open the plan file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw std::runtime_error(path + ": cannot read the plan file");
+  return parsePlanText(text.str(), path);
+}
+
+}  // namespace stance::viewer

@@ -1,0 +1,118 @@
+// Forward kinematics of every plan node into world poses of the collision shapes,
+// contacts, support polygon and tool axes (the page only draws them).
+#include "stance/viewer/view_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "stance/kinematics/center_of_mass.hpp"
+#include "stance/kinematics/forward_kinematics.hpp"
+#include "support_polygon.hpp"
+
+namespace stance::viewer {
+namespace {
+
+using kinematics::Model;
+
+[[noreturn]] void fail(const PlanFile& plan, const std::string& field, const std::string& what) {
+  throw std::runtime_error(plan.path + ": " + field + ": " + what);
+}
+
+// The plan's q must be laid out as the robot's (a plan of another robot version
+// would otherwise play garbage).
+void checkConfigurationNames(const PlanFile& plan, const Model& model) {
+  if (static_cast<int>(plan.qNames.size()) != model.nq) {
+    fail(plan, "q_names", "robot '" + plan.robot + "' has nq = " + std::to_string(model.nq) + ", the plan has " +
+                              std::to_string(plan.qNames.size()) + " names");
+  }
+  for (kinematics::Index body = 1; body < model.bodyCount(); ++body) {
+    const int i = model.qIndex[body];
+    if (plan.qNames[i] != model.jointNames[body]) {
+      fail(plan, "q_names[" + std::to_string(i) + "]",
+           "expected '" + model.jointNames[body] + "' (robot '" + plan.robot + "'), got '" + plan.qNames[i] + "'");
+    }
+  }
+}
+
+const planner::RobotSurface& robotSurface(const PlanFile& plan, const planner::Robot& robot, const std::string& name,
+                                          const std::string& field) {
+  const int index = robot.surfaceIndex(name);
+  if (index < 0) fail(plan, field, "robot '" + robot.name + "' has no contact surface '" + name + "'");
+  return robot.surfaces[index];
+}
+
+ViewContact viewContact(const PlanFile& plan, const planner::Robot& robot, const collision::CollisionModel& collision,
+                        const kinematics::Data& data, const PlanContact& contact, const std::string& field) {
+  const planner::RobotSurface& surface = robotSurface(plan, robot, contact.robotSurface, field + ".robot_surface");
+  const Transform world = kinematics::frameTransform(robot.model, data, surface.frame);
+  ViewContact out{contact.robotSurface, contact.environmentSurface, !contact.fixed, {}, {}};
+  for (const Eigen::Vector2d& v : surface.polygon) out.polygon.push_back(world.act(Vector3(v.x(), v.y(), 0.0)));
+  const kinematics::Index body = robot.model.frames[surface.frame].body;
+  for (std::size_t s = 0; s < collision.robotShapes().size(); ++s) {
+    if (collision.robotShapes()[s].body == body) out.shapes.push_back(static_cast<int>(s));
+  }
+  return out;
+}
+
+void addSupportPolygon(ViewNode& node) {
+  std::vector<Eigen::Vector2d> shadow;
+  node.supportHeight = kinematics::kInfinity;
+  for (const ViewContact& contact : node.contacts) {
+    for (const Vector3& v : contact.polygon) {
+      shadow.emplace_back(v.x(), v.y());
+      node.supportHeight = std::min(node.supportHeight, v.z());
+    }
+  }
+  if (shadow.empty()) node.supportHeight = 0.0;
+  node.supportPolygon = convexHull2d(std::move(shadow));
+}
+
+}  // namespace
+
+ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot, const collision::CollisionModel& collision) {
+  const Model& model = robot.model;
+  checkConfigurationNames(plan, model);
+  std::vector<const planner::Tool*> tools;
+  for (std::size_t i = 0; i < plan.heldTools.size(); ++i) {
+    const int index = robot.toolIndex(plan.heldTools[i]);
+    if (index < 0) {
+      fail(plan, "held_tools[" + std::to_string(i) + "]", "robot '" + robot.name + "' has no tool '" + plan.heldTools[i] + "'");
+    }
+    tools.push_back(&robot.tools[index]);
+  }
+
+  ViewScene scene{&plan, &collision, {}};
+  kinematics::Data data(model);
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
+    const PlanFileNode& source = plan.nodes[n];
+    const std::string field = "nodes[" + std::to_string(n) + "]";
+    if (source.q.size() != model.nq) {
+      fail(plan, field + ".q", "expected " + std::to_string(model.nq) + " numbers (robot '" + robot.name + "'), got " +
+                                   std::to_string(source.q.size()));
+    }
+    if (model.hasFreeFlyer() && std::abs(source.q.segment<4>(3).norm() - 1.0) > 1e-6) {
+      fail(plan, field + ".q", "the root quaternion q[3..6] is not unit");
+    }
+    kinematics::forwardKinematics(model, data, source.q);
+    ViewNode node;
+    node.id = source.id;
+    node.potential = source.potential;
+    for (const collision::RobotShape& shape : collision.robotShapes()) {
+      node.worldFromShape.push_back(data.worldFromBody[shape.body] * shape.bodyFromShape);
+    }
+    node.centerOfMass = kinematics::centerOfMass(model, data);
+    for (std::size_t c = 0; c < source.contacts.size(); ++c) {
+      node.contacts.push_back(viewContact(plan, robot, collision, data, source.contacts[c], field + ".contacts[" + std::to_string(c) + "]"));
+    }
+    addSupportPolygon(node);
+    for (const planner::Tool* tool : tools) {
+      const Transform world = kinematics::frameTransform(model, data, tool->frame);
+      node.tools.push_back({tool->name, world.translation, (world.rotation * tool->axis).normalized()});
+    }
+    scene.nodes.push_back(std::move(node));
+  }
+  return scene;
+}
+
+}  // namespace stance::viewer
