@@ -238,6 +238,15 @@ std::string planText(const Plan& plan, const Scenario& scenario, const std::stri
     if (i > 0) json.raw(", ");
     json.string(qNames[i]);
   }
+  json.raw("],\n  ").key("held_tools").raw("[");
+  bool firstTool = true;
+  for (const auto& task : scenario.tasks) {
+    if (const Tool* tool = task->heldTool()) {
+      if (!firstTool) json.raw(", ");
+      json.string(tool->name);
+      firstTool = false;
+    }
+  }
   json.raw("],\n  ").key("statistics");
   writeStatistics(json, plan.statistics);
   json.raw(",\n  ").key("nodes").raw("[");

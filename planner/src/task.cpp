@@ -16,6 +16,7 @@ class KeepAxisVertical final : public Task {
   std::string name() const override { return "keep '" + tool_.name + "' vertical"; }
   int equalityCount() const override { return 2; }
   int inequalityCount() const override { return 1; }
+  const Tool* heldTool() const override { return &tool_; }
 
   void evaluate(const kinematics::Model& model, const kinematics::Data& data, const TaskContext& context,
                 Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<RowMatrix> gRows, Eigen::Ref<Eigen::VectorXd> h,

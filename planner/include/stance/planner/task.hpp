@@ -30,6 +30,8 @@ class Task {
   virtual std::string name() const = 0;
   virtual int equalityCount() const = 0;
   virtual int inequalityCount() const = 0;
+  // The carried object this task constrains (the viewer draws its axis), if any.
+  virtual const Tool* heldTool() const { return nullptr; }
   // After forward kinematics: values and rows d/dv (nv columns, the tangent layout
   // of kinematics/model.hpp). Writes every entry of its rows.
   virtual void evaluate(const kinematics::Model& model, const kinematics::Data& data, const TaskContext& context,
