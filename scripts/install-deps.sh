@@ -15,7 +15,15 @@ packages=(
   # Peers measured side by side in bench/
   libmujoco-dev liborocos-kdl-dev libkdl-parser-dev
   libfcl-dev coinor-libipopt-dev libnlopt-dev
+  # The viewer (viewer/): JSON in C++, the browser test and filmstrips, Fig. 6 scatters
+  nlohmann-json3-dev
+  chromium fonts-dejavu-core   # headless Chromium renders the viewer page (tests, filmstrips)
+  python3-matplotlib           # the exploration scatter, run with /usr/bin/python3
 )
+# Node.js and npm bundle three.js into the viewer; a Node.js that is already there
+# (for instance a newer one from another source, which ships its own npm) is kept.
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -28,4 +36,11 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The viewer's npm packages (three, esbuild, playwright-core), exactly as pinned by
+# viewer/web/package-lock.json; again whenever the lock file changes.
+web="$(dirname "$0")/../viewer/web"
+if [[ ! -f $web/node_modules/.package-lock.json || $web/package-lock.json -nt $web/node_modules/.package-lock.json ]]; then
+  (cd "$web" && npm ci --no-audit --no-fund)
 fi

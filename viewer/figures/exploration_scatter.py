@@ -39,9 +39,12 @@ def draw_run(axes_pair, run, boxes):
         draw_boxes(axes, boxes, i, j)
         if dropped:
             axes.scatter([p[i] for p in dropped], [p[j] for p in dropped], s=6, marker="x",
-                         linewidths=0.5, color="#adb5bd", label="discarded (too close)", zorder=1)
+                         linewidths=0.5, color="#adb5bd", label="discarded (too close)", zorder=1,
+                         rasterized=True)
+        # Thousands of points: rasterized inside the SVG (axes and text stay vector),
+        # which keeps the file small.
         scatter = axes.scatter([p[i] for p in kept], [p[j] for p in kept], s=5, c=order,
-                               cmap="viridis", label="kept", zorder=2, linewidths=0)
+                               cmap="viridis", label="kept", zorder=2, linewidths=0, rasterized=True)
         axes.set_xlabel(names[0])
         axes.set_ylabel(names[1])
         axes.set_aspect("equal", adjustable="datalim")
@@ -66,7 +69,7 @@ def main(argv):
     axes[0][1].legend(loc="upper right", fontsize=7, markerscale=2)
     figure.suptitle(data["title"], fontsize=11)
     # No date in the file, so that the same plan gives the same figure.
-    figure.savefig(argv[2], dpi=110, metadata={"Date": None} if argv[2].endswith(".svg") else None)
+    figure.savefig(argv[2], dpi=130, metadata={"Date": None} if argv[2].endswith(".svg") else None)
 
 
 if __name__ == "__main__":

@@ -117,6 +117,7 @@ void readEnvironment(const Reader& r, const Json& environment, PlanFile& plan) {
     const std::string field = Reader::at("environment.surfaces", i);
     PlanFileSurface surface;
     surface.name = r.text(r.member(surfaces[i], field, "name"), Reader::join(field, "name"));
+    surface.object = r.text(r.member(surfaces[i], field, "object"), Reader::join(field, "object"));
     surface.worldFromSurface = r.pose(surfaces[i], field);
     const std::string pf = Reader::join(field, "polygon");
     const Json& polygon = r.array(r.member(surfaces[i], field, "polygon"), pf);

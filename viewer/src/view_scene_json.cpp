@@ -65,7 +65,8 @@ Json environmentJson(const PlanFile& plan) {
   for (const PlanFileSurface& surface : plan.surfaces) {
     Json polygon = Json::array();
     for (const Eigen::Vector2d& v : surface.polygon) polygon.push_back(numbers(v));
-    surfaces.push_back({{"name", surface.name}, {"pose", pose(surface.worldFromSurface)}, {"polygon", polygon}});
+    surfaces.push_back({{"name", surface.name}, {"object", surface.object}, {"pose", pose(surface.worldFromSurface)},
+                        {"polygon", polygon}});
   }
   return {{"objects", objects}, {"surfaces", surfaces}};
 }

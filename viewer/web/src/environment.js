@@ -33,7 +33,9 @@ export function buildEnvironment(environment, extent) {
       group.add(box);
     }
   }
+  const floors = new Set(environment.objects.filter((o) => o.kind === 'floor').map((o) => o.name));
   for (const surface of environment.surfaces) {
+    if (floors.has(surface.object)) continue;  // the floor's surface is the floor itself
     const points = surface.polygon.map(([x, y]) => new THREE.Vector3(x, y, 0.001));
     const outline = new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(points), surfaceMaterial);
     applyPose(outline, surface.pose);

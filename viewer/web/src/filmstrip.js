@@ -3,6 +3,7 @@
 // renderer into the one canvas (scissored viewports), as in the paper's Figs. 5
 // and 7. `stance figures` screenshots this page with headless Chromium.
 import * as THREE from 'three';
+import { sideDirection } from './view.js';
 
 export function filmstripNodes(count, every) {
   const nodes = [];
@@ -27,7 +28,7 @@ export function renderFilmstrip(documentRef, view, every, columns, tileSize) {
     const bottom = (rows - 1 - row) * height;  // WebGL viewports count from the bottom
     view.show(index);
     const box = view.robot.bounds().expandByScalar(0.25);
-    view.frameBox(box, camera);
+    view.frameBox(box, camera, sideDirection);
     renderer.setViewport(col * width, bottom, width, height);
     renderer.setScissor(col * width, bottom, width, height);
     view.render(camera);

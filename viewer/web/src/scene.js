@@ -3,7 +3,7 @@
 //   shapes[i]: {link, core: point|segment|box|hull|half_space, radius (rounding),
 //               half_length (segment), half_extents (box core), points (hull core)}
 //   environment: {objects: [{name, kind: floor|box, pose, size}],
-//                 surfaces: [{name, pose, polygon: [[x, y], ...] in the surface frame]}
+//                 surfaces: [{name, object, pose, polygon: [[x, y], ...] in the surface frame]}
 //   nodes[n]: {id, potential, poses: [pose per shape], com, support: [[x, y]],
 //              support_height, contacts: [{robot_surface, environment_surface, created,
 //              polygon: [[x, y, z] world]}], tools: [{name, origin, axis}]}

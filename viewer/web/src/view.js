@@ -7,8 +7,11 @@ import { buildOverlays, disposeGroup } from './overlays.js';
 import { RobotMeshes } from './robot.js';
 
 export const background = 0xf4f5f7;
-// The camera looks from the front left and a little above, as in the paper's figures.
-const viewDirection = new THREE.Vector3(0.55, -1.0, 0.45).normalize();
+// From the robot's right, in front and above; the filmstrip's tiles look from
+// lower, nearly from the side as the paper's figures do, so that the robot shows
+// under a table.
+export const viewDirection = new THREE.Vector3(0.55, -1.0, 0.45).normalize();
+export const sideDirection = new THREE.Vector3(0.3, -1.0, 0.12).normalize();
 
 // Box containing every node's robot and the non-floor environment.
 function planExtent(plan, robot, environment) {
@@ -59,12 +62,12 @@ export class PlanView {
     this.camera.updateProjectionMatrix();
   }
 
-  // Points the camera at a box from viewDirection, far enough to see all of it.
-  frameBox(box, camera = this.camera) {
+  // Points the camera at a box from `direction`, far enough to see all of it.
+  frameBox(box, camera = this.camera, direction = viewDirection) {
     const centre = box.getCenter(new THREE.Vector3());
     const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 0.5);
     const distance = radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
-    camera.position.copy(centre).addScaledVector(viewDirection, distance);
+    camera.position.copy(centre).addScaledVector(direction, distance);
     camera.lookAt(centre);
     if (camera === this.camera) {
       this.controls.target.copy(centre);

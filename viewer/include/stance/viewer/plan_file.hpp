@@ -35,6 +35,7 @@ struct PlanFileObject {
 
 struct PlanFileSurface {
   std::string name;
+  std::string object;  // the environment object it lies on
   Transform worldFromSurface;
   std::vector<Eigen::Vector2d> polygon;  // in the surface frame
 };
