@@ -18,7 +18,7 @@ rm -rf "$work" && mkdir -p "$work"
 node "$source/viewer/web/test/play_plan.mjs" "$work/default.html" "$work/default-shots"
 node "$source/viewer/web/test/play_plan.mjs" "$work/glass.html" "$work/glass-shots" --expect-tools 1
 # stance figures: the filmstrip through the chromium command line, the scatter through matplotlib.
-"$stance" figures "$work/default.json" -o "$work/figures" --every 5 2>&1 | grep -v -i dbus || true
+"$stance" figures "$work/default.json" -o "$work/figures" --every 5
 for f in default-filmstrip.png default-exploration.svg; do
   [[ -s $work/figures/$f ]] || { echo "FAILED: stance figures wrote no $f"; exit 1; }
 done

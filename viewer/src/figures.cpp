@@ -71,7 +71,7 @@ void writeFilmstrip(const std::string& planPath, const std::string& pngPath, con
               "--window-size=" + std::to_string(columns * filmstrip.tileWidth) + "," +
                   std::to_string(rows * filmstrip.tileHeight),
               "--virtual-time-budget=10000", "--screenshot=" + shot.string(), url},
-             pngPath + ": chromium");
+             pngPath + ": chromium", (scratch.path() / "chromium.log").string());  // its stderr is noisy
   moveResult(shot, pngPath, pngPath + ": chromium");
 }
 
