@@ -24,9 +24,9 @@ Json numbers(const Vector& v) {
 
 // [x, y, z, qx, qy, qz, qw]
 Json pose(const Transform& transform) {
-  const Eigen::Quaterniond q(transform.rotation);
+  const Eigen::Quaterniond q = Eigen::Quaterniond(transform.rotation).normalized();
   Json out = numbers(transform.translation);
-  for (const double c : q.normalized().coeffs()) out.push_back(rounded(c));
+  for (const double c : q.coeffs()) out.push_back(rounded(c));
   return out;
 }
 
