@@ -61,8 +61,9 @@ def main(argv):
     runs = data["runs"]
     if not runs:
         sys.exit(f"{argv[1]}: no run to draw")
+    # One x range per column, so that the rows compare at a glance.
     figure, axes = plt.subplots(len(runs), 2, figsize=(11, 3.4 * len(runs)), squeeze=False,
-                                layout="constrained")
+                                sharex="col", layout="constrained")
     for row, run in zip(axes, runs):
         scatter = draw_run(row, run, data["boxes"])
         figure.colorbar(scatter, ax=row.tolist(), label="generation order")
