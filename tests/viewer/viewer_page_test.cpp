@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -39,6 +38,15 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
+// True when some element opened by `tag` carries `attribute` before its '>'.
+bool hasAttribute(const std::string& page, const std::string& tag, const std::string& attribute) {
+  for (std::size_t at = page.find(tag); at != std::string::npos; at = page.find(tag, at + 1)) {
+    const std::string element = page.substr(at, page.find('>', at) - at);
+    if (element.find(attribute) != std::string::npos) return true;
+  }
+  return false;
+}
+
 class ViewerPage : public testing::ScratchDirectory {
  protected:
   std::vector<std::string> files() const {
@@ -62,7 +70,7 @@ TEST_F(ViewerPage, IsOneSelfContainedFile) {
   // Two inline scripts (the scene, the bundle), nothing loaded from elsewhere.
   EXPECT_EQ(count(page, "<script"), 2u);
   EXPECT_EQ(count(page, "</script>"), 2u);
-  EXPECT_FALSE(std::regex_search(page, std::regex(R"(<(script|img|iframe)[^>]*\ssrc=)")));
+  for (const char* tag : {"<script", "<img", "<iframe"}) EXPECT_FALSE(hasAttribute(page, tag, " src=")) << tag;
   EXPECT_EQ(count(page, "<link"), 0u);
   EXPECT_EQ(count(page, "@STANCE_"), 0u);
   EXPECT_NE(page.find("<title>stance: sit_glass</title>"), std::string::npos);
