@@ -10,6 +10,7 @@ stance_add_module(collision
     src/distance.cpp
     src/distance_jacobian.cpp
     src/collision_model.cpp
+    src/yaml_reader.cpp
     src/sidecar_loader.cpp
   PUBLIC_DEPS stance::kinematics
   PRIVATE_DEPS ccd yaml-cpp)

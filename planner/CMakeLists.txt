@@ -3,7 +3,6 @@ find_package(Threads REQUIRED)
 
 stance_add_module(planner
   SOURCES
-    src/yaml_reader.cpp
     src/polygon.cpp
     src/robot.cpp
     src/environment.cpp

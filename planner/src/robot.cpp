@@ -3,14 +3,14 @@
 #include <filesystem>
 
 #include "polygon.hpp"
+#include "stance/collision/detail/yaml_reader.hpp"
 #include "stance/kinematics/configuration.hpp"
 #include "stance/kinematics/urdf_loader.hpp"
-#include "yaml_reader.hpp"
 
 namespace stance::planner {
 namespace {
 
-using detail::YamlReader;
+using collision::detail::YamlReader;
 
 std::vector<Vector2> readPolygon(const YAML::Node& node, const YamlReader& in, const std::string& element) {
   if (!node.IsSequence() || node.size() < 3) in.fail(node, element, "a list of at least 3 [x, y] vertices");

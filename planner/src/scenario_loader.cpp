@@ -8,14 +8,14 @@
 #include <stdexcept>
 
 #include "polygon.hpp"
+#include "stance/collision/detail/yaml_reader.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"
 #include "stance/planner/scenario.hpp"
-#include "yaml_reader.hpp"
 
 namespace stance::planner {
 namespace {
 
-using detail::YamlReader;
+using collision::detail::YamlReader;
 
 // A start contact counts as held when the start posture puts the robot surface
 // this close to the environment surface (the planner keeps that placement fixed).

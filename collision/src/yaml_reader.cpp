@@ -1,8 +1,18 @@
-#include "yaml_reader.hpp"
+#include "stance/collision/detail/yaml_reader.hpp"
 
 #include <cmath>
 
-namespace stance::planner::detail {
+namespace stance::collision::detail {
+
+namespace {
+
+[[noreturn]] void syntaxError(const std::string& source, const YAML::ParserException& e) {
+  std::ostringstream message;
+  message << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
+  throw std::runtime_error(message.str());
+}
+
+}  // namespace
 
 YAML::Node YamlReader::loadFile(const std::string& path) const {
   try {
@@ -10,9 +20,15 @@ YAML::Node YamlReader::loadFile(const std::string& path) const {
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(path + ": cannot open the file for reading");
   } catch (const YAML::ParserException& e) {
-    std::ostringstream message;
-    message << path << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
-    throw std::runtime_error(message.str());
+    syntaxError(path, e);
+  }
+}
+
+YAML::Node YamlReader::loadString(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    syntaxError(source_, e);
   }
 }
 
@@ -68,4 +84,4 @@ Eigen::VectorXd YamlReader::numbers(const YAML::Node& node, const std::string& e
   return out;
 }
 
-}  // namespace stance::planner::detail
+}  // namespace stance::collision::detail

@@ -1,6 +1,8 @@
 #pragma once
 // Typed access to YAML nodes with errors that name the file, line and column,
-// the element and what was expected. Shared by the sidecar and scenario readers.
+// the element and what was expected. Internal to stance: the one yaml-cpp wrapper,
+// used by the collision sidecar reader here and by planner's sidecar and scenario
+// readers (it lives in the lowest module that reads YAML; including it needs yaml-cpp).
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -8,14 +10,16 @@
 #include <stdexcept>
 #include <string>
 
-namespace stance::planner::detail {
+namespace stance::collision::detail {
 
 class YamlReader {
  public:
   explicit YamlReader(std::string source) : source_(std::move(source)) {}
 
-  // Parses a file; a syntax error becomes a runtime_error with its position.
+  // Parses a file (or text read from source()); a syntax error becomes a
+  // runtime_error with its position.
   YAML::Node loadFile(const std::string& path) const;
+  YAML::Node loadString(const std::string& text) const;
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& element, const std::string& expected) const {
     std::ostringstream message;
@@ -51,4 +55,4 @@ class YamlReader {
   std::string source_;
 };
 
-}  // namespace stance::planner::detail
+}  // namespace stance::collision::detail
