@@ -11,6 +11,7 @@
 
 #include "stance/collision/collision_model.hpp"
 #include "stance/kinematics/configuration.hpp"
+#include "stance/kinematics/model.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"
 #include "stance/kinematics/urdf_loader.hpp"
 
@@ -182,44 +183,86 @@ void ConvexConvexFcl(benchmark::State& state) {
   runFcl(state, *a, *b, convexTrajectory());
 }
 
-// HRP-2-class robot (robots/hrp2c) in half-sitting at a table on a floor: every
-// self and environment pair, with Jacobians (forward kinematics not timed).
+// HRP-2-class robot (robots/hrp2c) at a table on a floor, leaning over it and
+// reaching onto the table top: 32 postures from half-sitting to hands on the table
+// (some penetrating, as SQP iterates do), visited back and forth so consecutive
+// evaluations differ a little, as in a solver. Each iteration is one call of the
+// real entry point on every self and environment pair: shape placement,
+// broadphase, narrow phase and Jacobian rows of the pairs within the activation
+// distance (forward kinematics is done beforehand: it is bench_kinematics').
+struct TableScene {
+  static constexpr int kPostures = 32;
+  kin::Model model;
+  CollisionModel collision;
+  std::vector<kin::Data> postures;
+
+  TableScene() {
+    const std::string dir = std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/";
+    model = kin::loadUrdfFile(dir + "hrp2c.urdf");
+    collision = loadCollisionModel(model, dir + "hrp2c.stance.yaml");
+    collision.addPlane("floor", Transform());
+    collision.addBox("table_top", Transform(Matrix3::Identity(), Vector3(0.55, 0, 0.72)), Vector3(0.6, 1.2, 0.04));
+    for (int leg = 0; leg < 4; ++leg)
+      collision.addBox("table_leg" + std::to_string(leg),
+                       Transform(Matrix3::Identity(), Vector3(leg < 2 ? 0.3 : 0.8, leg % 2 ? 0.55 : -0.55, 0.35)),
+                       Vector3(0.04, 0.04, 0.7));
+    // Joint values at half-sitting and at the full reach (arms forward and down,
+    // chest leaning over the table).
+    struct Move {
+      const char* joint;
+      double from, to;
+    };
+    const Move moves[] = {
+        {"RLEG_JOINT2", -0.4538, -0.4538}, {"RLEG_JOINT3", 0.8727, 0.8727}, {"RLEG_JOINT4", -0.4189, -0.4189},
+        {"LLEG_JOINT2", -0.4538, -0.4538}, {"LLEG_JOINT3", 0.8727, 0.8727}, {"LLEG_JOINT4", -0.4189, -0.4189},
+        {"CHEST_JOINT1", 0.0, 0.45},       {"RARM_JOINT0", 0.2618, -1.1},   {"RARM_JOINT1", -0.1745, -0.1},
+        {"RARM_JOINT3", -0.5236, -0.25},   {"LARM_JOINT0", 0.2618, -1.1},   {"LARM_JOINT1", 0.1745, 0.1},
+        {"LARM_JOINT3", -0.5236, -0.25},   {"RHAND_JOINT0", 0.1, 0.1},      {"LHAND_JOINT0", 0.1, 0.1}};
+    Eigen::VectorXd q = kin::neutralConfiguration(model);
+    q[2] = 0.6487;
+    for (int i = 0; i < kPostures; ++i) {
+      const double s = static_cast<double>(i) / (kPostures - 1);
+      for (const Move& m : moves) q[model.qIndex[model.jointIndexOrThrow(m.joint)]] = m.from + s * (m.to - m.from);
+      postures.emplace_back(model);
+      kin::forwardKinematics(model, postures.back(), q);
+    }
+  }
+  // Back and forth: 0, 1, ..., 31, 30, ..., 1.
+  const kin::Data& posture(int step) const {
+    const int k = step % (2 * kPostures - 2);
+    return postures[k < kPostures ? k : 2 * kPostures - 2 - k];
+  }
+};
+
 void RobotScene(benchmark::State& state, double activation) {
-  const std::string dir = std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/";
-  const kin::Model model = kin::loadUrdfFile(dir + "hrp2c.urdf");
-  CollisionModel collision = loadCollisionModel(model, dir + "hrp2c.stance.yaml");
-  collision.addPlane("floor", Transform());
-  collision.addBox("table_top", Transform(Matrix3::Identity(), Vector3(0.55, 0, 0.72)), Vector3(0.6, 1.2, 0.04));
-  for (int leg = 0; leg < 4; ++leg)
-    collision.addBox("table_leg" + std::to_string(leg),
-                     Transform(Matrix3::Identity(), Vector3(leg < 2 ? 0.3 : 0.8, leg % 2 ? 0.55 : -0.55, 0.35)),
-                     Vector3(0.04, 0.04, 0.7));
-  Eigen::VectorXd q = kin::neutralConfiguration(model);
-  const std::pair<const char*, double> halfSitting[] = {
-      {"RLEG_JOINT2", -0.4538}, {"RLEG_JOINT3", 0.8727}, {"RLEG_JOINT4", -0.4189},
-      {"LLEG_JOINT2", -0.4538}, {"LLEG_JOINT3", 0.8727}, {"LLEG_JOINT4", -0.4189},
-      {"RARM_JOINT0", 0.2618},  {"RARM_JOINT1", -0.1745}, {"RARM_JOINT3", -0.5236},
-      {"LARM_JOINT0", 0.2618},  {"LARM_JOINT1", 0.1745},  {"LARM_JOINT3", -0.5236}};
-  for (const auto& [joint, value] : halfSitting) q[model.qIndex[model.jointIndexOrThrow(joint)]] = value;
-  q[2] = 0.6487;
-  kin::Data data(model);
-  kin::forwardKinematics(model, data, q);
-  CollisionData cdata(collision, model);
+  static const TableScene scene;
+  CollisionData cdata(scene.collision, scene.model);
   CollisionOptions options;
   options.activationDistance = activation;
+  int step = 0;
   for (auto _ : state) {
-    evaluateCollisions(collision, model, data, cdata, options);
+    evaluateCollisions(scene.collision, scene.model, scene.posture(step++), cdata, options);
     benchmark::DoNotOptimize(cdata.jacobian.data());
   }
-  state.counters["pairs"] = static_cast<double>(collision.pairs().size());
-  state.counters["active"] = cdata.activeCount;
-  int penetrating = 0;
-  for (int k = 0; k < cdata.activeCount; ++k) penetrating += cdata.activeResult[k].distance < 0.0;
-  state.counters["penetrating"] = penetrating;
+  // Per evaluation over one back-and-forth cycle: pairs through the broadphase,
+  // active pairs (distance and Jacobian row), penetrating pairs among them.
+  const int cycle = 2 * TableScene::kPostures - 2;
+  double broadphase = 0, active = 0, penetrating = 0;
+  for (int i = 0; i < cycle; ++i) {
+    evaluateCollisions(scene.collision, scene.model, scene.posture(i), cdata, options);
+    broadphase += cdata.broadphaseCount;
+    active += cdata.activeCount;
+    for (int k = 0; k < cdata.activeCount; ++k) penetrating += cdata.activeResult[k].distance < 0.0;
+  }
+  state.counters["pairs"] = static_cast<double>(scene.collision.pairs().size());
+  state.counters["narrow"] = broadphase / cycle;
+  state.counters["active"] = active / cycle;
+  state.counters["penetrating"] = penetrating / cycle;
 }
-// Constraint use: pairs within 0.1 m (broadphase + narrow phase of the rest).
+// Constraint use: every pair through the broadphase, pairs within 0.1 m active
+// (the posture generator's default activation distance is 0.06 m).
 void RobotSceneStance(benchmark::State& state) { RobotScene(state, 0.1); }
-// Every pair evaluated, none culled.
+// Stress case: no culling, every pair a constraint with a Jacobian row.
 void RobotSceneAllPairsStance(benchmark::State& state) {
   RobotScene(state, std::numeric_limits<double>::infinity());
 }

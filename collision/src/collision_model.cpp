@@ -140,9 +140,31 @@ CollisionData::CollisionData(const CollisionModel& collision, const kinematics::
     : worldFromRobotShape(collision.robotShapes().size()),
       robotBoundCentre(collision.robotShapes().size(), Vector3::Zero()),
       caches(collision.pairs().size()),
+      jointMotions(JointMotions::Zero(6, model.nv)),
       activePair(collision.pairs().size(), 0),
       activeResult(collision.pairs().size()),
       jacobian(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(collision.pairs().size()), model.nv)) {}
+
+namespace {
+
+// A lower bound of the distance between robot shape A (inside the ball of radius
+// `radiusA` about `centreA`) and environment shape B: the ball against B's core for
+// planes and boxes (a table top's bounding sphere would let every link through),
+// the two bounding balls otherwise.
+double environmentBound(const Vector3& centreA, double radiusA, const EnvironmentShape& e) {
+  const Transform& pose = e.worldFromShape;
+  switch (e.shape.core) {
+    case CoreType::HalfSpace: return pose.rotation.col(2).dot(centreA - pose.translation) - radiusA;
+    case CoreType::Box: {
+      const Vector3 local = pose.actInverse(centreA);
+      const Vector3 outside = (local.cwiseAbs() - e.shape.halfExtents).cwiseMax(0.0);
+      return outside.norm() - radiusA - e.shape.radius;
+    }
+    default: return (pose.act(e.shape.centre()) - centreA).norm() - radiusA - e.boundingRadius;
+  }
+}
+
+}  // namespace
 
 int evaluateCollisions(const CollisionModel& collision, const kinematics::Model& model,
                        const kinematics::Data& data, CollisionData& out, const CollisionOptions& options) {
@@ -152,13 +174,14 @@ int evaluateCollisions(const CollisionModel& collision, const kinematics::Model&
   out.activeCount = 0;
   out.broadphaseCount = 0;
   if (out.caches.size() != pairs.size() || out.worldFromRobotShape.size() != robot.size() ||
-      out.jacobian.cols() != model.nv)
+      out.jacobian.cols() != model.nv || out.jointMotions.cols() != model.nv)
     return -1;  // workspace built for another model: rebuild CollisionData
   for (std::size_t i = 0; i < robot.size(); ++i) {
     out.worldFromRobotShape[i] = data.worldFromBody[robot[i].body] * robot[i].bodyFromShape;
     out.robotBoundCentre[i] = out.worldFromRobotShape[i].act(robot[i].shape.centre());
   }
   const double activation = options.activationDistance;
+  bool motionsReady = false;  // joint motions are computed once, at the first active pair
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     const CollisionPair& pair = pairs[p];
     const RobotShape& a = robot[pair.shapeA];
@@ -166,18 +189,14 @@ int evaluateCollisions(const CollisionModel& collision, const kinematics::Model&
     const Shape* shapeB;
     const Transform* poseB;
     Index bodyB = kinematics::kNoIndex;
-    // Broadphase: bounding spheres (a plane: the centre's height) never overestimate
-    // the distance, so a pair closer than `activation` always passes.
+    // Broadphase: the bounds never overestimate the distance, so a pair closer than
+    // `activation` always passes.
     double bound;
     if (pair.environment) {
       const EnvironmentShape& e = env[pair.shapeB];
       shapeB = &e.shape;
       poseB = &e.worldFromShape;
-      if (e.shape.core == CoreType::HalfSpace) {
-        bound = e.worldFromShape.rotation.col(2).dot(centreA - e.worldFromShape.translation) - a.boundingRadius;
-      } else {
-        bound = (e.worldFromShape.act(e.shape.centre()) - centreA).norm() - a.boundingRadius - e.boundingRadius;
-      }
+      bound = environmentBound(centreA, a.boundingRadius, e);
     } else {
       const RobotShape& b = robot[pair.shapeB];
       shapeB = &b.shape;
@@ -194,9 +213,11 @@ int evaluateCollisions(const CollisionModel& collision, const kinematics::Model&
     if (!(r.distance <= activation)) continue;
     out.activePair[k] = static_cast<int>(p);
     if (options.computeJacobians) {
-      auto row = out.jacobian.row(k);
-      row.setZero();
-      addDistanceJacobian(model, data, a.body, bodyB, r, row);
+      if (!motionsReady) {
+        computeJointMotions(model, data, out.jointMotions);
+        motionsReady = true;
+      }
+      setDistanceJacobian(model, out.jointMotions, a.body, bodyB, r, out.jacobian.row(k));
     }
     ++out.activeCount;
   }

@@ -36,10 +36,11 @@ bool gjkCores(const Shape& a, const Transform& worldFromA, const Shape& b,
               const Transform& worldFromB, DistanceCache* cache, const DistanceOptions& options,
               CoreDistance& out, int& iterations, QueryStatus& status);
 
-// Penetration of intersecting cores through libccd; false if libccd reports no
-// intersection or fails (then `out` holds the best of the guessed directions).
+// Penetration of intersecting cores: exact separating axes for box pairs
+// (returns ClosedForm), libccd otherwise (returns Epa or Mpr, whichever gave the
+// direction; if libccd fails, `out` holds the best of the guessed directions).
 // `guess` (unit or zero) is a candidate normal, e.g. GJK's last direction.
-bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
+Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
                       const Transform& worldFromB, const DistanceOptions& options,
                       const Vector3& guess, CoreDistance& out);
 

@@ -1,5 +1,6 @@
-// Penetration depth and direction of intersecting cores through libccd 2.1
-// (GJK+EPA, or MPR), on the same support functions as GJK.
+// Penetration depth and direction of intersecting cores: box pairs by the
+// separating-axis test, other pairs through libccd 2.1 (GJK+EPA, or MPR) on the
+// same support functions as GJK.
 #include <ccd/ccd.h>
 
 #include <cmath>
@@ -77,9 +78,44 @@ bool runCcd(const Shape& a, const Transform& worldFromA, const Shape& b, const T
   return true;
 }
 
+// Separating-axis penetration of two box cores: the Minkowski difference of two
+// boxes is a polytope whose face normals are the 3 + 3 face normals and the 9
+// edge-edge cross products, so the best of these 15 axes is the exact penetration
+// direction (no EPA, no allocation). Returns the unit normal from A to B.
+Vector3 boxBoxAxis(const Shape& a, const Transform& worldFromA, const Shape& b, const Transform& worldFromB) {
+  const Vector3 centreLine = worldFromB.translation - worldFromA.translation;
+  const Matrix3& ra = worldFromA.rotation;
+  const Matrix3& rb = worldFromB.rotation;
+  double best = -std::numeric_limits<double>::infinity();
+  Vector3 normal = Vector3::UnitZ();
+  // Signed separation along a unit axis: |s| - r_A - r_B (its larger sign).
+  auto consider = [&](const Vector3& axis) {
+    const double s = axis.dot(centreLine);
+    const double reach = (ra.transpose() * axis).cwiseAbs().dot(a.halfExtents) +
+                         (rb.transpose() * axis).cwiseAbs().dot(b.halfExtents);
+    const double separation = std::abs(s) - reach;
+    if (separation > best) {
+      best = separation;
+      normal = s >= 0.0 ? axis : Vector3(-axis);
+    }
+  };
+  for (int i = 0; i < 3; ++i) {
+    consider(ra.col(i));
+    consider(rb.col(i));
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const Vector3 axis = ra.col(i).cross(rb.col(j));
+      const double n2 = axis.squaredNorm();
+      if (n2 > 1e-12) consider(axis / std::sqrt(n2));  // parallel edges add no face
+    }
+  }
+  return normal;
+}
+
 }  // namespace
 
-bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
+Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
                       const Transform& worldFromB, const DistanceOptions& options,
                       const Vector3& guess, CoreDistance& out) {
   // Every candidate direction certifies a lower bound of the signed distance; keep
@@ -90,14 +126,20 @@ bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& 
   distanceAlong(a, worldFromA, b, worldFromB,
                 centreLine.squaredNorm() > 0.0 ? Vector3(centreLine.normalized()) : Vector3::UnitZ(), out);
   if (guess.squaredNorm() > 0.5) distanceAlong(a, worldFromA, b, worldFromB, guess, out);
-  Vector3 n;
-  double depth = 0.0;  // libccd's; the certified depth comes from distanceAlong
-  bool ok = runCcd(a, worldFromA, b, worldFromB, options.penetration, n, depth);
-  if (ok) distanceAlong(a, worldFromA, b, worldFromB, n, out);
-  if (!ok && options.penetration == PenetrationMethod::Epa &&
-      runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::Mpr, n, depth)) {
-    ok = true;
-    distanceAlong(a, worldFromA, b, worldFromB, n, out);
+  Method method = Method::ClosedForm;
+  if (a.core == CoreType::Box && b.core == CoreType::Box) {
+    distanceAlong(a, worldFromA, b, worldFromB, boxBoxAxis(a, worldFromA, b, worldFromB), out);
+  } else {
+    Vector3 n;
+    double depth = 0.0;  // libccd's; the certified depth comes from distanceAlong
+    method = options.penetration == PenetrationMethod::Epa ? Method::Epa : Method::Mpr;
+    if (runCcd(a, worldFromA, b, worldFromB, options.penetration, n, depth)) {
+      distanceAlong(a, worldFromA, b, worldFromB, n, out);
+    } else if (options.penetration == PenetrationMethod::Epa &&
+               runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::Mpr, n, depth)) {
+      method = Method::Mpr;
+      distanceAlong(a, worldFromA, b, worldFromB, n, out);
+    }
   }
   // Refine: move B out along the best direction so far (by its certified depth plus
   // a slack, so the shapes are apart), where GJK is exact, and try GJK's normal
@@ -129,7 +171,7 @@ bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& 
     out.pointB = apart.pointB - shift;
     out.distance = out.normal.dot(out.pointB - out.pointA);
   }
-  return ok;
+  return method;
 }
 
 }  // namespace stance::collision::detail

@@ -6,9 +6,11 @@
 #include <string>
 
 #include "allocation_counter.hpp"
+#include "shape_sampling.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/kinematics/configuration.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"
+#include "stance/kinematics/jacobians.hpp"
 #include "stance/kinematics/urdf_loader.hpp"
 
 namespace stance::collision {
@@ -166,6 +168,39 @@ TEST(CollisionModel, DistanceJacobiansMatchFiniteDifferences) {
     }
   }
   EXPECT_GT(compared, 5000);
+}
+
+// The evaluation's Jacobian rows come from joint motions computed once per
+// configuration; they must equal the per-point projections of the kinematics.
+TEST(CollisionModel, PairJacobiansFromJointMotionsMatchPointJacobians) {
+  Scene s;
+  kin::Data data(s.model);
+  JointMotions motions;
+  std::mt19937_64 rng(7);
+  Eigen::VectorXd q(s.model.nq);
+  Eigen::RowVectorXd reference(s.model.nv), fast(s.model.nv);
+  const int bodies = s.model.bodyCount();
+  for (int trial = 0; trial < 50; ++trial) {
+    kin::randomConfiguration(s.model, rng, q);
+    kin::forwardKinematics(s.model, data, q);
+    computeJointMotions(s.model, data, motions);
+    kin::computeJointJacobians(s.model, data);
+    EXPECT_LE((motions - data.jointJacobians).cwiseAbs().maxCoeff(), 1e-12);
+    for (kin::Index bodyA = 0; bodyA < bodies; ++bodyA) {
+      for (kin::Index bodyB = -1; bodyB < bodies; ++bodyB) {  // -1: the world
+        DistanceResult r;
+        r.normal = testing::randomUnit(rng);
+        r.pointA = Eigen::Vector3d::Random();
+        // Apart: pointB - pointA along the normal; penetrating witnesses need not be.
+        r.pointB = trial % 2 ? Vector3(r.pointA + 0.3 * r.normal) : Vector3(Eigen::Vector3d::Random());
+        reference.setZero();
+        addDistanceJacobian(s.model, data, bodyA, bodyB, r, reference);
+        fast.setConstant(7.0);  // overwritten whole
+        setDistanceJacobian(s.model, motions, bodyA, bodyB, r, fast);
+        EXPECT_LE((fast - reference).cwiseAbs().maxCoeff(), 1e-12) << bodyA << " " << bodyB;
+      }
+    }
+  }
 }
 
 TEST(CollisionModel, EvaluationDoesNotAllocate) {

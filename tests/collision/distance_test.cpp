@@ -89,6 +89,32 @@ TEST(Distance, EveryPairTypeAgreesWithBruteForceAndGjk) {
   EXPECT_GT(penetrating, 600);
 }
 
+// libccd (whose EPA allocates with malloc, which the counting allocator cannot
+// see) is reached only by penetrating pairs with a hull: every pair of the shapes
+// the robot sidecars use (sphere, capsule, box, half-space) has a closed form or
+// GJK, and intersecting boxes are resolved by separating axes.
+TEST(Distance, OnlyHullPairsReachLibccd) {
+  std::mt19937_64 rng(41);
+  Catalogue cat(rng);
+  int penetratingBoxPairs = 0, hullPenetrations = 0;
+  for (const auto& [nameA, a] : cat.shapes) {
+    for (const auto& [nameB, b] : cat.shapes) {
+      const bool hull = a.core == CoreType::Hull || b.core == CoreType::Hull;
+      for (int trial = 0; trial < 60; ++trial) {
+        const Transform pa = randomPose(rng, 0.2), pb = randomPose(rng, 0.2);
+        DistanceResult r;
+        computeDistance(a, pa, b, pb, r);
+        const bool libccd = r.method == Method::Epa || r.method == Method::Mpr;
+        EXPECT_TRUE(hull || !libccd) << nameA << " vs " << nameB << " method " << int(r.method);
+        if (hull && r.distance < 0.0) hullPenetrations += libccd;
+        penetratingBoxPairs += a.core == CoreType::Box && b.core == CoreType::Box && r.distance < 0.0;
+      }
+    }
+  }
+  EXPECT_GT(penetratingBoxPairs, 100);
+  EXPECT_GT(hullPenetrations, 100);  // the test does see libccd where it is used
+}
+
 TEST(Distance, TouchingShapesGiveZeroDistance) {
   std::mt19937_64 rng(11);
   Catalogue cat(rng);
@@ -228,6 +254,25 @@ TEST(Distance, WarmStartGivesTheSameAnswerInFewerIterations) {
     warmIterations += warm.iterations;
   }
   EXPECT_LT(warmIterations, coldIterations);
+}
+
+TEST(Distance, QueriesWithoutHullsDoNotAllocateWithEpaEither) {
+  std::mt19937_64 rng(43);
+  Catalogue cat(rng);
+  std::vector<Transform> poses;
+  for (int i = 0; i < 64; ++i) poses.push_back(randomPose(rng, 0.2));
+  DistanceCache cache;
+  stance::testing::AllocationScope scope;
+  for (const auto& [nameA, a] : cat.shapes)
+    for (const auto& [nameB, b] : cat.shapes) {
+      if (a.core == CoreType::Hull || b.core == CoreType::Hull) continue;
+      for (int i = 0; i + 1 < 64; ++i) {
+        DistanceResult r;
+        computeDistance(a, poses[i], b, poses[i + 1], r, &cache);  // default: EPA
+        EXPECT_NE(r.method, Method::Epa);
+      }
+    }
+  EXPECT_EQ(scope.allocations(), 0u);
 }
 
 TEST(Distance, QueriesDoNotAllocateAndRejectNonFiniteInput) {

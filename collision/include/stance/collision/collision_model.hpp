@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "stance/collision/distance.hpp"
+#include "stance/collision/distance_jacobian.hpp"
 #include "stance/kinematics/model.hpp"
 
 namespace stance::collision {
@@ -107,7 +108,8 @@ CollisionModel loadCollisionModelFromString(const kinematics::Model& model, cons
 
 struct CollisionOptions {
   // Pairs farther apart than this are not reported (m). The broadphase keeps every
-  // pair whose bounding spheres are closer than it, so none closer is ever dropped.
+  // pair whose lower bound (bounding balls; a robot shape's ball against a plane or
+  // an environment box itself) is closer than it, so none closer is ever dropped.
   double activationDistance = 0.1;
   bool computeJacobians = true;
   bool warmStart = true;
@@ -121,6 +123,7 @@ struct CollisionData {
   std::vector<Transform> worldFromRobotShape;  // after evaluateCollisions
   std::vector<Vector3> robotBoundCentre;
   std::vector<DistanceCache> caches;           // per pair, for warm starts
+  JointMotions jointMotions;                   // of the last evaluation with Jacobians
 
   // Results: the first activeCount entries are the reported pairs.
   int activeCount = 0;
