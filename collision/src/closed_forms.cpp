@@ -1,6 +1,5 @@
 // Closed-form core distances: point, segment, box, half-space.
-// Segment-segment follows the clamped parametric solution of Ericson, "Real-Time
-// Collision Detection" (2005), sec. 5.1.9; segment-box minimises the convex
+// Segment-segment is in segment_segment.hpp; segment-box minimises the convex
 // piecewise-quadratic squared distance along the segment exactly, and resolves
 // penetration by the separating-axis test over the 6 candidate axes of the
 // Minkowski difference (3 box normals, 3 segment x box-edge directions).
@@ -9,16 +8,10 @@
 #include <cmath>
 #include <limits>
 
-#include "core_distance.hpp"
+#include "segment_segment.hpp"
 
 namespace stance::collision::detail {
 namespace {
-
-// Squared separation below which two closest points count as coincident (1e-12 m):
-// the direction of a rounding-error difference vector is no normal.
-constexpr double kCoincident2 = 1e-24;
-
-inline double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
 // Fills `out` from two points, using `fallback` as the normal when they coincide.
 inline void fromPoints(const Vector3& a, const Vector3& b, const Vector3& fallback, CoreDistance& out) {
@@ -43,59 +36,21 @@ Vector3 anyOrthogonal(const Vector3& axis) {
   return axis.cross(other).normalized();
 }
 
+Vector3 crossingNormal(const Vector3& halfP, const Vector3& halfQ) {
+  const double a = halfP.squaredNorm(), e = halfQ.squaredNorm();
+  const Vector3 n = halfP.cross(halfQ);
+  if (n.squaredNorm() > 1e-24 * a * e && a * e > 0.0) return n.normalized();
+  return a > 0.0 ? anyOrthogonal(halfP) : (e > 0.0 ? anyOrthogonal(halfQ) : Vector3::UnitZ());
+}
+
 void pointPoint(const Vector3& a, const Vector3& b, CoreDistance& out) {
   fromPoints(a, b, Vector3::UnitZ(), out);
 }
 
-void pointSegment(const Vector3& p, const Vector3& s0, const Vector3& s1, CoreDistance& out) {
-  const Vector3 u = s1 - s0;
-  const double uu = u.squaredNorm();
-  const double t = uu > 0.0 ? clamp01((p - s0).dot(u) / uu) : 0.0;
-  fromPoints(p, s0 + t * u, uu > 0.0 ? anyOrthogonal(u) : Vector3::UnitZ(), out);
-}
-
-void segmentSegment(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1,
-                    CoreDistance& out) {
-  const Vector3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  constexpr double kTiny = 1e-300;
-  double s = 0.0, t = 0.0;
-  if (a <= kTiny && e <= kTiny) {
-    // both degenerate to points
-  } else if (a <= kTiny) {
-    t = clamp01(f / e);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= kTiny) {
-      s = clamp01(-c / a);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = a * e - b * b;  // >= 0, zero when parallel
-      // Parallel axes: every s on the overlap is a minimiser; s = 0 then t clamps.
-      s = denom > 1e-14 * a * e ? clamp01((b * f - c * e) / denom) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = clamp01(-c / a);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = clamp01((b - c) / a);
-      }
-    }
-  }
-  const Vector3 pa = p0 + s * d1, pb = q0 + t * d2;
-  if ((pb - pa).squaredNorm() > kCoincident2) {
-    fromPoints(pa, pb, Vector3::UnitZ(), out);
-    return;
-  }
-  // Crossing axes: the common normal is the cross product (or any orthogonal when parallel).
-  Vector3 n = d1.cross(d2);
-  if (n.squaredNorm() > 1e-24 * a * e) {
-    n.normalize();
-  } else {
-    n = a > kTiny ? anyOrthogonal(d1) : (e > kTiny ? anyOrthogonal(d2) : Vector3::UnitZ());
-  }
-  fromPoints(pa, pb, n, out);
+void pointSegment(const Vector3& p, const Vector3& centre, const Vector3& half, CoreDistance& out) {
+  const double hh = half.squaredNorm();
+  const double t = hh > 0.0 ? clamp11((p - centre).dot(half) / hh) : 0.0;
+  fromPoints(p, centre + t * half, hh > 0.0 ? anyOrthogonal(half) : Vector3::UnitZ(), out);
 }
 
 void pointBox(const Vector3& p, const Transform& worldFromBox, const Vector3& e, CoreDistance& out) {
@@ -180,7 +135,7 @@ void segmentBoxPenetration(const Vector3& c, const Vector3& u, const Vector3& e,
     edgeEnd0[bestEdge] = -e[bestEdge];
     edgeEnd1[bestEdge] = e[bestEdge];
     CoreDistance crossing;
-    segmentSegment(c, c + u, edgeEnd0, edgeEnd1, crossing);
+    segmentSegment(c + 0.5 * u, 0.5 * u, 0.5 * (edgeEnd0 + edgeEnd1), 0.5 * (edgeEnd1 - edgeEnd0), crossing);
     pointA = crossing.pointA;
     pointB = crossing.pointB;
     return;
@@ -195,10 +150,11 @@ void segmentBoxPenetration(const Vector3& c, const Vector3& u, const Vector3& e,
 
 }  // namespace
 
-void segmentBox(const Vector3& s0, const Vector3& s1, const Transform& worldFromBox,
-                const Vector3& e, CoreDistance& out) {
-  const Vector3 c = worldFromBox.actInverse(s0);
-  const Vector3 u = worldFromBox.rotation.transpose() * (s1 - s0);
+void segmentBox(const Vector3& centre, const Vector3& half, const Transform& worldFromBox, const Vector3& e,
+                CoreDistance& out) {
+  // Box frame, segment c + t u for t in [0, 1].
+  const Vector3 u = worldFromBox.rotation.transpose() * (2.0 * half);
+  const Vector3 c = worldFromBox.actInverse(centre) - 0.5 * u;
   // Minimise the convex piecewise quadratic f(t) = dist^2(c + t u, box) on [0, 1]:
   // its slope is piecewise linear and non-decreasing, with kinks where a coordinate
   // crosses a slab boundary.

@@ -17,14 +17,14 @@ struct CoreDistance {
 Vector3 anyOrthogonal(const Vector3& axis);
 
 void pointPoint(const Vector3& a, const Vector3& b, CoreDistance& out);
-void pointSegment(const Vector3& p, const Vector3& s0, const Vector3& s1, CoreDistance& out);
-void segmentSegment(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1,
-                    CoreDistance& out);
+// Segments are given by their centre and half axis: centre +- half.
+void pointSegment(const Vector3& p, const Vector3& centre, const Vector3& half, CoreDistance& out);
+// segmentSegment: segment_segment.hpp (inline).
 // Point A against box B (half extents e, placed by worldFromBox).
 void pointBox(const Vector3& p, const Transform& worldFromBox, const Vector3& e, CoreDistance& out);
 // Segment A against box B.
-void segmentBox(const Vector3& s0, const Vector3& s1, const Transform& worldFromBox,
-                const Vector3& e, CoreDistance& out);
+void segmentBox(const Vector3& centre, const Vector3& half, const Transform& worldFromBox, const Vector3& e,
+                CoreDistance& out);
 // Bounded core A against half-space B.
 void coreHalfSpace(const Shape& a, const Transform& worldFromA, const Transform& worldFromPlane,
                    CoreDistance& out);

@@ -4,15 +4,15 @@
 #include <cmath>
 #include <utility>
 
-#include "core_distance.hpp"
+#include "segment_segment.hpp"
 
 namespace stance::collision {
 namespace {
 
 using detail::CoreDistance;
 
-inline Vector3 segmentEnd(const Shape& s, const Transform& pose, double sign) {
-  return pose.translation + (sign * s.halfLength) * pose.rotation.col(2);
+inline Vector3 halfAxis(const Shape& segment, const Transform& pose) {
+  return segment.halfLength * pose.rotation.col(2);
 }
 
 // Closed form for a pair with core(a) <= core(b) in CoreType order; false if none.
@@ -23,7 +23,7 @@ inline bool closedForm(const Shape& a, const Transform& pa, const Shape& b, cons
       switch (b.core) {
         case CoreType::Point: detail::pointPoint(pa.translation, pb.translation, out); return true;
         case CoreType::Segment:
-          detail::pointSegment(pa.translation, segmentEnd(b, pb, -1.0), segmentEnd(b, pb, 1.0), out);
+          detail::pointSegment(pa.translation, pb.translation, halfAxis(b, pb), out);
           return true;
         case CoreType::Box: detail::pointBox(pa.translation, pb, b.halfExtents, out); return true;
         default: return false;
@@ -31,11 +31,10 @@ inline bool closedForm(const Shape& a, const Transform& pa, const Shape& b, cons
     case CoreType::Segment:
       switch (b.core) {
         case CoreType::Segment:
-          detail::segmentSegment(segmentEnd(a, pa, -1.0), segmentEnd(a, pa, 1.0),
-                                 segmentEnd(b, pb, -1.0), segmentEnd(b, pb, 1.0), out);
+          detail::segmentSegment(pa.translation, halfAxis(a, pa), pb.translation, halfAxis(b, pb), out);
           return true;
         case CoreType::Box:
-          detail::segmentBox(segmentEnd(a, pa, -1.0), segmentEnd(a, pa, 1.0), pb, b.halfExtents, out);
+          detail::segmentBox(pa.translation, halfAxis(a, pa), pb, b.halfExtents, out);
           return true;
         default: return false;
       }
@@ -48,7 +47,7 @@ inline void flip(CoreDistance& c) {
   c.normal = -c.normal;
 }
 
-inline QueryStatus finish(const Shape& a, const Shape& b, const CoreDistance& core, Method method,
+[[gnu::always_inline]] inline QueryStatus finish(const Shape& a, const Shape& b, const CoreDistance& core, Method method,
                           int iterations, QueryStatus status, DistanceResult& r) {
   r.distance = core.distance - a.radius - b.radius;
   r.normal = core.normal;
@@ -83,16 +82,15 @@ QueryStatus gjkWithPenetration(const Shape& a, const Transform& pa, const Shape&
   return finish(a, b, core, method, iterations, QueryStatus::Ok, result);
 }
 
-}  // namespace
-
-QueryStatus computeDistance(const Shape& a, const Transform& worldFromA, const Shape& b,
-                            const Transform& worldFromB, DistanceResult& result,
-                            DistanceCache* cache, const DistanceOptions& options) {
+// Every pair but capsule-capsule; out of line so the capsule path stays a leaf.
+[[gnu::noinline]] QueryStatus otherPairs(const Shape& a, const Transform& worldFromA, const Shape& b,
+                                         const Transform& worldFromB, DistanceResult& result,
+                                         DistanceCache* cache, const DistanceOptions& options) {
+  CoreDistance core;
   if (bad(a) || bad(b)) {
     result = DistanceResult{};
     return result.status = QueryStatus::InvalidInput;
   }
-  CoreDistance core;
   if (a.core == CoreType::HalfSpace || b.core == CoreType::HalfSpace) {
     if (a.core == b.core) {
       result = DistanceResult{};
@@ -114,6 +112,20 @@ QueryStatus computeDistance(const Shape& a, const Transform& worldFromA, const S
     return finish(a, b, core, Method::ClosedForm, 0, QueryStatus::Ok, result);
   }
   return gjkWithPenetration(a, worldFromA, b, worldFromB, result, cache, options);
+}
+
+}  // namespace
+
+QueryStatus computeDistance(const Shape& a, const Transform& worldFromA, const Shape& b,
+                            const Transform& worldFromB, DistanceResult& result,
+                            DistanceCache* cache, const DistanceOptions& options) {
+  if (a.core == CoreType::Segment && b.core == CoreType::Segment) {  // the most frequent robot pair
+    CoreDistance core;
+    detail::segmentSegment(worldFromA.translation, halfAxis(a, worldFromA), worldFromB.translation,
+                           halfAxis(b, worldFromB), core);
+    return finish(a, b, core, Method::ClosedForm, 0, QueryStatus::Ok, result);
+  }
+  return otherPairs(a, worldFromA, b, worldFromB, result, cache, options);
 }
 
 QueryStatus computeDistanceGjk(const Shape& a, const Transform& worldFromA, const Shape& b,
