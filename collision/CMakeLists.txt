@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 stance_add_module(collision
   SOURCES
     src/shape.cpp
+    src/convex_hull.cpp
     src/closed_forms.cpp
     src/gjk.cpp
     src/penetration.cpp

@@ -6,11 +6,6 @@
 
 namespace stance::collision {
 
-ConvexHull::ConvexHull(std::vector<Vector3> points) : vertices(std::move(points)) {
-  for (const Vector3& p : vertices) centroid += p;
-  if (!vertices.empty()) centroid /= static_cast<double>(vertices.size());
-}
-
 Shape Shape::sphere(double radius) {
   Shape s;
   s.core = CoreType::Point;
@@ -93,17 +88,8 @@ int supportOfCore(const Shape& shape, const Vector3& d, Vector3& point) {
       return sx | (sy << 1) | (sz << 2);
     }
     case CoreType::Hull: {
-      const std::vector<Vector3>& v = shape.hull->vertices;
-      int best = 0;
-      double bestDot = v[0].dot(d);
-      for (int i = 1, n = static_cast<int>(v.size()); i < n; ++i) {
-        const double dot = v[i].dot(d);
-        if (dot > bestDot) {
-          bestDot = dot;
-          best = i;
-        }
-      }
-      point = v[best];
+      const int best = shape.hull->support(d);
+      point = shape.hull->vertices[best];
       return best;
     }
     case CoreType::HalfSpace: point.setZero(); return 0;  // unbounded: not used by GJK

@@ -115,6 +115,40 @@ TEST(Distance, OnlyHullPairsReachLibccd) {
   EXPECT_GT(hullPenetrations, 100);  // the test does see libccd where it is used
 }
 
+// The hull support scans vertices 4 at a time where the build has AVX2: it must
+// find a farthest vertex, the lowest-index one on exact ties, for every hull size
+// (partial last blocks) and direction.
+TEST(ConvexHull, SupportIsTheFirstFarthestVertex) {
+  std::mt19937_64 rng(47);
+  for (int n = 1; n <= 13; ++n) {
+    const ConvexHull hull(randomHullPoints(rng, n, Vector3(0.3, 0.2, 0.1)));
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vector3 d = randomUnit(rng);
+      const int found = hull.support(d);
+      ASSERT_GE(found, 0);
+      ASSERT_LT(found, n);
+      for (int i = 0; i < n; ++i) EXPECT_LE(hull.vertices[i].dot(d), hull.vertices[found].dot(d) + 1e-15);
+    }
+  }
+  // A cube listed twice, with interior points: axis directions tie on 4 corners.
+  std::vector<Vector3> points;
+  for (int copy = 0; copy < 2; ++copy) {
+    points.push_back(Vector3(0.01, 0.02, 0.0));
+    for (int c = 0; c < 8; ++c) points.push_back(Vector3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1));
+  }
+  const ConvexHull cube(points);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {1.0, -1.0}) {
+      const Vector3 d = sign * Vector3::Unit(axis);
+      int first = -1;
+      for (int i = 0; i < static_cast<int>(points.size()) && first < 0; ++i)
+        if (points[i].dot(d) == 1.0) first = i;
+      EXPECT_EQ(cube.support(d), first) << axis << " " << sign;
+    }
+  }
+  EXPECT_EQ(ConvexHull({}).support(Vector3::UnitX()), -1);
+}
+
 TEST(Distance, TouchingShapesGiveZeroDistance) {
   std::mt19937_64 rng(11);
   Catalogue cat(rng);

@@ -26,12 +26,22 @@ using kinematics::Vector3;
 enum class CoreType : unsigned char { Point, Segment, Box, Hull, HalfSpace };
 
 // Vertices of a convex polytope; interior points and duplicates are allowed (the
-// support function ignores them), as are flat or collinear point sets.
+// support function ignores them), as are flat or collinear point sets. Fixed at
+// construction: the support function scans a copy laid out for SIMD.
 struct ConvexHull {
-  std::vector<Vector3> vertices;
+  const std::vector<Vector3> vertices;
   Vector3 centroid = Vector3::Zero();  // mean of the vertices, an interior point
 
   explicit ConvexHull(std::vector<Vector3> points);
+
+  // Index of a vertex farthest along `direction` (the lowest index on ties), or -1
+  // for an empty hull.
+  int support(const Vector3& direction) const;
+
+ private:
+  // Blocks of 4 vertices: x0..x3, y0..y3, z0..z3; the last block is padded with
+  // vertex 0, which never loses a tie to its copies.
+  std::vector<double> blocks_;
 };
 
 struct Shape {
