@@ -147,20 +147,24 @@ CollisionData::CollisionData(const CollisionModel& collision, const kinematics::
 
 namespace {
 
-// A lower bound of the distance between robot shape A (inside the ball of radius
-// `radiusA` about `centreA`) and environment shape B: the ball against B's core for
+// Whether robot shape A (inside the ball of radius `radiusA` about `centreA`) may
+// be within `activation` of environment shape B: the ball against B's core for
 // planes and boxes (a table top's bounding sphere would let every link through),
-// the two bounding balls otherwise.
-double environmentBound(const Vector3& centreA, double radiusA, const EnvironmentShape& e) {
+// the two bounding balls otherwise. Squared distances: no square root per pair.
+inline bool withinReach(double distance2, double reach) { return reach >= 0.0 && distance2 <= reach * reach; }
+
+bool environmentMayBeNear(const Vector3& centreA, double radiusA, const EnvironmentShape& e, double activation) {
   const Transform& pose = e.worldFromShape;
   switch (e.shape.core) {
-    case CoreType::HalfSpace: return pose.rotation.col(2).dot(centreA - pose.translation) - radiusA;
+    case CoreType::HalfSpace: return pose.rotation.col(2).dot(centreA - pose.translation) - radiusA <= activation;
     case CoreType::Box: {
       const Vector3 local = pose.actInverse(centreA);
       const Vector3 outside = (local.cwiseAbs() - e.shape.halfExtents).cwiseMax(0.0);
-      return outside.norm() - radiusA - e.shape.radius;
+      return withinReach(outside.squaredNorm(), activation + radiusA + e.shape.radius);
     }
-    default: return (pose.act(e.shape.centre()) - centreA).norm() - radiusA - e.boundingRadius;
+    default:
+      return withinReach((pose.act(e.shape.centre()) - centreA).squaredNorm(),
+                         activation + radiusA + e.boundingRadius);
   }
 }
 
@@ -191,20 +195,21 @@ int evaluateCollisions(const CollisionModel& collision, const kinematics::Model&
     Index bodyB = kinematics::kNoIndex;
     // Broadphase: the bounds never overestimate the distance, so a pair closer than
     // `activation` always passes.
-    double bound;
+    bool mayBeNear;
     if (pair.environment) {
       const EnvironmentShape& e = env[pair.shapeB];
       shapeB = &e.shape;
       poseB = &e.worldFromShape;
-      bound = environmentBound(centreA, a.boundingRadius, e);
+      mayBeNear = environmentMayBeNear(centreA, a.boundingRadius, e, activation);
     } else {
       const RobotShape& b = robot[pair.shapeB];
       shapeB = &b.shape;
       poseB = &out.worldFromRobotShape[pair.shapeB];
       bodyB = b.body;
-      bound = (out.robotBoundCentre[pair.shapeB] - centreA).norm() - a.boundingRadius - b.boundingRadius;
+      mayBeNear = withinReach((out.robotBoundCentre[pair.shapeB] - centreA).squaredNorm(),
+                              activation + a.boundingRadius + b.boundingRadius);
     }
-    if (!(bound <= activation)) continue;
+    if (!mayBeNear) continue;
     ++out.broadphaseCount;
     const int k = out.activeCount;
     DistanceResult& r = out.activeResult[k];

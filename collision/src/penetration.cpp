@@ -113,53 +113,12 @@ Vector3 boxBoxAxis(const Shape& a, const Transform& worldFromA, const Shape& b, 
   return normal;
 }
 
-}  // namespace
-
-Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
-                      const Transform& worldFromB, const DistanceOptions& options,
-                      const Vector3& guess, CoreDistance& out) {
-  // Every candidate direction certifies a lower bound of the signed distance; keep
-  // the best. The witnesses are the support points along the chosen direction,
-  // whose motion gives the depth's derivative (Danskin's theorem).
-  out.distance = -std::numeric_limits<double>::infinity();
-  const Vector3 centreLine = worldFromB.act(b.centre()) - worldFromA.act(a.centre());
-  distanceAlong(a, worldFromA, b, worldFromB,
-                centreLine.squaredNorm() > 0.0 ? Vector3(centreLine.normalized()) : Vector3::UnitZ(), out);
-  if (guess.squaredNorm() > 0.5) distanceAlong(a, worldFromA, b, worldFromB, guess, out);
-  Method method = Method::ClosedForm;
-  if (a.core == CoreType::Box && b.core == CoreType::Box) {
-    distanceAlong(a, worldFromA, b, worldFromB, boxBoxAxis(a, worldFromA, b, worldFromB), out);
-  } else {
-    Vector3 n;
-    double depth = 0.0;  // libccd's; the certified depth comes from distanceAlong
-    method = options.penetration == PenetrationMethod::Epa ? Method::Epa : Method::Mpr;
-    if (runCcd(a, worldFromA, b, worldFromB, options.penetration, n, depth)) {
-      distanceAlong(a, worldFromA, b, worldFromB, n, out);
-    } else if (options.penetration == PenetrationMethod::Epa &&
-               runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::Mpr, n, depth)) {
-      method = Method::Mpr;
-      distanceAlong(a, worldFromA, b, worldFromB, n, out);
-    }
-  }
-  // Refine: move B out along the best direction so far (by its certified depth plus
-  // a slack, so the shapes are apart), where GJK is exact, and try GJK's normal
-  // there. This fixes EPA near touching contact and for flat Minkowski differences
-  // (degenerate polytopes), where its direction is unreliable.
-  const double slack = 1e-9;
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    Transform shifted = worldFromB;
-    shifted.translation += (slack - out.distance) * out.normal;
-    CoreDistance apart;
-    int iterations = 0;
-    QueryStatus status;
-    if (!gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, status)) break;
-    const double before = out.distance;
-    if (distanceAlong(a, worldFromA, b, worldFromB, apart.normal, out) <= before + 1e-12) break;
-  }
-  // Witnesses: the touching points once B is moved out along the normal. They sit
-  // where the contact features meet (edge crossing, vertex over face), whose motion
-  // gives the depth's derivative also under rotation; support points alone would
-  // pick an arbitrary end of a tied edge or face.
+// Witnesses: the touching points once B is moved out along out.normal (by the
+// depth plus `slack`). They sit where the contact features meet (edge crossing,
+// vertex over face), whose motion gives the depth's derivative also under
+// rotation; support points alone would pick an arbitrary end of a tied edge or face.
+void touchingWitnesses(const Shape& a, const Transform& worldFromA, const Shape& b, const Transform& worldFromB,
+                       const DistanceOptions& options, double slack, CoreDistance& out) {
   Transform shifted = worldFromB;
   const Vector3 shift = (slack - out.distance) * out.normal;
   shifted.translation += shift;
@@ -171,6 +130,52 @@ Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape
     out.pointB = apart.pointB - shift;
     out.distance = out.normal.dot(out.pointB - out.pointA);
   }
+}
+
+}  // namespace
+
+Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
+                      const Transform& worldFromB, const DistanceOptions& options,
+                      const Vector3& guess, CoreDistance& out) {
+  // Every candidate direction certifies a lower bound of the signed distance; keep
+  // the best. The witnesses are the support points along the chosen direction,
+  // whose motion gives the depth's derivative (Danskin's theorem).
+  out.distance = -std::numeric_limits<double>::infinity();
+  const double slack = 1e-9;
+  if (a.core == CoreType::Box && b.core == CoreType::Box) {  // exact axis: no candidates, no refinement
+    distanceAlong(a, worldFromA, b, worldFromB, boxBoxAxis(a, worldFromA, b, worldFromB), out);
+    touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, out);
+    return Method::ClosedForm;
+  }
+  const Vector3 centreLine = worldFromB.act(b.centre()) - worldFromA.act(a.centre());
+  distanceAlong(a, worldFromA, b, worldFromB,
+                centreLine.squaredNorm() > 0.0 ? Vector3(centreLine.normalized()) : Vector3::UnitZ(), out);
+  if (guess.squaredNorm() > 0.5) distanceAlong(a, worldFromA, b, worldFromB, guess, out);
+  Vector3 n;
+  double depth = 0.0;  // libccd's; the certified depth comes from distanceAlong
+  Method method = options.penetration == PenetrationMethod::Epa ? Method::Epa : Method::Mpr;
+  if (runCcd(a, worldFromA, b, worldFromB, options.penetration, n, depth)) {
+    distanceAlong(a, worldFromA, b, worldFromB, n, out);
+  } else if (options.penetration == PenetrationMethod::Epa &&
+             runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::Mpr, n, depth)) {
+    method = Method::Mpr;
+    distanceAlong(a, worldFromA, b, worldFromB, n, out);
+  }
+  // Refine: move B out along the best direction so far (by its certified depth plus
+  // a slack, so the shapes are apart), where GJK is exact, and try GJK's normal
+  // there. This fixes EPA near touching contact and for flat Minkowski differences
+  // (degenerate polytopes), where its direction is unreliable.
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    Transform shifted = worldFromB;
+    shifted.translation += (slack - out.distance) * out.normal;
+    CoreDistance apart;
+    int iterations = 0;
+    QueryStatus status;
+    if (!gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, status)) break;
+    const double before = out.distance;
+    if (distanceAlong(a, worldFromA, b, worldFromB, apart.normal, out) <= before + 1e-12) break;
+  }
+  touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, out);
   return method;
 }
 
