@@ -141,31 +141,64 @@ CollisionData::CollisionData(const CollisionModel& collision, const kinematics::
       robotBoundCentre(collision.robotShapes().size(), Vector3::Zero()),
       caches(collision.pairs().size()),
       jointMotions(JointMotions::Zero(6, model.nv)),
+      candidates(collision.pairs().size(), 0),
       activePair(collision.pairs().size(), 0),
       activeResult(collision.pairs().size()),
-      jacobian(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(collision.pairs().size()), model.nv)) {}
+      jacobian(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(collision.pairs().size()), model.nv)) {
+  const auto& robot = collision.robotShapes();
+  const auto& env = collision.environmentShapes();
+  for (const EnvironmentShape& e : env) environmentBoundCentre.push_back(e.worldFromShape.act(e.shape.centre()));
+  // Planes and boxes are bounded by themselves (a table top's bounding ball would
+  // let every link through), everything else by its bounding ball.
+  for (const CollisionPair& pair : collision.pairs()) {
+    BroadphasePair b;
+    b.shapeA = pair.shapeA;
+    b.shapeB = pair.shapeB;
+    b.radii = robot[pair.shapeA].boundingRadius;
+    if (!pair.environment) {
+      b.kind = BroadphasePair::SelfBalls;
+      b.radii += robot[pair.shapeB].boundingRadius;
+    } else if (env[pair.shapeB].shape.core == CoreType::HalfSpace) {
+      b.kind = BroadphasePair::EnvironmentPlane;
+    } else if (env[pair.shapeB].shape.core == CoreType::Box) {
+      b.kind = BroadphasePair::EnvironmentBox;
+      b.radii += env[pair.shapeB].shape.radius;
+    } else {
+      b.kind = BroadphasePair::EnvironmentBalls;
+      b.radii += env[pair.shapeB].boundingRadius;
+    }
+    broadphasePairs.push_back(b);
+  }
+}
 
 namespace {
 
-// Whether robot shape A (inside the ball of radius `radiusA` about `centreA`) may
-// be within `activation` of environment shape B: the ball against B's core for
-// planes and boxes (a table top's bounding sphere would let every link through),
-// the two bounding balls otherwise. Squared distances: no square root per pair.
+// Squared distances against (activation + radii)^2: no square root per pair.
 inline bool withinReach(double distance2, double reach) { return reach >= 0.0 && distance2 <= reach * reach; }
 
-bool environmentMayBeNear(const Vector3& centreA, double radiusA, const EnvironmentShape& e, double activation) {
-  const Transform& pose = e.worldFromShape;
-  switch (e.shape.core) {
-    case CoreType::HalfSpace: return pose.rotation.col(2).dot(centreA - pose.translation) - radiusA <= activation;
-    case CoreType::Box: {
-      const Vector3 local = pose.actInverse(centreA);
-      const Vector3 outside = (local.cwiseAbs() - e.shape.halfExtents).cwiseMax(0.0);
-      return withinReach(outside.squaredNorm(), activation + radiusA + e.shape.radius);
+// Whether the pair may be closer than `activation`: lower bounds of the distance
+// (ball against ball, ball against plane, ball against box), so a pair closer
+// than `activation` always passes.
+inline bool mayBeNear(const BroadphasePair& pair, const CollisionData& out,
+                      const std::vector<EnvironmentShape>& env, double activation) {
+  const Vector3& centreA = out.robotBoundCentre[pair.shapeA];
+  const double reach = activation + pair.radii;
+  switch (pair.kind) {
+    case BroadphasePair::SelfBalls:
+      return withinReach((out.robotBoundCentre[pair.shapeB] - centreA).squaredNorm(), reach);
+    case BroadphasePair::EnvironmentBalls:
+      return withinReach((out.environmentBoundCentre[pair.shapeB] - centreA).squaredNorm(), reach);
+    case BroadphasePair::EnvironmentPlane: {
+      const Transform& plane = env[pair.shapeB].worldFromShape;
+      return plane.rotation.col(2).dot(centreA - plane.translation) <= reach;
     }
-    default:
-      return withinReach((pose.act(e.shape.centre()) - centreA).squaredNorm(),
-                         activation + radiusA + e.boundingRadius);
+    case BroadphasePair::EnvironmentBox: {
+      const EnvironmentShape& box = env[pair.shapeB];
+      const Vector3 local = box.worldFromShape.actInverse(centreA);
+      return withinReach((local.cwiseAbs() - box.shape.halfExtents).cwiseMax(0.0).squaredNorm(), reach);
+    }
   }
+  return true;
 }
 
 }  // namespace
@@ -177,46 +210,43 @@ int evaluateCollisions(const CollisionModel& collision, const kinematics::Model&
   const std::vector<CollisionPair>& pairs = collision.pairs();
   out.activeCount = 0;
   out.broadphaseCount = 0;
-  if (out.caches.size() != pairs.size() || out.worldFromRobotShape.size() != robot.size() ||
-      out.jacobian.cols() != model.nv || out.jointMotions.cols() != model.nv)
+  if (out.broadphasePairs.size() != pairs.size() || out.worldFromRobotShape.size() != robot.size() ||
+      out.environmentBoundCentre.size() != env.size() || out.jacobian.cols() != model.nv ||
+      out.jointMotions.cols() != model.nv)
     return -1;  // workspace built for another model: rebuild CollisionData
   for (std::size_t i = 0; i < robot.size(); ++i) {
     out.worldFromRobotShape[i] = data.worldFromBody[robot[i].body] * robot[i].bodyFromShape;
     out.robotBoundCentre[i] = out.worldFromRobotShape[i].act(robot[i].shape.centre());
   }
   const double activation = options.activationDistance;
+  int candidateCount = 0;
+  for (int p = 0, n = static_cast<int>(pairs.size()); p < n; ++p)
+    if (mayBeNear(out.broadphasePairs[p], out, env, activation)) out.candidates[candidateCount++] = p;
+  out.broadphaseCount = candidateCount;
+
   bool motionsReady = false;  // joint motions are computed once, at the first active pair
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
+  for (int c = 0; c < candidateCount; ++c) {
+    const int p = out.candidates[c];
     const CollisionPair& pair = pairs[p];
     const RobotShape& a = robot[pair.shapeA];
-    const Vector3& centreA = out.robotBoundCentre[pair.shapeA];
     const Shape* shapeB;
     const Transform* poseB;
     Index bodyB = kinematics::kNoIndex;
-    // Broadphase: the bounds never overestimate the distance, so a pair closer than
-    // `activation` always passes.
-    bool mayBeNear;
     if (pair.environment) {
-      const EnvironmentShape& e = env[pair.shapeB];
-      shapeB = &e.shape;
-      poseB = &e.worldFromShape;
-      mayBeNear = environmentMayBeNear(centreA, a.boundingRadius, e, activation);
+      shapeB = &env[pair.shapeB].shape;
+      poseB = &env[pair.shapeB].worldFromShape;
     } else {
       const RobotShape& b = robot[pair.shapeB];
       shapeB = &b.shape;
       poseB = &out.worldFromRobotShape[pair.shapeB];
       bodyB = b.body;
-      mayBeNear = withinReach((out.robotBoundCentre[pair.shapeB] - centreA).squaredNorm(),
-                              activation + a.boundingRadius + b.boundingRadius);
     }
-    if (!mayBeNear) continue;
-    ++out.broadphaseCount;
     const int k = out.activeCount;
     DistanceResult& r = out.activeResult[k];
     computeDistance(a.shape, out.worldFromRobotShape[pair.shapeA], *shapeB, *poseB, r,
                     options.warmStart ? &out.caches[p] : nullptr, options.distance);
     if (!(r.distance <= activation)) continue;
-    out.activePair[k] = static_cast<int>(p);
+    out.activePair[k] = p;
     if (options.computeJacobians) {
       if (!motionsReady) {
         computeJointMotions(model, data, out.jointMotions);

@@ -116,6 +116,16 @@ struct CollisionOptions {
   DistanceOptions distance;
 };
 
+// One pair as the broadphase sees it (built with CollisionData): how it is
+// bounded and the bounding radii that the distance of the centres must exceed.
+struct BroadphasePair {
+  enum Kind : unsigned char { SelfBalls, EnvironmentBalls, EnvironmentPlane, EnvironmentBox };
+  Kind kind = SelfBalls;
+  int shapeA = 0;        // robot shape
+  int shapeB = 0;        // robot or environment shape
+  double radii = 0.0;
+};
+
 // Workspace and results of evaluateCollisions; sized once for a model pair.
 struct CollisionData {
   CollisionData(const CollisionModel& collision, const kinematics::Model& model);
@@ -124,6 +134,11 @@ struct CollisionData {
   std::vector<Vector3> robotBoundCentre;
   std::vector<DistanceCache> caches;           // per pair, for warm starts
   JointMotions jointMotions;                   // of the last evaluation with Jacobians
+  // Broadphase layout, per pair of CollisionModel::pairs(); the centres of the
+  // environment's bounding balls; the pairs that passed, in pair order.
+  std::vector<BroadphasePair> broadphasePairs;
+  std::vector<Vector3> environmentBoundCentre;
+  std::vector<int> candidates;
 
   // Results: the first activeCount entries are the reported pairs.
   int activeCount = 0;
