@@ -64,11 +64,9 @@ inline int closestOnSegment(const Vector3& p, const Vector3& q, int ip, int iq, 
   return 2;
 }
 
-inline Vector3 combine(const Simplex& s, const Vector3* pts, const int* which, const double* weights,
-                       int count) {
+inline Vector3 combine(const Vector3* pts, const int* which, const double* weights, int count) {
   Vector3 v = Vector3::Zero();
   for (int k = 0; k < count; ++k) v += weights[k] * pts[which[k]];
-  (void)s;
   return v;
 }
 
@@ -135,7 +133,7 @@ int closestOnTriangle(const Simplex& s, int ia, int ib, int ic, int* which, doub
       int wh[2];
       double wt[2];
       const int n = closestOnSegment(s.w[edge[0]], s.w[edge[1]], edge[0], edge[1], wh, wt);
-      const double d = combine(s, s.w, wh, wt, n).squaredNorm();
+      const double d = combine(s.w, wh, wt, n).squaredNorm();
       if (d < best) {
         best = d;
         bestCount = n;
@@ -161,11 +159,10 @@ int closestOnTriangle(const Simplex& s, int ia, int ib, int ic, int* which, doub
   return 3;
 }
 
-// Reduces the simplex to the smallest sub-simplex containing its closest point to
-// the origin; returns false when the origin lies inside the tetrahedron.
-bool reduce(Simplex& s, Vector3& v) {
-  int which[4];
-  double weights[4];
+// The smallest sub-simplex containing the simplex's closest point to the origin:
+// its vertices (`which`) and barycentric weights; returns the count, or 0 when the
+// origin lies inside the tetrahedron. Leaves the simplex as it is.
+int closestSubsimplex(const Simplex& s, int* which, double* weights) {
   int count = 0;
   switch (s.size) {
     case 1:
@@ -185,13 +182,15 @@ bool reduce(Simplex& s, Vector3& v) {
         const Vector3 nrm = (s.w[f[1]] - a).cross(s.w[f[2]] - a);
         const double signOrigin = -a.dot(nrm);
         const double signOpposite = (s.w[f[3]] - a).dot(nrm);
-        const bool degenerate = std::abs(signOpposite) <= 1e-14 * nrm.norm() * (s.w[f[3]] - a).norm();
+        // Flat tetrahedron (|signOpposite| <= 1e-14 |nrm| |w3 - a|), compared squared.
+        const bool degenerate =
+            signOpposite * signOpposite <= 1e-28 * nrm.squaredNorm() * (s.w[f[3]] - a).squaredNorm();
         if (!degenerate && signOrigin * signOpposite >= 0.0) continue;
         anyOutside = true;
         int wh[3];
         double wt[3];
         const int n = closestOnTriangle(s, f[0], f[1], f[2], wh, wt);
-        const double d = combine(s, s.w, wh, wt, n).squaredNorm();
+        const double d = combine(s.w, wh, wt, n).squaredNorm();
         if (d < best) {
           best = d;
           count = n;
@@ -201,11 +200,21 @@ bool reduce(Simplex& s, Vector3& v) {
           }
         }
       }
-      if (!anyOutside) return false;
+      if (!anyOutside) return 0;
       break;
     }
-    default: return false;
+    default: return 0;
   }
+  return count;
+}
+
+// Reduces the simplex to closestSubsimplex and writes its closest point to the
+// origin; returns false when the origin lies inside the tetrahedron.
+bool reduce(Simplex& s, Vector3& v) {
+  int which[4];
+  double weights[4];
+  const int count = closestSubsimplex(s, which, weights);
+  if (count == 0) return false;
   s.keep(which, count, weights);
   v = Vector3::Zero();
   for (int k = 0; k < s.size; ++k) v += s.lambda[k] * s.w[k];
@@ -239,7 +248,7 @@ bool gjkCores(const Shape& shapeA, const Transform& worldFromA, const Shape& sha
     pb = rotationAB * local + translationAB;
   };
 
-  Vector3 v;
+  Vector3 v = Vector3::Zero();
   bool warm = cache != nullptr && cache->size > 0 && cache->size <= 4;
   if (warm) {
     for (int k = 0; k < cache->size; ++k) addVertex(cache->idA[k], cache->idB[k]);
@@ -289,16 +298,20 @@ bool gjkCores(const Shape& shapeA, const Transform& worldFromA, const Shape& sha
     s.a[k] = pa;
     s.b[k] = pb;
     s.w[k] = w;
-    const Simplex before = s;
-    Vector3 next;
-    separated = reduce(s, next);
-    if (!separated) break;
+    int which[4];
+    double weights[4];
+    const int count = closestSubsimplex(s, which, weights);
+    if (count == 0) {
+      separated = false;
+      break;
+    }
+    const Vector3 next = combine(s.w, which, weights, count);
     const double nextVv = next.squaredNorm();
     if (nextVv >= vv) {  // no progress in floating point: keep what we had
-      s = before;
       s.size = k;
       break;
     }
+    s.keep(which, count, weights);
     v = next;
     vv = nextVv;
   }
