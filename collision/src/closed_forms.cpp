@@ -29,6 +29,21 @@ inline void fromPoints(const Vector3& a, const Vector3& b, const Vector3& fallba
   }
 }
 
+// A point (box frame) against box B when it is outside: fills `out` with the
+// point as A's witness and returns true; false when the point is inside the box.
+inline bool outsideBox(const Vector3& q, const Transform& worldFromBox, const Vector3& e, CoreDistance& out) {
+  const Vector3 onBox = q.cwiseMax(-e).cwiseMin(e);
+  const Vector3 diff = onBox - q;
+  const double d2 = diff.squaredNorm();
+  if (!(d2 > kCoincident2)) return false;
+  const double d = std::sqrt(d2);
+  out.distance = d;
+  out.pointA = worldFromBox.act(q);
+  out.pointB = worldFromBox.act(onBox);
+  out.normal = worldFromBox.rotation * (diff / d);
+  return true;
+}
+
 }  // namespace
 
 Vector3 anyOrthogonal(const Vector3& axis) {
@@ -55,15 +70,8 @@ void pointSegment(const Vector3& p, const Vector3& centre, const Vector3& half, 
 
 void pointBox(const Vector3& p, const Transform& worldFromBox, const Vector3& e, CoreDistance& out) {
   const Vector3 q = worldFromBox.actInverse(p);
-  const Vector3 c = q.cwiseMax(-e).cwiseMin(e);
-  const Vector3 diff = q - c;
-  const double d2 = diff.squaredNorm();
-  if (d2 > kCoincident2) {
-    const double d = std::sqrt(d2);
-    out.distance = d;
-    out.pointA = p;
-    out.pointB = worldFromBox.act(c);
-    out.normal = worldFromBox.rotation * (-diff / d);
+  if (outsideBox(q, worldFromBox, e, out)) {
+    out.pointA = p;  // exactly, not through the box frame
     return;
   }
   // Inside: the nearest face gives the minimum translation.
@@ -190,18 +198,7 @@ void segmentBox(const Vector3& centre, const Vector3& half, const Transform& wor
       t = lo + (hi - lo) * (-glo / (ghi - glo));
     }
   }
-  const Vector3 onSegment = c + t * u;
-  const Vector3 onBox = onSegment.cwiseMax(-e).cwiseMin(e);
-  const Vector3 diff = onBox - onSegment;
-  const double d2 = diff.squaredNorm();
-  if (d2 > kCoincident2) {
-    const double d = std::sqrt(d2);
-    out.distance = d;
-    out.pointA = worldFromBox.act(onSegment);
-    out.pointB = worldFromBox.act(onBox);
-    out.normal = worldFromBox.rotation * (diff / d);
-    return;
-  }
+  if (outsideBox(c + t * u, worldFromBox, e, out)) return;
   Vector3 normal, pointA, pointB;
   double depth;
   segmentBoxPenetration(c, u, e, t, normal, depth, pointA, pointB);

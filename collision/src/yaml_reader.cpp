@@ -3,13 +3,23 @@
 #include <cmath>
 
 namespace stance::collision::detail {
-
 namespace {
 
 [[noreturn]] void syntaxError(const std::string& source, const YAML::ParserException& e) {
   std::ostringstream message;
   message << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
   throw std::runtime_error(message.str());
+}
+
+// A scalar converted by yaml-cpp, or an error naming what was expected.
+template <typename T>
+T scalarAs(const YamlReader& in, const YAML::Node& node, const std::string& element, const std::string& expected) {
+  if (!node.IsScalar()) in.fail(node, element, expected);
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    in.fail(node, element, expected);
+  }
 }
 
 }  // namespace
@@ -33,13 +43,7 @@ YAML::Node YamlReader::loadString(const std::string& text) const {
 }
 
 double YamlReader::number(const YAML::Node& node, const std::string& element) const {
-  if (!node.IsScalar()) fail(node, element, "a number");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(node, element, "a number");
-  }
+  const double value = scalarAs<double>(*this, node, element, "a number");
   if (!std::isfinite(value)) fail(node, element, "a finite number");
   return value;
 }
@@ -51,21 +55,11 @@ double YamlReader::positive(const YAML::Node& node, const std::string& element) 
 }
 
 int YamlReader::integer(const YAML::Node& node, const std::string& element) const {
-  if (!node.IsScalar()) fail(node, element, "an integer");
-  try {
-    return node.as<int>();
-  } catch (const YAML::Exception&) {
-    fail(node, element, "an integer");
-  }
+  return scalarAs<int>(*this, node, element, "an integer");
 }
 
 bool YamlReader::boolean(const YAML::Node& node, const std::string& element) const {
-  if (!node.IsScalar()) fail(node, element, "true or false");
-  try {
-    return node.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail(node, element, "true or false");
-  }
+  return scalarAs<bool>(*this, node, element, "true or false");
 }
 
 std::string YamlReader::text(const YAML::Node& node, const std::string& element) const {
