@@ -39,9 +39,11 @@ bool gjkCores(const Shape& a, const Transform& worldFromA, const Shape& b,
 // Penetration of intersecting cores: exact separating axes for box pairs
 // (returns ClosedForm), libccd otherwise (returns Epa or Mpr, whichever gave the
 // direction; if libccd fails, `out` holds the best of the guessed directions).
-// `guess` (unit or zero) is a candidate normal, e.g. GJK's last direction.
+// `guess` (unit or zero) is a candidate normal, e.g. GJK's last direction. `cache`
+// (may be null) warm-starts the GJK that finds the touching witnesses; the
+// pair's cache then holds the touching simplex, a good start for its next query.
 Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
-                      const Transform& worldFromB, const DistanceOptions& options,
-                      const Vector3& guess, CoreDistance& out);
+                        const Transform& worldFromB, const DistanceOptions& options, const Vector3& guess,
+                        DistanceCache* cache, CoreDistance& out);
 
 }  // namespace stance::collision::detail

@@ -78,7 +78,7 @@ QueryStatus gjkWithPenetration(const Shape& a, const Transform& pa, const Shape&
   if (detail::gjkCores(a, pa, b, pb, cache, options, core, iterations, status))
     return finish(a, b, core, warm ? Method::GjkWarm : Method::Gjk, iterations, status, result);
   const Vector3 guess = core.normal;
-  const Method method = detail::penetrationCores(a, pa, b, pb, options, guess, core);
+  const Method method = detail::penetrationCores(a, pa, b, pb, options, guess, cache, core);
   return finish(a, b, core, method, iterations, QueryStatus::Ok, result);
 }
 

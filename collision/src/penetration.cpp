@@ -118,14 +118,14 @@ Vector3 boxBoxAxis(const Shape& a, const Transform& worldFromA, const Shape& b, 
 // vertex over face), whose motion gives the depth's derivative also under
 // rotation; support points alone would pick an arbitrary end of a tied edge or face.
 void touchingWitnesses(const Shape& a, const Transform& worldFromA, const Shape& b, const Transform& worldFromB,
-                       const DistanceOptions& options, double slack, CoreDistance& out) {
+                       const DistanceOptions& options, double slack, DistanceCache* cache, CoreDistance& out) {
   Transform shifted = worldFromB;
   const Vector3 shift = (slack - out.distance) * out.normal;
   shifted.translation += shift;
   CoreDistance apart;
   int iterations = 0;
   QueryStatus status;
-  if (gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, status)) {
+  if (gjkCores(a, worldFromA, b, shifted, cache, options, apart, iterations, status)) {
     out.pointA = apart.pointA;
     out.pointB = apart.pointB - shift;
     out.distance = out.normal.dot(out.pointB - out.pointA);
@@ -135,8 +135,8 @@ void touchingWitnesses(const Shape& a, const Transform& worldFromA, const Shape&
 }  // namespace
 
 Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
-                      const Transform& worldFromB, const DistanceOptions& options,
-                      const Vector3& guess, CoreDistance& out) {
+                        const Transform& worldFromB, const DistanceOptions& options, const Vector3& guess,
+                        DistanceCache* cache, CoreDistance& out) {
   // Every candidate direction certifies a lower bound of the signed distance; keep
   // the best. The witnesses are the support points along the chosen direction,
   // whose motion gives the depth's derivative (Danskin's theorem).
@@ -144,7 +144,7 @@ Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape
   const double slack = 1e-9;
   if (a.core == CoreType::Box && b.core == CoreType::Box) {  // exact axis: no candidates, no refinement
     distanceAlong(a, worldFromA, b, worldFromB, boxBoxAxis(a, worldFromA, b, worldFromB), out);
-    touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, out);
+    touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, cache, out);
     return Method::ClosedForm;
   }
   const Vector3 centreLine = worldFromB.act(b.centre()) - worldFromA.act(a.centre());
@@ -175,7 +175,7 @@ Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape
     const double before = out.distance;
     if (distanceAlong(a, worldFromA, b, worldFromB, apart.normal, out) <= before + 1e-12) break;
   }
-  touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, out);
+  touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, cache, out);
   return method;
 }
 
