@@ -28,11 +28,8 @@ inline bool closedForm(const Shape& a, const Transform& pa, const Shape& b, cons
         case CoreType::Box: detail::pointBox(pa.translation, pb, b.halfExtents, out); return true;
         default: return false;
       }
-    case CoreType::Segment:
+    case CoreType::Segment:  // segment-segment is computeDistance's fast path
       switch (b.core) {
-        case CoreType::Segment:
-          detail::segmentSegment(pa.translation, halfAxis(a, pa), pb.translation, halfAxis(b, pb), out);
-          return true;
         case CoreType::Box:
           detail::segmentBox(pa.translation, halfAxis(a, pa), pb, b.halfExtents, out);
           return true;
@@ -47,8 +44,9 @@ inline void flip(CoreDistance& c) {
   c.normal = -c.normal;
 }
 
-[[gnu::always_inline]] inline QueryStatus finish(const Shape& a, const Shape& b, const CoreDistance& core, Method method,
-                          int iterations, QueryStatus status, DistanceResult& r) {
+[[gnu::always_inline]] inline QueryStatus finish(const Shape& a, const Shape& b, const CoreDistance& core,
+                                                 Method method, int iterations, QueryStatus status,
+                                                 DistanceResult& r) {
   r.distance = core.distance - a.radius - b.radius;
   r.normal = core.normal;
   r.pointA = core.pointA + a.radius * core.normal;
