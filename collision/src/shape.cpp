@@ -73,43 +73,4 @@ Transform capsulePlacement(const Vector3& endA, const Vector3& endB, double* len
   return t;
 }
 
-int supportOfCore(const Shape& shape, const Vector3& d, Vector3& point) {
-  switch (shape.core) {
-    case CoreType::Point: point.setZero(); return 0;
-    case CoreType::Segment: {
-      const bool top = d.z() >= 0.0;
-      point = Vector3(0.0, 0.0, top ? shape.halfLength : -shape.halfLength);
-      return top ? 1 : 0;
-    }
-    case CoreType::Box: {
-      const Vector3& e = shape.halfExtents;
-      const int sx = d.x() >= 0.0, sy = d.y() >= 0.0, sz = d.z() >= 0.0;
-      point = Vector3(sx ? e.x() : -e.x(), sy ? e.y() : -e.y(), sz ? e.z() : -e.z());
-      return sx | (sy << 1) | (sz << 2);
-    }
-    case CoreType::Hull: {
-      const int best = shape.hull->support(d);
-      point = shape.hull->vertices[best];
-      return best;
-    }
-    case CoreType::HalfSpace: point.setZero(); return 0;  // unbounded: not used by GJK
-  }
-  point.setZero();
-  return 0;
-}
-
-Vector3 vertexOfCore(const Shape& shape, int id) {
-  switch (shape.core) {
-    case CoreType::Point: return Vector3::Zero();
-    case CoreType::Segment: return Vector3(0.0, 0.0, id ? shape.halfLength : -shape.halfLength);
-    case CoreType::Box: {
-      const Vector3& e = shape.halfExtents;
-      return Vector3(id & 1 ? e.x() : -e.x(), id & 2 ? e.y() : -e.y(), id & 4 ? e.z() : -e.z());
-    }
-    case CoreType::Hull: return shape.hull->vertices[id];
-    case CoreType::HalfSpace: return Vector3::Zero();
-  }
-  return Vector3::Zero();
-}
-
 }  // namespace stance::collision
