@@ -64,27 +64,38 @@ void expectConsistent(const Shape& a, const Transform& pa, const Shape& b, const
   EXPECT_GE(r.distance, sampled - 1e-9) << what << " method " << int(r.method);
 }
 
+// Calls check(nameA, a, pa, nameB, b, pb, result, trial) for `trials` random pose
+// pairs of every ordered pair of catalogue shapes.
+template <typename Check>
+void forEveryPosedPair(const Catalogue& cat, std::mt19937_64& rng, int trials, double spread, Check&& check) {
+  for (const auto& [nameA, a] : cat.shapes) {
+    for (const auto& [nameB, b] : cat.shapes) {
+      for (int trial = 0; trial < trials; ++trial) {
+        const Transform pa = randomPose(rng, spread), pb = randomPose(rng, spread);
+        DistanceResult r;
+        computeDistance(a, pa, b, pb, r);
+        check(nameA, a, pa, nameB, b, pb, r, trial);
+      }
+    }
+  }
+}
+
 TEST(Distance, EveryPairTypeAgreesWithBruteForceAndGjk) {
   std::mt19937_64 rng(7);
   Catalogue cat(rng);
   int separated = 0, penetrating = 0;
-  for (const auto& [nameA, a] : cat.shapes) {
-    for (const auto& [nameB, b] : cat.shapes) {
-      for (int trial = 0; trial < 80; ++trial) {
-        const Transform pa = randomPose(rng, 0.4), pb = randomPose(rng, 0.4);
-        DistanceResult r;
-        computeDistance(a, pa, b, pb, r);
-        const std::string what = nameA + " vs " + nameB + " trial " + std::to_string(trial);
-        const bool epa = r.method == Method::Epa;
-        expectConsistent(a, pa, b, pb, r, epa ? 2e-5 : 1e-9, what);
-        (r.distance > 0 ? separated : penetrating)++;
-        DistanceResult g;
-        computeDistanceGjk(a, pa, b, pb, g);
-        ASSERT_EQ(g.status, QueryStatus::Ok) << what;
-        EXPECT_NEAR(g.distance, r.distance, r.distance > 0 && g.distance > 0 ? 1e-8 : 2e-5) << what;
-      }
-    }
-  }
+  forEveryPosedPair(cat, rng, 80, 0.4,
+                    [&](const std::string& nameA, const Shape& a, const Transform& pa, const std::string& nameB,
+                        const Shape& b, const Transform& pb, const DistanceResult& r, int trial) {
+                      const std::string what = nameA + " vs " + nameB + " trial " + std::to_string(trial);
+                      const bool epa = r.method == Method::Epa;
+                      expectConsistent(a, pa, b, pb, r, epa ? 2e-5 : 1e-9, what);
+                      (r.distance > 0 ? separated : penetrating)++;
+                      DistanceResult g;
+                      computeDistanceGjk(a, pa, b, pb, g);
+                      ASSERT_EQ(g.status, QueryStatus::Ok) << what;
+                      EXPECT_NEAR(g.distance, r.distance, r.distance > 0 && g.distance > 0 ? 1e-8 : 2e-5) << what;
+                    });
   EXPECT_GT(separated, 700);
   EXPECT_GT(penetrating, 600);
 }
@@ -97,20 +108,17 @@ TEST(Distance, OnlyHullPairsReachLibccd) {
   std::mt19937_64 rng(41);
   Catalogue cat(rng);
   int penetratingBoxPairs = 0, hullPenetrations = 0;
-  for (const auto& [nameA, a] : cat.shapes) {
-    for (const auto& [nameB, b] : cat.shapes) {
-      const bool hull = a.core == CoreType::Hull || b.core == CoreType::Hull;
-      for (int trial = 0; trial < 60; ++trial) {
-        const Transform pa = randomPose(rng, 0.2), pb = randomPose(rng, 0.2);
-        DistanceResult r;
-        computeDistance(a, pa, b, pb, r);
-        const bool libccd = r.method == Method::Epa || r.method == Method::Mpr;
-        EXPECT_TRUE(hull || !libccd) << nameA << " vs " << nameB << " method " << int(r.method);
-        if (hull && r.distance < 0.0) hullPenetrations += libccd;
-        penetratingBoxPairs += a.core == CoreType::Box && b.core == CoreType::Box && r.distance < 0.0;
-      }
-    }
-  }
+  stance::testing::AllocationScope scope;  // default options (EPA): still no operator new
+  forEveryPosedPair(cat, rng, 60, 0.2,
+                    [&](const std::string& nameA, const Shape& a, const Transform&, const std::string& nameB,
+                        const Shape& b, const Transform&, const DistanceResult& r, int) {
+                      const bool hull = a.core == CoreType::Hull || b.core == CoreType::Hull;
+                      const bool libccd = r.method == Method::Epa || r.method == Method::Mpr;
+                      EXPECT_TRUE(hull || !libccd) << nameA << " vs " << nameB << " method " << int(r.method);
+                      if (hull && r.distance < 0.0) hullPenetrations += libccd;
+                      penetratingBoxPairs += a.core == CoreType::Box && b.core == CoreType::Box && r.distance < 0.0;
+                    });
+  EXPECT_EQ(scope.allocations(), 0u);
   EXPECT_GT(penetratingBoxPairs, 100);
   EXPECT_GT(hullPenetrations, 100);  // the test does see libccd where it is used
 }
@@ -288,25 +296,6 @@ TEST(Distance, WarmStartGivesTheSameAnswerInFewerIterations) {
     warmIterations += warm.iterations;
   }
   EXPECT_LT(warmIterations, coldIterations);
-}
-
-TEST(Distance, QueriesWithoutHullsDoNotAllocateWithEpaEither) {
-  std::mt19937_64 rng(43);
-  Catalogue cat(rng);
-  std::vector<Transform> poses;
-  for (int i = 0; i < 64; ++i) poses.push_back(randomPose(rng, 0.2));
-  DistanceCache cache;
-  stance::testing::AllocationScope scope;
-  for (const auto& [nameA, a] : cat.shapes)
-    for (const auto& [nameB, b] : cat.shapes) {
-      if (a.core == CoreType::Hull || b.core == CoreType::Hull) continue;
-      for (int i = 0; i + 1 < 64; ++i) {
-        DistanceResult r;
-        computeDistance(a, poses[i], b, poses[i + 1], r, &cache);  // default: EPA
-        EXPECT_NE(r.method, Method::Epa);
-      }
-    }
-  EXPECT_EQ(scope.allocations(), 0u);
 }
 
 TEST(Distance, QueriesDoNotAllocateAndRejectNonFiniteInput) {
