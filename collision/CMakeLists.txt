@@ -4,12 +4,14 @@ find_package(yaml-cpp REQUIRED)
 stance_add_module(collision
   SOURCES
     src/shape.cpp
+    src/convex_hull.cpp
     src/closed_forms.cpp
     src/gjk.cpp
     src/penetration.cpp
     src/distance.cpp
     src/distance_jacobian.cpp
     src/collision_model.cpp
+    src/yaml_reader.cpp
     src/sidecar_loader.cpp
   PUBLIC_DEPS stance::kinematics
   PRIVATE_DEPS ccd yaml-cpp)

@@ -140,9 +140,68 @@ CollisionData::CollisionData(const CollisionModel& collision, const kinematics::
     : worldFromRobotShape(collision.robotShapes().size()),
       robotBoundCentre(collision.robotShapes().size(), Vector3::Zero()),
       caches(collision.pairs().size()),
+      jointMotions(JointMotions::Zero(6, model.nv)),
+      candidates(collision.pairs().size(), 0),
       activePair(collision.pairs().size(), 0),
       activeResult(collision.pairs().size()),
-      jacobian(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(collision.pairs().size()), model.nv)) {}
+      jacobian(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(collision.pairs().size()), model.nv)) {
+  const auto& robot = collision.robotShapes();
+  const auto& env = collision.environmentShapes();
+  for (const EnvironmentShape& e : env) environmentBoundCentre.push_back(e.worldFromShape.act(e.shape.centre()));
+  // Planes and boxes are bounded by themselves (a table top's bounding ball would
+  // let every link through), everything else by its bounding ball.
+  for (const CollisionPair& pair : collision.pairs()) {
+    BroadphasePair b;
+    b.shapeA = pair.shapeA;
+    b.shapeB = pair.shapeB;
+    b.radii = robot[pair.shapeA].boundingRadius;
+    if (!pair.environment) {
+      b.kind = BroadphasePair::SelfBalls;
+      b.radii += robot[pair.shapeB].boundingRadius;
+    } else if (env[pair.shapeB].shape.core == CoreType::HalfSpace) {
+      b.kind = BroadphasePair::EnvironmentPlane;
+    } else if (env[pair.shapeB].shape.core == CoreType::Box) {
+      b.kind = BroadphasePair::EnvironmentBox;
+      b.radii += env[pair.shapeB].shape.radius;
+    } else {
+      b.kind = BroadphasePair::EnvironmentBalls;
+      b.radii += env[pair.shapeB].boundingRadius;
+    }
+    broadphasePairs.push_back(b);
+  }
+}
+
+namespace {
+
+// Squared distances against (activation + radii)^2: no square root per pair.
+inline bool withinReach(double distance2, double reach) { return reach >= 0.0 && distance2 <= reach * reach; }
+
+// Whether the pair may be closer than `activation`: lower bounds of the distance
+// (ball against ball, ball against plane, ball against box), so a pair closer
+// than `activation` always passes.
+inline bool mayBeNear(const BroadphasePair& pair, const CollisionData& out,
+                      const std::vector<EnvironmentShape>& env, double activation) {
+  const Vector3& centreA = out.robotBoundCentre[pair.shapeA];
+  const double reach = activation + pair.radii;
+  switch (pair.kind) {
+    case BroadphasePair::SelfBalls:
+      return withinReach((out.robotBoundCentre[pair.shapeB] - centreA).squaredNorm(), reach);
+    case BroadphasePair::EnvironmentBalls:
+      return withinReach((out.environmentBoundCentre[pair.shapeB] - centreA).squaredNorm(), reach);
+    case BroadphasePair::EnvironmentPlane: {
+      const Transform& plane = env[pair.shapeB].worldFromShape;
+      return plane.rotation.col(2).dot(centreA - plane.translation) <= reach;
+    }
+    case BroadphasePair::EnvironmentBox: {
+      const EnvironmentShape& box = env[pair.shapeB];
+      const Vector3 local = box.worldFromShape.actInverse(centreA);
+      return withinReach((local.cwiseAbs() - box.shape.halfExtents).cwiseMax(0.0).squaredNorm(), reach);
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 int evaluateCollisions(const CollisionModel& collision, const kinematics::Model& model,
                        const kinematics::Data& data, CollisionData& out, const CollisionOptions& options) {
@@ -151,52 +210,49 @@ int evaluateCollisions(const CollisionModel& collision, const kinematics::Model&
   const std::vector<CollisionPair>& pairs = collision.pairs();
   out.activeCount = 0;
   out.broadphaseCount = 0;
-  if (out.caches.size() != pairs.size() || out.worldFromRobotShape.size() != robot.size() ||
-      out.jacobian.cols() != model.nv)
+  if (out.broadphasePairs.size() != pairs.size() || out.worldFromRobotShape.size() != robot.size() ||
+      out.environmentBoundCentre.size() != env.size() || out.jacobian.cols() != model.nv ||
+      out.jointMotions.cols() != model.nv)
     return -1;  // workspace built for another model: rebuild CollisionData
   for (std::size_t i = 0; i < robot.size(); ++i) {
     out.worldFromRobotShape[i] = data.worldFromBody[robot[i].body] * robot[i].bodyFromShape;
     out.robotBoundCentre[i] = out.worldFromRobotShape[i].act(robot[i].shape.centre());
   }
   const double activation = options.activationDistance;
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
+  int candidateCount = 0;
+  for (int p = 0, n = static_cast<int>(pairs.size()); p < n; ++p)
+    if (mayBeNear(out.broadphasePairs[p], out, env, activation)) out.candidates[candidateCount++] = p;
+  out.broadphaseCount = candidateCount;
+
+  bool motionsReady = false;  // joint motions are computed once, at the first active pair
+  for (int c = 0; c < candidateCount; ++c) {
+    const int p = out.candidates[c];
     const CollisionPair& pair = pairs[p];
     const RobotShape& a = robot[pair.shapeA];
-    const Vector3& centreA = out.robotBoundCentre[pair.shapeA];
     const Shape* shapeB;
     const Transform* poseB;
     Index bodyB = kinematics::kNoIndex;
-    // Broadphase: bounding spheres (a plane: the centre's height) never overestimate
-    // the distance, so a pair closer than `activation` always passes.
-    double bound;
     if (pair.environment) {
-      const EnvironmentShape& e = env[pair.shapeB];
-      shapeB = &e.shape;
-      poseB = &e.worldFromShape;
-      if (e.shape.core == CoreType::HalfSpace) {
-        bound = e.worldFromShape.rotation.col(2).dot(centreA - e.worldFromShape.translation) - a.boundingRadius;
-      } else {
-        bound = (e.worldFromShape.act(e.shape.centre()) - centreA).norm() - a.boundingRadius - e.boundingRadius;
-      }
+      shapeB = &env[pair.shapeB].shape;
+      poseB = &env[pair.shapeB].worldFromShape;
     } else {
       const RobotShape& b = robot[pair.shapeB];
       shapeB = &b.shape;
       poseB = &out.worldFromRobotShape[pair.shapeB];
       bodyB = b.body;
-      bound = (out.robotBoundCentre[pair.shapeB] - centreA).norm() - a.boundingRadius - b.boundingRadius;
     }
-    if (!(bound <= activation)) continue;
-    ++out.broadphaseCount;
     const int k = out.activeCount;
     DistanceResult& r = out.activeResult[k];
     computeDistance(a.shape, out.worldFromRobotShape[pair.shapeA], *shapeB, *poseB, r,
                     options.warmStart ? &out.caches[p] : nullptr, options.distance);
     if (!(r.distance <= activation)) continue;
-    out.activePair[k] = static_cast<int>(p);
+    out.activePair[k] = p;
     if (options.computeJacobians) {
-      auto row = out.jacobian.row(k);
-      row.setZero();
-      addDistanceJacobian(model, data, a.body, bodyB, r, row);
+      if (!motionsReady) {
+        computeJointMotions(model, data, out.jointMotions);
+        motionsReady = true;
+      }
+      setDistanceJacobian(model, out.jointMotions, a.body, bodyB, r, out.jacobian.row(k));
     }
     ++out.activeCount;
   }

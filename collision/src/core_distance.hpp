@@ -17,14 +17,14 @@ struct CoreDistance {
 Vector3 anyOrthogonal(const Vector3& axis);
 
 void pointPoint(const Vector3& a, const Vector3& b, CoreDistance& out);
-void pointSegment(const Vector3& p, const Vector3& s0, const Vector3& s1, CoreDistance& out);
-void segmentSegment(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1,
-                    CoreDistance& out);
+// Segments are given by their centre and half axis: centre +- half.
+void pointSegment(const Vector3& p, const Vector3& centre, const Vector3& half, CoreDistance& out);
+// segmentSegment: segment_segment.hpp (inline).
 // Point A against box B (half extents e, placed by worldFromBox).
 void pointBox(const Vector3& p, const Transform& worldFromBox, const Vector3& e, CoreDistance& out);
 // Segment A against box B.
-void segmentBox(const Vector3& s0, const Vector3& s1, const Transform& worldFromBox,
-                const Vector3& e, CoreDistance& out);
+void segmentBox(const Vector3& centre, const Vector3& half, const Transform& worldFromBox, const Vector3& e,
+                CoreDistance& out);
 // Bounded core A against half-space B.
 void coreHalfSpace(const Shape& a, const Transform& worldFromA, const Transform& worldFromPlane,
                    CoreDistance& out);
@@ -36,11 +36,14 @@ bool gjkCores(const Shape& a, const Transform& worldFromA, const Shape& b,
               const Transform& worldFromB, DistanceCache* cache, const DistanceOptions& options,
               CoreDistance& out, int& iterations, QueryStatus& status);
 
-// Penetration of intersecting cores through libccd; false if libccd reports no
-// intersection or fails (then `out` holds the best of the guessed directions).
-// `guess` (unit or zero) is a candidate normal, e.g. GJK's last direction.
-bool penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
-                      const Transform& worldFromB, const DistanceOptions& options,
-                      const Vector3& guess, CoreDistance& out);
+// Penetration of intersecting cores: exact separating axes for box pairs
+// (returns ClosedForm), libccd otherwise (returns Epa or Mpr, whichever gave the
+// direction; if libccd fails, `out` holds the best of the guessed directions).
+// `guess` (unit or zero) is a candidate normal, e.g. GJK's last direction. `cache`
+// (may be null) warm-starts the GJK that finds the touching witnesses; the
+// pair's cache then holds the touching simplex, a good start for its next query.
+Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
+                        const Transform& worldFromB, const DistanceOptions& options, const Vector3& guess,
+                        DistanceCache* cache, CoreDistance& out);
 
 }  // namespace stance::collision::detail

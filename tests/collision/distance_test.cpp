@@ -64,29 +64,97 @@ void expectConsistent(const Shape& a, const Transform& pa, const Shape& b, const
   EXPECT_GE(r.distance, sampled - 1e-9) << what << " method " << int(r.method);
 }
 
+// Calls check(nameA, a, pa, nameB, b, pb, result, trial) for `trials` random pose
+// pairs of every ordered pair of catalogue shapes.
+template <typename Check>
+void forEveryPosedPair(const Catalogue& cat, std::mt19937_64& rng, int trials, double spread, Check&& check) {
+  for (const auto& [nameA, a] : cat.shapes) {
+    for (const auto& [nameB, b] : cat.shapes) {
+      for (int trial = 0; trial < trials; ++trial) {
+        const Transform pa = randomPose(rng, spread), pb = randomPose(rng, spread);
+        DistanceResult r;
+        computeDistance(a, pa, b, pb, r);
+        check(nameA, a, pa, nameB, b, pb, r, trial);
+      }
+    }
+  }
+}
+
 TEST(Distance, EveryPairTypeAgreesWithBruteForceAndGjk) {
   std::mt19937_64 rng(7);
   Catalogue cat(rng);
   int separated = 0, penetrating = 0;
-  for (const auto& [nameA, a] : cat.shapes) {
-    for (const auto& [nameB, b] : cat.shapes) {
-      for (int trial = 0; trial < 80; ++trial) {
-        const Transform pa = randomPose(rng, 0.4), pb = randomPose(rng, 0.4);
-        DistanceResult r;
-        computeDistance(a, pa, b, pb, r);
-        const std::string what = nameA + " vs " + nameB + " trial " + std::to_string(trial);
-        const bool epa = r.method == Method::Epa;
-        expectConsistent(a, pa, b, pb, r, epa ? 2e-5 : 1e-9, what);
-        (r.distance > 0 ? separated : penetrating)++;
-        DistanceResult g;
-        computeDistanceGjk(a, pa, b, pb, g);
-        ASSERT_EQ(g.status, QueryStatus::Ok) << what;
-        EXPECT_NEAR(g.distance, r.distance, r.distance > 0 && g.distance > 0 ? 1e-8 : 2e-5) << what;
-      }
-    }
-  }
+  forEveryPosedPair(cat, rng, 80, 0.4,
+                    [&](const std::string& nameA, const Shape& a, const Transform& pa, const std::string& nameB,
+                        const Shape& b, const Transform& pb, const DistanceResult& r, int trial) {
+                      const std::string what = nameA + " vs " + nameB + " trial " + std::to_string(trial);
+                      const bool epa = r.method == Method::Epa;
+                      expectConsistent(a, pa, b, pb, r, epa ? 2e-5 : 1e-9, what);
+                      (r.distance > 0 ? separated : penetrating)++;
+                      DistanceResult g;
+                      computeDistanceGjk(a, pa, b, pb, g);
+                      ASSERT_EQ(g.status, QueryStatus::Ok) << what;
+                      EXPECT_NEAR(g.distance, r.distance, r.distance > 0 && g.distance > 0 ? 1e-8 : 2e-5) << what;
+                    });
   EXPECT_GT(separated, 700);
   EXPECT_GT(penetrating, 600);
+}
+
+// libccd (whose EPA allocates with malloc, which the counting allocator cannot
+// see) is reached only by penetrating pairs with a hull: every pair of the shapes
+// the robot sidecars use (sphere, capsule, box, half-space) has a closed form or
+// GJK, and intersecting boxes are resolved by separating axes.
+TEST(Distance, OnlyHullPairsReachLibccd) {
+  std::mt19937_64 rng(41);
+  Catalogue cat(rng);
+  int penetratingBoxPairs = 0, hullPenetrations = 0;
+  stance::testing::AllocationScope scope;  // default options (EPA): still no operator new
+  forEveryPosedPair(cat, rng, 60, 0.2,
+                    [&](const std::string& nameA, const Shape& a, const Transform&, const std::string& nameB,
+                        const Shape& b, const Transform&, const DistanceResult& r, int) {
+                      const bool hull = a.core == CoreType::Hull || b.core == CoreType::Hull;
+                      const bool libccd = r.method == Method::Epa || r.method == Method::Mpr;
+                      EXPECT_TRUE(hull || !libccd) << nameA << " vs " << nameB << " method " << int(r.method);
+                      if (hull && r.distance < 0.0) hullPenetrations += libccd;
+                      penetratingBoxPairs += a.core == CoreType::Box && b.core == CoreType::Box && r.distance < 0.0;
+                    });
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_GT(penetratingBoxPairs, 100);
+  EXPECT_GT(hullPenetrations, 100);  // the test does see libccd where it is used
+}
+
+// The hull support scans vertices 4 at a time where the build has AVX2: it must
+// find a farthest vertex, the lowest-index one on exact ties, for every hull size
+// (partial last blocks) and direction.
+TEST(ConvexHull, SupportIsTheFirstFarthestVertex) {
+  std::mt19937_64 rng(47);
+  for (int n = 1; n <= 13; ++n) {
+    const ConvexHull hull(randomHullPoints(rng, n, Vector3(0.3, 0.2, 0.1)));
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vector3 d = randomUnit(rng);
+      const int found = hull.support(d);
+      ASSERT_GE(found, 0);
+      ASSERT_LT(found, n);
+      for (int i = 0; i < n; ++i) EXPECT_LE(hull.vertices[i].dot(d), hull.vertices[found].dot(d) + 1e-15);
+    }
+  }
+  // A cube listed twice, with interior points: axis directions tie on 4 corners.
+  std::vector<Vector3> points;
+  for (int copy = 0; copy < 2; ++copy) {
+    points.push_back(Vector3(0.01, 0.02, 0.0));
+    for (int c = 0; c < 8; ++c) points.push_back(Vector3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1));
+  }
+  const ConvexHull cube(points);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {1.0, -1.0}) {
+      const Vector3 d = sign * Vector3::Unit(axis);
+      int first = -1;
+      for (int i = 0; i < static_cast<int>(points.size()) && first < 0; ++i)
+        if (points[i].dot(d) == 1.0) first = i;
+      EXPECT_EQ(cube.support(d), first) << axis << " " << sign;
+    }
+  }
+  EXPECT_EQ(ConvexHull({}).support(Vector3::UnitX()), -1);
 }
 
 TEST(Distance, TouchingShapesGiveZeroDistance) {

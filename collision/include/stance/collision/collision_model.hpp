@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "stance/collision/distance.hpp"
+#include "stance/collision/distance_jacobian.hpp"
 #include "stance/kinematics/model.hpp"
 
 namespace stance::collision {
@@ -107,11 +108,22 @@ CollisionModel loadCollisionModelFromString(const kinematics::Model& model, cons
 
 struct CollisionOptions {
   // Pairs farther apart than this are not reported (m). The broadphase keeps every
-  // pair whose bounding spheres are closer than it, so none closer is ever dropped.
+  // pair whose lower bound (bounding balls; a robot shape's ball against a plane or
+  // an environment box itself) is closer than it, so none closer is ever dropped.
   double activationDistance = 0.1;
   bool computeJacobians = true;
   bool warmStart = true;
   DistanceOptions distance;
+};
+
+// One pair as the broadphase sees it (built with CollisionData): how it is
+// bounded and the bounding radii that the distance of the centres must exceed.
+struct BroadphasePair {
+  enum Kind : unsigned char { SelfBalls, EnvironmentBalls, EnvironmentPlane, EnvironmentBox };
+  Kind kind = SelfBalls;
+  int shapeA = 0;        // robot shape
+  int shapeB = 0;        // robot or environment shape
+  double radii = 0.0;
 };
 
 // Workspace and results of evaluateCollisions; sized once for a model pair.
@@ -121,6 +133,12 @@ struct CollisionData {
   std::vector<Transform> worldFromRobotShape;  // after evaluateCollisions
   std::vector<Vector3> robotBoundCentre;
   std::vector<DistanceCache> caches;           // per pair, for warm starts
+  JointMotions jointMotions;                   // of the last evaluation with Jacobians
+  // Broadphase layout, per pair of CollisionModel::pairs(); the centres of the
+  // environment's bounding balls; the pairs that passed, in pair order.
+  std::vector<BroadphasePair> broadphasePairs;
+  std::vector<Vector3> environmentBoundCentre;
+  std::vector<int> candidates;
 
   // Results: the first activeCount entries are the reported pairs.
   int activeCount = 0;

@@ -1,8 +1,28 @@
-#include "yaml_reader.hpp"
+#include "stance/collision/detail/yaml_reader.hpp"
 
 #include <cmath>
 
-namespace stance::planner::detail {
+namespace stance::collision::detail {
+namespace {
+
+[[noreturn]] void syntaxError(const std::string& source, const YAML::ParserException& e) {
+  std::ostringstream message;
+  message << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
+  throw std::runtime_error(message.str());
+}
+
+// A scalar converted by yaml-cpp, or an error naming what was expected.
+template <typename T>
+T scalarAs(const YamlReader& in, const YAML::Node& node, const std::string& element, const std::string& expected) {
+  if (!node.IsScalar()) in.fail(node, element, expected);
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    in.fail(node, element, expected);
+  }
+}
+
+}  // namespace
 
 YAML::Node YamlReader::loadFile(const std::string& path) const {
   try {
@@ -10,20 +30,20 @@ YAML::Node YamlReader::loadFile(const std::string& path) const {
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(path + ": cannot open the file for reading");
   } catch (const YAML::ParserException& e) {
-    std::ostringstream message;
-    message << path << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
-    throw std::runtime_error(message.str());
+    syntaxError(path, e);
+  }
+}
+
+YAML::Node YamlReader::loadString(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    syntaxError(source_, e);
   }
 }
 
 double YamlReader::number(const YAML::Node& node, const std::string& element) const {
-  if (!node.IsScalar()) fail(node, element, "a number");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(node, element, "a number");
-  }
+  const double value = scalarAs<double>(*this, node, element, "a number");
   if (!std::isfinite(value)) fail(node, element, "a finite number");
   return value;
 }
@@ -35,21 +55,11 @@ double YamlReader::positive(const YAML::Node& node, const std::string& element) 
 }
 
 int YamlReader::integer(const YAML::Node& node, const std::string& element) const {
-  if (!node.IsScalar()) fail(node, element, "an integer");
-  try {
-    return node.as<int>();
-  } catch (const YAML::Exception&) {
-    fail(node, element, "an integer");
-  }
+  return scalarAs<int>(*this, node, element, "an integer");
 }
 
 bool YamlReader::boolean(const YAML::Node& node, const std::string& element) const {
-  if (!node.IsScalar()) fail(node, element, "true or false");
-  try {
-    return node.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail(node, element, "true or false");
-  }
+  return scalarAs<bool>(*this, node, element, "true or false");
 }
 
 std::string YamlReader::text(const YAML::Node& node, const std::string& element) const {
@@ -68,4 +78,4 @@ Eigen::VectorXd YamlReader::numbers(const YAML::Node& node, const std::string& e
   return out;
 }
 
-}  // namespace stance::planner::detail
+}  // namespace stance::collision::detail
