@@ -16,6 +16,7 @@ stance_add_module(planner
     src/worker_pool.cpp
     src/contact_planner.cpp
     src/scenario_loader.cpp
+    src/atomic_file.cpp
     src/plan_writer.cpp
   PUBLIC_DEPS stance::kinematics stance::collision stance::sqp Threads::Threads
   PRIVATE_DEPS yaml-cpp)

@@ -45,7 +45,6 @@ stance_add_module(viewer
     src/support_polygon.cpp
     src/view_scene.cpp
     src/view_scene_json.cpp
-    src/atomic_file.cpp
     src/viewer.cpp
     src/run_program.cpp
     src/temporary_directory.cpp

@@ -2,18 +2,12 @@
 // in memory first, so a bad value (NaN, a wrong size) throws before any file is
 // touched; it then goes to a temporary file in the target directory, is flushed to
 // disk and renamed over the target, so readers see the old file or the new one.
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <stdexcept>
 
 #include "stance/kinematics/forward_kinematics.hpp"
+#include "stance/planner/atomic_file.hpp"
 #include "stance/planner/plan.hpp"
 
 namespace stance::planner {
@@ -272,50 +266,10 @@ std::string planText(const Plan& plan, const Scenario& scenario, const std::stri
   return json.text();
 }
 
-[[noreturn]] void failWrite(const std::string& path, const std::string& temporary, const std::string& what, int error) {
-  if (!temporary.empty()) ::unlink(temporary.c_str());
-  throw std::runtime_error(path + ": cannot write the plan: " + what + ": " + std::strerror(error));
-}
-
 }  // namespace
 
 void writePlanJson(const Plan& plan, const Scenario& scenario, const std::string& path) {
-  const std::string text = planText(plan, scenario, path);
-
-  // The temporary file lives beside the target so that rename() stays on one file system.
-  std::string temporary = path + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) failWrite(path, "", "cannot create a temporary file in its directory", errno);
-  const char* cursor = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t written = ::write(fd, cursor, left);
-    if (written < 0 && errno == EINTR) continue;
-    if (written <= 0) {
-      const int error = written < 0 ? errno : EIO;
-      ::close(fd);
-      failWrite(path, temporary, "write to '" + temporary + "' failed", error);
-    }
-    cursor += written;
-    left -= static_cast<std::size_t>(written);
-  }
-  // mkstemp creates the file 0600; a plan is an ordinary document.
-  if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    failWrite(path, temporary, "flushing '" + temporary + "' failed", error);
-  }
-  if (::close(fd) != 0) failWrite(path, temporary, "closing '" + temporary + "' failed", errno);
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    failWrite(path, temporary, "renaming '" + temporary + "' into place failed", errno);
-  }
-  // Make the rename itself durable; the plan is complete either way.
-  const std::filesystem::path directory = std::filesystem::path(path).parent_path();
-  const int dirFd = ::open(directory.empty() ? "." : directory.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dirFd >= 0) {
-    ::fsync(dirFd);
-    ::close(dirFd);
-  }
+  writeFileAtomically(path, planText(plan, scenario, path));
 }
 
 }  // namespace stance::planner

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
+#include "stance/planner/atomic_file.hpp"
 #include "run_program.hpp"
 #include "temporary_directory.hpp"
 
@@ -35,7 +35,7 @@ void moveResult(const std::filesystem::path& from, const std::string& to, const 
   if (!std::filesystem::is_regular_file(from) || std::filesystem::file_size(from) == 0) {
     throw std::runtime_error(what + ": the renderer wrote no image");
   }
-  writeFileAtomically(to, readWholeFile(from));
+  planner::writeFileAtomically(to, readWholeFile(from));
 }
 
 }  // namespace
@@ -58,7 +58,7 @@ void writeFilmstrip(const std::string& planPath, const std::string& pngPath, con
 
   TemporaryDirectory scratch;
   const std::filesystem::path page = scratch.path() / "filmstrip.html";
-  writeFileAtomically(page.string(), viewerPageForPlan(planPath, view));
+  planner::writeFileAtomically(page.string(), viewerPageForPlan(planPath, view));
   const std::filesystem::path shot = scratch.path() / "filmstrip.png";
   const std::string url = "file://" + page.string() + "#filmstrip=" + std::to_string(filmstrip.every) +
                           "&columns=" + std::to_string(columns) + "&tile_width=" + std::to_string(filmstrip.tileWidth) +
@@ -95,7 +95,7 @@ void writeExplorationScatter(const std::string& title, const std::vector<Explora
   }
   TemporaryDirectory scratch;
   const std::filesystem::path data = scratch.path() / "exploration.json";
-  writeFileAtomically(data.string(), input.dump());
+  planner::writeFileAtomically(data.string(), input.dump());
   const std::filesystem::path image = scratch.path() / ("scatter" + std::filesystem::path(outputPath).extension().string());
   runProgram({tools.python, tools.scatterScript, data.string(), image.string()}, outputPath + ": matplotlib");
   moveResult(image, outputPath, outputPath + ": matplotlib");

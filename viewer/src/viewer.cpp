@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "stance/planner/atomic_file.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/planner/robot.hpp"
 #include "stance/viewer/view_scene.hpp"
@@ -86,7 +86,7 @@ std::string viewerPageForPlan(const std::string& planPath, const ViewOptions& op
 }
 
 void writeViewer(const std::string& planPath, const std::string& htmlPath, const ViewOptions& options) {
-  writeFileAtomically(htmlPath, viewerPageForPlan(planPath, options));
+  planner::writeFileAtomically(htmlPath, viewerPageForPlan(planPath, options));
 }
 
 }  // namespace stance::viewer

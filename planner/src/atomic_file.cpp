@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "stance/planner/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace stance::viewer {
+namespace stance::planner {
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::filesystem::path target(path);
@@ -43,6 +43,12 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     ::unlink(name.data());
     throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(error));
   }
+  // Make the rename itself durable; the file is complete either way.
+  const int directoryFd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
+  if (directoryFd >= 0) {
+    ::fsync(directoryFd);
+    ::close(directoryFd);
+  }
 }
 
-}  // namespace stance::viewer
+}  // namespace stance::planner
