@@ -26,6 +26,9 @@ sqp::Settings PostureSettings::defaultSolverSettings() {
   s.optimalityTolerance = 1e-4;
   s.feasibilityTolerance = 1e-8;
   s.complementarityTolerance = 1e-4;
+  // Feasibility is re-checked independently and the criterion only guides the
+  // search: at a kink of a box distance, stop once the criterion has stalled.
+  s.acceptableIterations = 5;
   return s;
 }
 
@@ -33,6 +36,10 @@ PostureSettings PostureSettings::forPlanning() {
   PostureSettings s;
   s.solver.maxIterations = 60;
   s.iterationBudget = 100;
+  // In the planner the criterion is the potential: how far a witness gets down it is
+  // the search's progress. Stopping at a stall left sit_glass needing 859 nodes
+  // instead of 388 (measured), so planning solves run to full convergence.
+  s.solver.acceptableIterations = 0;
   return s;
 }
 

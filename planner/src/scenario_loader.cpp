@@ -498,7 +498,8 @@ class ScenarioReader {
       p.frictionPyramidSides = integerAtLeast(node["friction_pyramid_sides"], "posture.friction_pyramid_sides", 3);
     }
     if (const YAML::Node solver = node["solver"]) {
-      requireKeys(solver, "posture.solver", {"max_iterations", "optimality_tolerance", "feasibility_tolerance"});
+      requireKeys(solver, "posture.solver",
+                  {"max_iterations", "optimality_tolerance", "feasibility_tolerance", "acceptable_iterations"});
       if (solver["max_iterations"]) {
         p.solver.maxIterations = integerAtLeast(solver["max_iterations"], "posture.solver.max_iterations", 1);
       }
@@ -508,6 +509,10 @@ class ScenarioReader {
       if (solver["feasibility_tolerance"]) {
         p.solver.feasibilityTolerance =
             in_.positive(solver["feasibility_tolerance"], "posture.solver.feasibility_tolerance");
+      }
+      if (solver["acceptable_iterations"]) {
+        p.solver.acceptableIterations =
+            integerAtLeast(solver["acceptable_iterations"], "posture.solver.acceptable_iterations", 0);
       }
     }
     return p;

@@ -15,6 +15,7 @@ std::string Result::briefReport() const {
                 secondOrderCorrections, restorationIterations, objective, stationarity,
                 feasibility, complementarity, seconds * 1e3);
   std::string report(text);
+  if (acceptableLevel) report += " (at the acceptable level: the objective stalled)";
   if (!message.empty()) report += " (" + message + ")";
   return report;
 }

@@ -298,6 +298,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   r.status = Status::NotRun;
   r.iterations = r.functionEvaluations = r.qpIterations = 0;
   r.secondOrderCorrections = r.restorationIterations = 0;
+  r.acceptableLevel = false;
   r.stationarity = r.feasibility = r.complementarity = kInfinity;
   r.message.clear();
   r.equalityMultipliers.setZero();
@@ -334,6 +335,8 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   int stalledRestoration = 0;
   bool freshHessian = true;
   bool correctionFailed = false;
+  int acceptableStreak = 0;
+  double streakObjective = kInfinity;  // the objective at the previous regular iteration
   Status status = Status::IterationLimit;
   for (r.iterations = 0; r.iterations < settings_.maxIterations; ++r.iterations) {
     bool relaxed = false;
@@ -360,7 +363,21 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
         status = Status::Converged;
         break;
       }
+      const double factor = settings_.acceptableFactor;
+      const double f = current_.objective;
+      const bool stalled = std::abs(f - streakObjective) <= settings_.acceptableObjectiveChange * std::max(1.0, std::abs(f));
+      streakObjective = f;
+      const bool acceptable = r.feasibility <= factor * settings_.feasibilityTolerance &&
+                              r.stationarity <= factor * settings_.optimalityTolerance &&
+                              r.complementarity <= factor * settings_.complementarityTolerance;
+      acceptableStreak = acceptable && stalled ? acceptableStreak + 1 : 0;
+      if (settings_.acceptableIterations > 0 && acceptableStreak >= settings_.acceptableIterations) {
+        r.acceptableLevel = true;
+        status = Status::Converged;
+        break;
+      }
     } else {
+      acceptableStreak = 0;
       ++r.restorationIterations;
       r.feasibility = std::max(maxAbs(current_.equalities),
                                d.inequalities ? std::max(0.0, current_.inequalities.maxCoeff()) : 0.0);

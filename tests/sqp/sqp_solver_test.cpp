@@ -292,6 +292,42 @@ TEST(SqpSolver, IterationLimitAndBriefReport) {
   EXPECT_NE(report.find("3 iterations"), std::string::npos) << report;
 }
 
+// min x1^2 + x2^2 + eps |x1 + x2|: the minimiser (0, 0) lies on the kink, where the
+// one-sided gradient never falls below eps, like a posture's box distances.
+LambdaProblem kinkAtTheMinimum(double eps) {
+  LambdaProblem p = unbounded({2, 0, 0});
+  p.body = [eps](const Vector& x, Evaluation& e) {
+    const double side = x[0] + x[1] >= 0.0 ? 1.0 : -1.0;
+    e.objective = x.squaredNorm() + eps * std::abs(x[0] + x[1]);
+    e.objectiveGradient = 2.0 * x + Vector::Constant(2, eps * side);
+    return true;
+  };
+  return p;
+}
+
+TEST(SqpSolver, KinkAtTheMinimumStopsAtTheAcceptableLevel) {
+  LambdaProblem p = kinkAtTheMinimum(1e-5);
+  Settings settings;
+  settings.optimalityTolerance = 1e-6;  // below the kink's gradient jump: never met
+  settings.maxIterations = 500;
+  const Vector x0 = Vector::Map(std::array<double, 2>{0.7, -0.2}.data(), 2);
+  Solver solver(settings);
+  const Result& r = solver.solve(p, x0);
+  EXPECT_EQ(r.status, Status::Converged) << r.briefReport();
+  EXPECT_TRUE(r.acceptableLevel);
+  EXPECT_GT(r.stationarity, settings.optimalityTolerance);
+  EXPECT_LE(r.stationarity, settings.acceptableFactor * settings.optimalityTolerance);
+  EXPECT_LT(r.x.cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_NE(r.briefReport().find("acceptable level"), std::string::npos) << r.briefReport();
+  const int iterations = r.iterations;
+
+  settings.acceptableIterations = 0;  // the rule off: the solve takes longer, if it ends at all
+  Solver strict(settings);
+  const Result& s = strict.solve(p, x0);
+  EXPECT_FALSE(s.acceptableLevel);
+  EXPECT_GT(s.iterations, iterations) << s.briefReport();
+}
+
 TEST(SqpSolver, InvalidStartIsReported) {
   LambdaProblem p = circleEquality();
   Solver solver;

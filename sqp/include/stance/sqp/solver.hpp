@@ -39,6 +39,16 @@ struct Settings {
   double feasibilityTolerance = 1e-7;
   // max |lambda_i c_i| over inequalities and bounds, scaled like stationarity.
   double complementarityTolerance = 1e-6;
+  // IPOPT's "acceptable level": stop as converged after this many consecutive
+  // iterations that are feasible (feasibilityTolerance), within acceptableFactor x
+  // the stationarity and complementarity tolerances, and over which the objective
+  // moved by at most acceptableObjectiveChange x max(1, |f|). At a kink of the
+  // problem (box distances, a nearest-segment potential) the quasi-Newton model
+  // stiffens, the steps vanish and stationarity stays at the gradient's jump: full
+  // convergence never comes. 0 disables.
+  int acceptableIterations = 10;
+  double acceptableFactor = 100.0;
+  double acceptableObjectiveChange = 1e-8;
   // 0: dense damped BFGS; k > 0: limited memory, the model rebuilt from the last
   // k damped pairs (cheaper to keep, same QP cost).
   int limitedMemory = 0;
@@ -69,6 +79,7 @@ struct Result {
   double stationarity = 0.0;  // scaled, as in Settings
   double feasibility = 0.0;
   double complementarity = 0.0;
+  bool acceptableLevel = false;  // converged by the acceptable-level rule (Settings)
   double seconds = 0.0;
   Vector x;
   Vector equalityMultipliers;    // L = f + lambdaE' c_E + lambdaI' c_I + z' x
