@@ -421,7 +421,7 @@ void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, 
       out.equalities[row] = torque[a];
       if (derivatives) {
         // (F x dc)_a = (e_a x F)' J_c dq
-        out.equalityJacobian.row(row).head(nv_) += Vector3::Unit(a).cross(force).transpose() * comJacobian_;
+        out.equalityJacobian.row(row).head(nv_).noalias() += Vector3::Unit(a).cross(force).transpose() * comJacobian_;
       }
     }
   }
@@ -535,8 +535,13 @@ void PostureProblem::addObjective(const Eigen::Ref<const sqp::Vector>& x, bool d
   if (derivatives && model.hasFreeFlyer()) {
     const Matrix3 left = kinematics::rotationLeftJacobian(x.segment<3>(3));
     out.objectiveGradient.segment<3>(3) = (out.objectiveGradient.segment<3>(3).transpose() * left).transpose();
-    out.equalityJacobian.middleCols<3>(3) = (out.equalityJacobian.middleCols<3>(3) * left).eval();
-    out.inequalityJacobian.middleCols<3>(3) = (out.inequalityJacobian.middleCols<3>(3) * left).eval();
+    // Row by row through a fixed-size temporary: no heap allocation per evaluation.
+    for (sqp::RowMatrix* jacobian : {&out.equalityJacobian, &out.inequalityJacobian}) {
+      for (Eigen::Index i = 0; i < jacobian->rows(); ++i) {
+        const Eigen::RowVector3d row = jacobian->row(i).segment<3>(3) * left;
+        jacobian->row(i).segment<3>(3) = row;
+      }
+    }
   }
   const auto chart = x.head(nv_);
   const double w = settings_.referenceWeight;

@@ -30,10 +30,10 @@ class KeepAxisVertical final : public Task {
     for (int i = 0; i < 2; ++i) {
       const detail::StereographicRow row = detail::stereographicRow(n, -Vector3::UnitZ(), Vector3::Unit(i));
       g[i] = row.value;
-      gRows.row(i) = row.angular.transpose() * angular;
+      gRows.row(i).noalias() = row.angular.transpose() * angular;
     }
     h[0] = minimumUp_ - n.z();
-    hRows.row(0) = -n.cross(Vector3::UnitZ()).transpose() * angular;
+    hRows.row(0).noalias() = -n.cross(Vector3::UnitZ()).transpose() * angular;
   }
 
  private:
@@ -50,8 +50,9 @@ void gazeRow(const Vector3& r, const Vector3& x, double cosHalfAngle, const Matr
   value = cosHalfAngle * distance - r.dot(x);
   // dr = J_target - J_eye; dx = w x x, so d(r.x) = x'dr + (x x r)'w.
   const Vector3 rowOfDr = cosHalfAngle * unit - x;
-  row = -rowOfDr.transpose() * eyeJacobian - x.cross(r).transpose() * angularJacobian;
-  if (targetJacobian) row += rowOfDr.transpose() * *targetJacobian;
+  row.noalias() = -rowOfDr.transpose() * eyeJacobian;
+  row.noalias() -= x.cross(r).transpose() * angularJacobian;
+  if (targetJacobian) row.noalias() += rowOfDr.transpose() * *targetJacobian;
 }
 
 class GazeAtPoint final : public Task {

@@ -147,9 +147,10 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   t.setZero();
   for (int k = 0; k < rank_; ++k) {
     // T(0:k, k) = -tau_k T(0:k, 0:k) V(:, 0:k)' v_k
-    auto column = t.col(k).head(k);
-    column.noalias() = v.leftCols(k).bottomRows(n_ - k).transpose() * v.col(k).tail(n_ - k);
-    column = -householder_[k] * (t.topLeftCorner(k, k).triangularView<Eigen::Upper>() * column).eval();
+    auto product = small_.head(k);  // workspace: the triangular product must not alias
+    product.noalias() = v.leftCols(k).bottomRows(n_ - k).transpose() * v.col(k).tail(n_ - k);
+    t.col(k).head(k).noalias() = t.topLeftCorner(k, k).triangularView<Eigen::Upper>() * product;
+    t.col(k).head(k) *= -householder_[k];
     t(k, k) = householder_[k];
   }
   auto product = wyProduct_.topLeftCorner(rank_, r);
