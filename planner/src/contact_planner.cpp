@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <queue>
 #include <stdexcept>
 #include <thread>
 
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/potential.hpp"
-#include "worker_pool.hpp"
+#include "job_queue.hpp"
 
 namespace stance::planner {
 namespace {
@@ -62,6 +64,29 @@ int threadCount(int requested) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+// The same node: same contacts at the same placements, same posture (bit for bit).
+bool sameNode(const TreeNode& a, const TreeNode& b) {
+  if (a.contacts.size() != b.contacts.size() || a.q.size() != b.q.size() || a.q != b.q) return false;
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+    const Contact& c = a.contacts[i];
+    const Contact& d = b.contacts[i];
+    if (!c.sameSurfaces(d) || c.worldFromRobotSurface.translation != d.worldFromRobotSurface.translation ||
+        c.worldFromRobotSurface.rotation != d.worldFromRobotSurface.rotation) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// One expansion's posture generations: the father's sons, each request's result,
+// and the job tickets that fill them.
+struct Batch {
+  TreeNode father;
+  std::vector<PostureRequest> requests;
+  std::vector<PostureResult> results;
+  std::vector<int> tickets;
+};
+
 }  // namespace
 
 Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
@@ -73,19 +98,24 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   const PlannerSettings& settings = scenario.planner;
   const GuidePotential potential(model, scenario.guide, scenario.potential);
 
-  detail::WorkerPool pool(threadCount(settings.threads));
   // One generator per worker: a generation depends on its request alone (the solver
   // and the collision warm starts restart with every request), so the plan is
   // bit-identical for any thread count, and workspaces are allocated once.
+  const int threads = threadCount(settings.threads);
   std::vector<PostureGenerator> generators;
-  generators.reserve(static_cast<std::size_t>(pool.size()));  // never moved: Eigen's LLT inside
-  for (int w = 0; w < pool.size(); ++w) generators.emplace_back(scenario.scene, scenario.posture);
+  generators.reserve(static_cast<std::size_t>(threads));  // never moved: Eigen's LLT inside
+  for (int w = 0; w < threads; ++w) generators.emplace_back(scenario.scene, scenario.posture);
   auto generate = [&](const PostureRequest& request, int worker) { return generators[worker].generate(request); };
+  // Batches outlive the queue (declared before it): a speculative job still running
+  // when the search ends writes into its batch until the queue's destructor joins it.
+  std::unique_ptr<Batch> speculation;
+  std::vector<std::unique_ptr<Batch>> abandoned;
+  detail::JobQueue queue(threads);
 
   Plan plan;
   plan.scenario = scenario.name;
   PlanStatistics& stats = plan.statistics;
-  stats.threads = pool.size();
+  stats.threads = queue.size();
   stats.seed = settings.seed;
   stats.bodyFields = scenario.potential.useBodyFields;
 
@@ -115,27 +145,34 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   if (reachedGoal(scenario, tree[0], data)) goal = 0;
 
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
-  std::vector<PostureRequest> requests;
-  std::vector<PostureResult> results;
-  while (goal < 0) {
-    if (open.empty()) {
-      stats.stopReason = "tree exhausted";
-      break;
+  // The tree node a solved request becomes: its contacts fixed where the witness puts them.
+  auto makeSon = [&](const PostureRequest& request, const PostureResult& result, int parent) {
+    TreeNode son;
+    son.contacts = request.contacts;
+    for (std::size_t c = 0; c < son.contacts.size(); ++c) {
+      son.contacts[c].fixed = true;
+      son.contacts[c].worldFromRobotSurface = result.placements[c];
     }
-    if (stats.nodesGenerated >= settings.maxNodes) {
-      stats.stopReason = "node limit";
-      break;
-    }
-    if (elapsed() >= settings.maxSeconds) {
-      stats.stopReason = "time limit";
-      break;
-    }
-    const int fatherId = open.top().second;
-    open.pop();
-    const TreeNode father = tree[fatherId];
-
-    // Sons: remove one contact, or add one free contact (reachable surfaces only).
-    requests.clear();
+    son.q = result.q;
+    son.forces = result.vertexForces;
+    son.potential = potential.value(son.q);
+    son.parent = parent;
+    return son;
+  };
+  auto isDuplicate = [&](const TreeNode& son) {
+    return std::any_of(tree.begin(), tree.end(), [&](const TreeNode& node) {
+      return tooClose(node.contacts, son.contacts, settings.minNodeDistance);
+    });
+  };
+  auto reachesGoal = [&](const TreeNode& node) {
+    kinematics::forwardKinematics(model, data, node.q);
+    return reachedGoal(scenario, node, data);
+  };
+  // Sons: remove one contact, or add one free contact (reachable surfaces only); one
+  // job per son.
+  auto startBatch = [&](const TreeNode& father, bool speculative) {
+    auto batch = std::make_unique<Batch>();
+    batch->father = father;
     auto request = [&](ContactSet contacts) {
       PostureRequest r;
       r.contacts = std::move(contacts);
@@ -143,7 +180,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       r.start = father.q;
       r.reference = father.q;
       r.criterion = &potential;
-      requests.push_back(std::move(r));
+      batch->requests.push_back(std::move(r));
     };
     if (father.contacts.size() > 1) {
       for (std::size_t i = 0; i < father.contacts.size(); ++i) {
@@ -169,16 +206,81 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
         request(std::move(more));
       }
     }
+    batch->results.assign(batch->requests.size(), PostureResult{});
+    Batch* b = batch.get();
+    for (std::size_t k = 0; k < b->requests.size(); ++k) {
+      b->tickets.push_back(queue.submit(
+          [b, k, &generate](int worker) {
+            try {
+              b->results[k] = generate(b->requests[k], worker);
+            } catch (const std::exception& e) {
+              b->results[k].status = PostureStatus::Failed;
+              b->results[k].message = e.what();
+            }
+          },
+          speculative));
+    }
+    return batch;
+  };
 
-    results.assign(requests.size(), PostureResult{});
-    pool.run(static_cast<int>(requests.size()), [&](int index, int worker) {
-      try {
-        results[index] = generate(requests[index], worker);
-      } catch (const std::exception& e) {
-        results[index].status = PostureStatus::Failed;
-        results[index].message = e.what();
+  while (goal < 0) {
+    if (open.empty()) {
+      stats.stopReason = "tree exhausted";
+      break;
+    }
+    if (stats.nodesGenerated >= settings.maxNodes) {
+      stats.stopReason = "node limit";
+      break;
+    }
+    if (elapsed() >= settings.maxSeconds) {
+      stats.stopReason = "time limit";
+      break;
+    }
+    const int fatherId = open.top().second;
+    open.pop();
+    const TreeNode father = tree[fatherId];
+
+    std::unique_ptr<Batch> batch;
+    if (speculation && sameNode(speculation->father, father)) {
+      batch = std::move(speculation);  // started while the previous round finished
+      for (int ticket : batch->tickets) queue.promote(ticket);
+      ++stats.speculationHits;
+    } else {
+      if (speculation) {
+        queue.dropSpeculative();
+        abandoned.push_back(std::move(speculation));
       }
+      // A missed speculation's storage goes once no job of it can still run.
+      abandoned.erase(std::remove_if(abandoned.begin(), abandoned.end(),
+                                     [&](const std::unique_ptr<Batch>& b) {
+                                       return std::all_of(b->tickets.begin(), b->tickets.end(),
+                                                          [&](int t) { return queue.settled(t); });
+                                     }),
+                      abandoned.end());
+      batch = startBatch(father, false);
+    }
+    // When this thread runs out of the round's jobs, the other workers start on the
+    // sons of the node most likely to be expanded next: the best son solved so far,
+    // unless the open list already holds a better node.
+    bool speculated = queue.size() < 2;
+    queue.wait(batch->tickets, [&] {
+      if (speculated) return;
+      speculated = true;
+      const TreeNode* next = open.empty() ? nullptr : &tree[open.top().second];
+      double best = next ? open.top().first : std::numeric_limits<double>::infinity();
+      TreeNode son;
+      for (std::size_t k = 0; k < batch->requests.size(); ++k) {
+        if (!queue.finished(batch->tickets[k]) || batch->results[k].status != PostureStatus::Solved) continue;
+        TreeNode candidate = makeSon(batch->requests[k], batch->results[k], fatherId);
+        if (candidate.potential >= best || isDuplicate(candidate)) continue;
+        best = candidate.potential;
+        son = std::move(candidate);
+        next = &son;
+      }
+      if (next && !reachesGoal(*next)) speculation = startBatch(*next, true);
     });
+    const std::vector<PostureResult>& results = batch->results;
+    const std::vector<PostureRequest>& requests = batch->requests;
     stats.postureGenerations += static_cast<int>(requests.size());
 
     // Merge in request order: identical for any number of threads.
@@ -186,19 +288,8 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       const PostureResult& result = results[k];
       if (result.status != PostureStatus::Solved) continue;
       ++stats.postureSuccesses;
-      TreeNode son;
-      son.contacts = requests[k].contacts;
-      for (std::size_t c = 0; c < son.contacts.size(); ++c) {
-        son.contacts[c].fixed = true;
-        son.contacts[c].worldFromRobotSurface = result.placements[c];
-      }
-      son.q = result.q;
-      son.forces = result.vertexForces;
-      son.potential = potential.value(son.q);
-      son.parent = fatherId;
-      const bool duplicate = std::any_of(tree.begin(), tree.end(), [&](const TreeNode& node) {
-        return tooClose(node.contacts, son.contacts, settings.minNodeDistance);
-      });
+      TreeNode son = makeSon(requests[k], result, fatherId);
+      const bool duplicate = isDuplicate(son);
       if (settings.recordExploration) plan.exploration.push_back({son.q.head<3>(), !duplicate});
       if (duplicate) {
         ++stats.discardedTooClose;
@@ -209,8 +300,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       const int id = static_cast<int>(tree.size() - 1);
       stats.bestPotential = std::min(stats.bestPotential, tree[id].potential);
       open.push({tree[id].potential, id});
-      kinematics::forwardKinematics(model, data, tree[id].q);
-      if (reachedGoal(scenario, tree[id], data)) goal = id;
+      if (reachesGoal(tree[id])) goal = id;
     }
     if (progress) {
       progress({stats.nodesGenerated, static_cast<int>(tree.size()), stats.postureGenerations, stats.bestPotential,
@@ -218,6 +308,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
   }
   stats.treeSize = static_cast<int>(tree.size());
+  stats.speculativeGenerations = queue.speculativeRuns();
   stats.seconds = elapsed();
   if (goal >= 0) {
     stats.success = true;

@@ -18,4 +18,5 @@ stance_add_test(planner_tests LABEL planner
   SOURCES
     planner_test.cpp
     potential_test.cpp
+    job_queue_test.cpp
   DEPS stance::planner)

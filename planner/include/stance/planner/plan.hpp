@@ -32,6 +32,11 @@ struct PlanStatistics {
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
   int discardedTooClose = 0;
+  // Expansions whose generations had been started speculatively, while the previous
+  // round finished (threads > 1), and the speculative generations run in all
+  // (a miss's are wasted). Neither changes the plan.
+  int speculationHits = 0;
+  int speculativeGenerations = 0;
   int treeSize = 0;
   double bestPotential = 0.0;
   double seconds = 0.0;

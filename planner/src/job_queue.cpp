@@ -1,0 +1,129 @@
+#include "job_queue.hpp"
+
+#include <algorithm>
+
+namespace stance::planner::detail {
+
+JobQueue::JobQueue(int threads) {
+  for (int i = 1; i < threads; ++i) threads_.emplace_back([this, i] { work(i); });
+}
+
+JobQueue::~JobQueue() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    for (int t : round_) states_[static_cast<std::size_t>(t)] = State::Dropped;
+    for (int t : speculation_) states_[static_cast<std::size_t>(t)] = State::Dropped;
+    round_.clear();
+    speculation_.clear();
+  }
+  changed_.notify_all();
+  for (std::thread& t : threads_) t.join();
+}
+
+int JobQueue::submit(Job job, bool speculative) {
+  int ticket;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ticket = static_cast<int>(jobs_.size());
+    jobs_.push_back(std::move(job));
+    states_.push_back(State::Pending);
+    speculative_.push_back(speculative);
+    (speculative ? speculation_ : round_).push_back(ticket);
+  }
+  changed_.notify_all();
+  return ticket;
+}
+
+void JobQueue::promote(int ticket) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto waiting = std::find(speculation_.begin(), speculation_.end(), ticket);
+    if (waiting == speculation_.end()) return;
+    speculation_.erase(waiting);
+    round_.push_back(ticket);
+  }
+  changed_.notify_all();
+}
+
+void JobQueue::dropSpeculative() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (int t : speculation_) {
+    states_[static_cast<std::size_t>(t)] = State::Dropped;
+    jobs_[static_cast<std::size_t>(t)] = nullptr;
+  }
+  speculation_.clear();
+}
+
+bool JobQueue::finished(int ticket) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return states_[static_cast<std::size_t>(ticket)] == State::Done;
+}
+
+bool JobQueue::settled(int ticket) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const State state = states_[static_cast<std::size_t>(ticket)];
+  return state == State::Done || state == State::Dropped;
+}
+
+int JobQueue::speculativeRuns() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return speculativeRuns_;
+}
+
+// Called with the lock held; runs the job without it.
+void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker) {
+  const auto t = static_cast<std::size_t>(ticket);
+  states_[t] = State::Running;
+  Job job = std::move(jobs_[t]);
+  lock.unlock();
+  job(worker);
+  lock.lock();
+  states_[t] = State::Done;
+  speculativeRuns_ += speculative_[t] ? 1 : 0;
+  changed_.notify_all();
+}
+
+void JobQueue::work(int worker) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return stopping_ || !round_.empty() || !speculation_.empty(); });
+    if (stopping_) return;
+    std::deque<int>& from = round_.empty() ? speculation_ : round_;
+    const int ticket = from.front();
+    from.pop_front();
+    run(lock, ticket, worker);
+  }
+}
+
+void JobQueue::wait(const std::vector<int>& tickets, const std::function<void()>& idle) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  auto allDone = [&] {
+    return std::all_of(tickets.begin(), tickets.end(),
+                       [&](int t) { return states_[static_cast<std::size_t>(t)] == State::Done; });
+  };
+  while (!allDone()) {
+    if (!round_.empty()) {
+      const int ticket = round_.front();
+      round_.pop_front();
+      if (round_.empty() && idle) {
+        // The other workers are about to run out of round jobs: let them speculate
+        // while this thread runs the last one.
+        lock.unlock();
+        idle();
+        lock.lock();
+      }
+      run(lock, ticket, 0);
+      continue;
+    }
+    if (idle) {
+      lock.unlock();
+      idle();
+      lock.lock();
+      if (!round_.empty() || allDone()) continue;
+    }
+    changed_.wait(lock, [&] { return !round_.empty() || allDone(); });
+  }
+}
+
+}  // namespace stance::planner::detail

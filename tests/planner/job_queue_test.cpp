@@ -1,0 +1,96 @@
+// The planner's job queue: round jobs before speculative ones, promotion, dropping,
+// the calling thread never running a speculation, every job run exactly once.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "../../planner/src/job_queue.hpp"
+
+namespace stance::planner::detail {
+namespace {
+
+TEST(JobQueue, OneThreadRunsRoundJobsInlineAndNeverASpeculation) {
+  JobQueue queue(1);
+  std::vector<int> order;
+  const int speculative = queue.submit([&](int) { order.push_back(99); }, true);
+  std::vector<int> tickets;
+  for (int i = 0; i < 3; ++i) tickets.push_back(queue.submit([&order, i](int worker) {
+    EXPECT_EQ(worker, 0);
+    order.push_back(i);
+  }, false));
+  int idleCalls = 0;
+  queue.wait(tickets, [&] { ++idleCalls; });
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2}));
+  EXPECT_FALSE(queue.finished(speculative));
+  EXPECT_GE(idleCalls, 1);  // at the last round job
+  queue.promote(speculative);
+  queue.wait({speculative}, nullptr);
+  EXPECT_EQ(order.back(), 99);
+  EXPECT_EQ(queue.speculativeRuns(), 1);  // counted as speculative though promoted late
+}
+
+TEST(JobQueue, DroppedSpeculationsNeverRunAndAreSettled) {
+  JobQueue queue(1);
+  bool ran = false;
+  const int t = queue.submit([&](int) { ran = true; }, true);
+  EXPECT_FALSE(queue.settled(t));
+  queue.dropSpeculative();
+  EXPECT_TRUE(queue.settled(t));
+  EXPECT_FALSE(queue.finished(t));
+  queue.promote(t);  // too late: stays dropped
+  EXPECT_TRUE(queue.settled(t));
+  EXPECT_FALSE(ran);
+}
+
+TEST(JobQueue, TwoThreadsRunEveryJobOnceAndSpeculateOnlyOffTheCallingThread) {
+  JobQueue queue(2);
+  constexpr int kJobs = 200;
+  std::vector<std::atomic<int>> runs(kJobs);
+  std::atomic<int> speculativeOnCaller{0};
+  std::vector<int> round, speculative;
+  for (int i = 0; i < kJobs; ++i) {
+    const bool guess = i % 3 == 0;
+    const int t = queue.submit([&, i, guess](int worker) {
+      runs[i].fetch_add(1);
+      // Guesses never promoted (every other one, below) must stay off the caller.
+      if (guess && (i / 3) % 2 == 1 && worker == 0) speculativeOnCaller.fetch_add(1);
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }, guess);
+    (guess ? speculative : round).push_back(t);
+  }
+  queue.wait(round, nullptr);
+  // Half of the guesses were right: they become round jobs; the rest are dropped.
+  std::vector<int> promoted;
+  for (std::size_t k = 0; k < speculative.size(); k += 2) {
+    queue.promote(speculative[k]);
+    promoted.push_back(speculative[k]);
+  }
+  queue.wait(promoted, nullptr);
+  queue.dropSpeculative();
+  for (int i = 0; i < kJobs; ++i) {
+    if (i % 3 != 0) EXPECT_EQ(runs[i].load(), 1) << i;
+    else EXPECT_LE(runs[i].load(), 1) << i;
+  }
+  for (int t : promoted) EXPECT_TRUE(queue.finished(t));
+  // A guess already running when dropped finishes; none stays pending for ever.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  auto allSettled = [&] {
+    for (int t : speculative)
+      if (!queue.settled(t)) return false;
+    return true;
+  };
+  while (!allSettled() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(allSettled());
+  for (std::size_t k = 0; k < speculative.size(); ++k) {
+    const int i = 3 * static_cast<int>(k);
+    EXPECT_EQ(runs[i].load(), queue.finished(speculative[k]) ? 1 : 0) << i;
+  }
+  EXPECT_EQ(speculativeOnCaller.load(), 0);
+}
+
+}  // namespace
+}  // namespace stance::planner::detail
