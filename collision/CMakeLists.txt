@@ -7,6 +7,7 @@ stance_add_module(collision
     src/convex_hull.cpp
     src/closed_forms.cpp
     src/gjk.cpp
+    src/epa.cpp
     src/penetration.cpp
     src/distance.cpp
     src/distance_jacobian.cpp

@@ -37,13 +37,15 @@ bool gjkCores(const Shape& a, const Transform& worldFromA, const Shape& b,
               CoreDistance& out, int& iterations, QueryStatus& status);
 
 // Penetration of intersecting cores: exact separating axes for box pairs
-// (returns ClosedForm), libccd otherwise (returns Epa or Mpr, whichever gave the
-// direction; if libccd fails, `out` holds the best of the guessed directions).
-// `guess` (unit or zero) is a candidate normal, e.g. GJK's last direction. `cache`
-// (may be null) warm-starts the GJK that finds the touching witnesses; the
-// pair's cache then holds the touching simplex, a good start for its next query.
+// (returns ClosedForm), stance's EPA (Epa) or libccd (LibccdEpa, Mpr) otherwise,
+// whichever gave the direction; if all fail, `out` holds the best of the guessed
+// directions. `guess` (unit or zero) is a candidate normal, e.g. GJK's last
+// direction. `cache` holds GJK's terminating simplex (EPA's seed) on entry; it
+// warm-starts the GJK that finds the touching witnesses and then holds the
+// touching simplex, a good start for the pair's next query. `status` is
+// MaxIterations when EPA ran out of room (the result is its best direction, refined).
 Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
                         const Transform& worldFromB, const DistanceOptions& options, const Vector3& guess,
-                        DistanceCache* cache, CoreDistance& out);
+                        DistanceCache& cache, CoreDistance& out, QueryStatus& status);
 
 }  // namespace stance::collision::detail

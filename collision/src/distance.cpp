@@ -73,11 +73,13 @@ QueryStatus gjkWithPenetration(const Shape& a, const Transform& pa, const Shape&
   int iterations = 0;
   QueryStatus status = QueryStatus::Ok;
   const bool warm = cache != nullptr && cache->size > 0;
-  if (detail::gjkCores(a, pa, b, pb, cache, options, core, iterations, status))
+  DistanceCache local;  // GJK leaves its simplex here for EPA when the caller keeps none
+  DistanceCache& simplex = cache != nullptr ? *cache : local;
+  if (detail::gjkCores(a, pa, b, pb, &simplex, options, core, iterations, status))
     return finish(a, b, core, warm ? Method::GjkWarm : Method::Gjk, iterations, status, result);
   const Vector3 guess = core.normal;
-  const Method method = detail::penetrationCores(a, pa, b, pb, options, guess, cache, core);
-  return finish(a, b, core, method, iterations, QueryStatus::Ok, result);
+  const Method method = detail::penetrationCores(a, pa, b, pb, options, guess, simplex, core, status);
+  return finish(a, b, core, method, iterations, status, result);
 }
 
 // Every pair but capsule-capsule; out of line so the capsule path stays a leaf.

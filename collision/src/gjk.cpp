@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core_distance.hpp"
+#include "pair_frame.hpp"
 
 namespace stance::collision::detail {
 namespace {
@@ -226,38 +227,26 @@ bool reduce(Simplex& s, Vector3& v) {
 bool gjkCores(const Shape& shapeA, const Transform& worldFromA, const Shape& shapeB,
               const Transform& worldFromB, DistanceCache* cache, const DistanceOptions& options,
               CoreDistance& out, int& iterations, QueryStatus& status) {
-  // Work in A's frame: one rotation per support call of B only.
-  const Matrix3 rotationAB = worldFromA.rotation.transpose() * worldFromB.rotation;
-  const Vector3 translationAB =
-      worldFromA.rotation.transpose() * (worldFromB.translation - worldFromA.translation);
-  const Matrix3 rotationBA = rotationAB.transpose();
-
+  const PairFrame frame(shapeA, worldFromA, shapeB, worldFromB);  // work in A's frame
   Simplex s;
   auto addVertex = [&](int ia, int ib) {
     const int k = s.size++;
     s.idA[k] = ia;
     s.idB[k] = ib;
-    s.a[k] = vertexOfCore(shapeA, ia);
-    s.b[k] = rotationAB * vertexOfCore(shapeB, ib) + translationAB;
+    s.a[k] = frame.vertexA(ia);
+    s.b[k] = frame.vertexB(ib);
     s.w[k] = s.a[k] - s.b[k];
   };
-  auto support = [&](const Vector3& d, int& ia, int& ib, Vector3& pa, Vector3& pb) {
-    ia = supportOfCore(shapeA, d, pa);
-    Vector3 local;
-    ib = supportOfCore(shapeB, rotationBA * (-d), local);
-    pb = rotationAB * local + translationAB;
-  };
-
   Vector3 v = Vector3::Zero();
   bool warm = cache != nullptr && cache->size > 0 && cache->size <= 4;
   if (warm) {
     for (int k = 0; k < cache->size; ++k) addVertex(cache->idA[k], cache->idB[k]);
   } else {
-    Vector3 d = rotationAB * shapeB.centre() + translationAB - shapeA.centre();
+    Vector3 d = frame.rotationAB * shapeB.centre() + frame.translationAB - shapeA.centre();
     if (d.squaredNorm() == 0.0) d = Vector3::UnitX();
     int ia, ib;
     Vector3 pa, pb;
-    support(d, ia, ib, pa, pb);
+    frame.support(d, ia, ib, pa, pb);
     s.size = 1;
     s.idA[0] = ia;
     s.idB[0] = ib;
@@ -285,7 +274,7 @@ bool gjkCores(const Shape& shapeA, const Transform& worldFromA, const Shape& sha
     ++iterations;
     int ia, ib;
     Vector3 pa, pb;
-    support(-v, ia, ib, pa, pb);
+    frame.support(-v, ia, ib, pa, pb);
     const Vector3 w = pa - pb;
     // Duality gap: |v| - dist <= (v.v - v.w)/|v|.
     if (vv - v.dot(w) <= tol * vv) break;

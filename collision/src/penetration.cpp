@@ -1,12 +1,13 @@
 // Penetration depth and direction of intersecting cores: box pairs by the
-// separating-axis test, other pairs through libccd 2.1 (GJK+EPA, or MPR) on the
-// same support functions as GJK.
+// separating-axis test, other pairs by stance's EPA (epa.cpp), or through libccd
+// 2.1 (MPR, or its GJK+EPA as a reference) on the same support functions as GJK.
 #include <ccd/ccd.h>
 
 #include <cmath>
 #include <limits>
 
 #include "core_distance.hpp"
+#include "epa.hpp"
 
 namespace stance::collision::detail {
 namespace {
@@ -66,7 +67,7 @@ bool runCcd(const Shape& a, const Transform& worldFromA, const Shape& b, const T
   ccd.mpr_tolerance = 1e-8;
   ccd_real_t depth = 0.0;
   ccd_vec3_t direction, position;
-  const int rc = method == PenetrationMethod::Epa
+  const int rc = method == PenetrationMethod::LibccdEpa
                      ? ccdGJKPenetration(&objectA, &objectB, &ccd, &depth, &direction, &position)
                      : ccdMPRPenetration(&objectA, &objectB, &ccd, &depth, &direction, &position);
   // libccd: translating B by depth along `direction` separates, so it points from A to B.
@@ -136,15 +137,16 @@ void touchingWitnesses(const Shape& a, const Transform& worldFromA, const Shape&
 
 Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape& b,
                         const Transform& worldFromB, const DistanceOptions& options, const Vector3& guess,
-                        DistanceCache* cache, CoreDistance& out) {
+                        DistanceCache& cache, CoreDistance& out, QueryStatus& status) {
   // Every candidate direction certifies a lower bound of the signed distance; keep
   // the best. The witnesses are the support points along the chosen direction,
   // whose motion gives the depth's derivative (Danskin's theorem).
   out.distance = -std::numeric_limits<double>::infinity();
+  status = QueryStatus::Ok;
   const double slack = 1e-9;
   if (a.core == CoreType::Box && b.core == CoreType::Box) {  // exact axis: no candidates, no refinement
     distanceAlong(a, worldFromA, b, worldFromB, boxBoxAxis(a, worldFromA, b, worldFromB), out);
-    touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, cache, out);
+    touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, &cache, out);
     return Method::ClosedForm;
   }
   const Vector3 centreLine = worldFromB.act(b.centre()) - worldFromA.act(a.centre());
@@ -153,29 +155,38 @@ Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape
   if (guess.squaredNorm() > 0.5) distanceAlong(a, worldFromA, b, worldFromB, guess, out);
   Vector3 n;
   double depth = 0.0;  // libccd's; the certified depth comes from distanceAlong
-  Method method = options.penetration == PenetrationMethod::Epa ? Method::Epa : Method::Mpr;
-  if (runCcd(a, worldFromA, b, worldFromB, options.penetration, n, depth)) {
+  Method method = Method::Mpr;
+  bool refine = true;
+  EpaResult epa;
+  if (options.penetration == PenetrationMethod::Epa &&
+      epaPenetration(a, worldFromA, b, worldFromB, cache, options.epaTolerance, epa)) {
+    // Converged, EPA ends on a face of the Minkowski difference: exact, nothing to refine.
+    method = Method::Epa;
+    distanceAlong(a, worldFromA, b, worldFromB, epa.normal, out);
+    refine = !epa.converged;
+    if (!epa.converged) status = QueryStatus::MaxIterations;
+  } else if (options.penetration == PenetrationMethod::LibccdEpa &&
+             runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::LibccdEpa, n, depth)) {
+    method = Method::LibccdEpa;
     distanceAlong(a, worldFromA, b, worldFromB, n, out);
-  } else if (options.penetration == PenetrationMethod::Epa &&
-             runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::Mpr, n, depth)) {
-    method = Method::Mpr;
-    distanceAlong(a, worldFromA, b, worldFromB, n, out);
+  } else if (runCcd(a, worldFromA, b, worldFromB, PenetrationMethod::Mpr, n, depth)) {
+    distanceAlong(a, worldFromA, b, worldFromB, n, out);  // MPR, or the fallback of both EPAs
   }
   // Refine: move B out along the best direction so far (by its certified depth plus
   // a slack, so the shapes are apart), where GJK is exact, and try GJK's normal
-  // there. This fixes EPA near touching contact and for flat Minkowski differences
-  // (degenerate polytopes), where its direction is unreliable.
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  // there. This fixes MPR's approximate direction, libccd's EPA near touching
+  // contact and for flat Minkowski differences, and an EPA out of room.
+  for (int attempt = 0; refine && attempt < 4; ++attempt) {
     Transform shifted = worldFromB;
     shifted.translation += (slack - out.distance) * out.normal;
     CoreDistance apart;
     int iterations = 0;
-    QueryStatus status;
-    if (!gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, status)) break;
+    QueryStatus gjkStatus;
+    if (!gjkCores(a, worldFromA, b, shifted, nullptr, options, apart, iterations, gjkStatus)) break;
     const double before = out.distance;
     if (distanceAlong(a, worldFromA, b, worldFromB, apart.normal, out) <= before + 1e-12) break;
   }
-  touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, cache, out);
+  touchingWitnesses(a, worldFromA, b, worldFromB, options, slack, &cache, out);
   return method;
 }
 

@@ -23,12 +23,15 @@ namespace stance::collision {
 
 enum class QueryStatus : unsigned char {
   Ok,             // exact (closed form, or iterative method converged)
-  MaxIterations,  // iterative method stopped early; the result is an upper bound
+  MaxIterations,  // iterative method stopped early: apart, the distance is an upper bound;
+                  // penetrating (EPA out of room), a lower bound (the depth an upper bound),
+                  // certified by the normal
   Unsupported,    // pair has no distance (half-space vs half-space); result is +inf-free zeros
   InvalidInput,   // a non-finite pose or a null hull; result is zeros
 };
 
-enum class Method : unsigned char { ClosedForm, Gjk, GjkWarm, Epa, Mpr, None };
+// Epa is stance's own (epa.cpp); LibccdEpa and Mpr are libccd's.
+enum class Method : unsigned char { ClosedForm, Gjk, GjkWarm, Epa, LibccdEpa, Mpr, None };
 
 struct DistanceResult {
   double distance = 0.0;
@@ -49,26 +52,31 @@ struct DistanceCache {
   void reset() { size = 0; }
 };
 
-// How penetration depth is found for pairs without a closed form.
+// How penetration depth is found for pairs without a closed form (hulls).
 enum class PenetrationMethod : unsigned char {
-  Epa,  // libccd GJK+EPA: exact to tolerance (libccd allocates internally with malloc)
-  Mpr,  // libccd MPR: no allocation, depth along the centre-to-centre portal (approximate)
+  Epa,        // stance's EPA on GJK's simplex: exact to epaTolerance, no allocation
+  Mpr,        // libccd MPR: no allocation, depth along the centre-to-centre portal (approximate)
+  LibccdEpa,  // libccd GJK+EPA: the reference stance's EPA is tested and benchmarked against
+              // (allocates internally with malloc)
 };
 
 struct DistanceOptions {
   double gjkTolerance = 1e-10;  // relative duality gap at which GJK stops
   int gjkMaxIterations = 64;
   PenetrationMethod penetration = PenetrationMethod::Epa;
+  // Gap between EPA's upper and lower bounds on the depth at which it stops,
+  // relative to the size of the Minkowski difference of the cores.
+  double epaTolerance = 1e-10;
 };
 
 // The one entry point: picks the fastest exact method for the pair's core types
-// (closed forms for point/segment/box/half-space pairs, GJK otherwise, libccd for
+// (closed forms for point/segment/box/half-space pairs, GJK otherwise, EPA for
 // penetrating GJK pairs). `cache` may be null; when given it warm-starts GJK.
 QueryStatus computeDistance(const Shape& a, const Transform& worldFromA, const Shape& b,
                             const Transform& worldFromB, DistanceResult& result,
                             DistanceCache* cache = nullptr, const DistanceOptions& options = {});
 
-// GJK (with libccd penetration when the cores intersect) for any pair of bounded
+// GJK (with EPA or libccd penetration when the cores intersect) for any pair of bounded
 // shapes, bypassing the closed forms; used by tests and benchmarks to compare.
 QueryStatus computeDistanceGjk(const Shape& a, const Transform& worldFromA, const Shape& b,
                                const Transform& worldFromB, DistanceResult& result,
