@@ -23,6 +23,7 @@ constexpr int kMaxFaces = 2 * kEpaMaxVertices;  // a closed triangulated polytop
 // Below this extent (relative to M's size) M is taken as flat, a face as a sliver.
 constexpr double kFlat = 1e-10;
 constexpr double kSliver = 1e-13;
+constexpr double kCoplanar = 1e-12;  // a point this close to a face's plane is in it
 
 struct Point {
   Vector3 w;
@@ -172,7 +173,8 @@ bool blowUp(const PairFrame& frame, Point* p, int& n, double& scale, bool& flat,
 
 class Polytope {
  public:
-  Polytope(const PairFrame& frame, double scale) : frame_(frame), eps_(kFlat * scale), sliver_(kSliver * scale * scale) {}
+  Polytope(const PairFrame& frame, double scale)
+      : frame_(frame), eps_(kFlat * scale), coplanar_(kCoplanar * scale), sliver_(kSliver * scale * scale) {}
 
   // The tetrahedron of p[0..3]; false unless it is proper and encloses the origin.
   bool start(const Point* p) {
@@ -281,7 +283,9 @@ class Polytope {
     int edge = 0;
     while (edge < 3 && f.adjacent[edge] != from) ++edge;
     if (edge == 3) return false;
-    if (f.normal.dot(w) - f.distance <= 0.0) {
+    // w in a face's plane counts as seeing it: that face is refanned, since a face
+    // through w and one of its edges would be a sliver (boxes make this exact).
+    if (f.normal.dot(w) - f.distance < -coplanar_) {
       if (horizonCount_ == kMaxFaces) return false;
       horizon_[horizonCount_++] = {index, edge};
       return true;
@@ -297,7 +301,7 @@ class Polytope {
   };
 
   const PairFrame& frame_;
-  const double eps_, sliver_;
+  const double eps_, coplanar_, sliver_;
   Point points_[kEpaMaxVertices];
   int vertexCount_ = 0;
   Face faces_[kMaxFaces];
@@ -313,7 +317,7 @@ class Polytope {
 }  // namespace
 
 bool epaPenetration(const Shape& a, const Transform& worldFromA, const Shape& b, const Transform& worldFromB,
-                    const DistanceCache& seed, double tolerance, EpaResult& out) {
+                    const DistanceCache& seed, const DistanceOptions& options, EpaResult& out) {
   if (seed.size < 1 || seed.size > 4) return false;
   const PairFrame frame(a, worldFromA, b, worldFromB);
   Point p[4];
@@ -342,7 +346,7 @@ bool epaPenetration(const Shape& a, const Transform& worldFromA, const Shape& b,
   for (int k = 0; k < 4; ++k) scale = std::max(scale, p[k].w.norm());
   Polytope polytope(frame, scale);
   if (!polytope.start(p)) return false;
-  const double gap = tolerance * scale;
+  const double gap = options.epaTolerance * scale;
   double bestUpper = std::numeric_limits<double>::infinity();
   Vector3 bestNormal = Vector3::UnitZ();
   bool converged = false;
@@ -359,8 +363,8 @@ bool epaPenetration(const Shape& a, const Transform& worldFromA, const Shape& b,
       converged = true;
       break;
     }
-    // Out of room, or a repeated point with an open gap (rounding): keep the best.
-    if (polytope.full() || polytope.has(w) || !polytope.expand(closest, w)) break;
+    // Out of room or time, or a repeated point with an open gap (rounding): keep the best.
+    if (iterations >= options.epaMaxIterations || polytope.full() || polytope.has(w) || !polytope.expand(closest, w)) break;
   }
   if (!std::isfinite(bestUpper)) return false;
   out.normal = worldFromA.rotation * bestNormal;

@@ -20,10 +20,10 @@ constexpr int kEpaMaxVertices = 128;
 // `seed`: vertex ids of GJK's terminating simplex (1 to 4 points with the origin
 // in or on it, as gjkCores leaves in the pair's cache when the cores intersect);
 // fewer than 4 points, or a flat tetrahedron, are blown up to a tetrahedron with
-// support points. `tolerance`: the gap between the bounds on the depth at which
-// EPA stops, relative to the size of the Minkowski difference. Returns false
-// (and leaves `out` alone) when no polytope enclosing the origin could be built.
+// support points. Stops at options.epaTolerance, or unconverged after
+// options.epaMaxIterations or when the polytope is full. Returns false (and leaves
+// `out` alone) when no polytope enclosing the origin could be built.
 bool epaPenetration(const Shape& a, const Transform& worldFromA, const Shape& b, const Transform& worldFromB,
-                    const DistanceCache& seed, double tolerance, EpaResult& out);
+                    const DistanceCache& seed, const DistanceOptions& options, EpaResult& out);
 
 }  // namespace stance::collision::detail

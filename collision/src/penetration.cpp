@@ -126,7 +126,10 @@ void touchingWitnesses(const Shape& a, const Transform& worldFromA, const Shape&
   CoreDistance apart;
   int iterations = 0;
   QueryStatus status;
-  if (gjkCores(a, worldFromA, b, shifted, cache, options, apart, iterations, status)) {
+  // Only where B so moved touches A (the normal is optimal): else the GJK points are
+  // not along the normal and the support points stay, which certify the depth.
+  if (gjkCores(a, worldFromA, b, shifted, cache, options, apart, iterations, status) &&
+      std::abs(apart.distance - slack) <= 1e-9) {
     out.pointA = apart.pointA;
     out.pointB = apart.pointB - shift;
     out.distance = out.normal.dot(out.pointB - out.pointA);
@@ -159,7 +162,7 @@ Method penetrationCores(const Shape& a, const Transform& worldFromA, const Shape
   bool refine = true;
   EpaResult epa;
   if (options.penetration == PenetrationMethod::Epa &&
-      epaPenetration(a, worldFromA, b, worldFromB, cache, options.epaTolerance, epa)) {
+      epaPenetration(a, worldFromA, b, worldFromB, cache, options, epa)) {
     // Converged, EPA ends on a face of the Minkowski difference: exact, nothing to refine.
     method = Method::Epa;
     distanceAlong(a, worldFromA, b, worldFromB, epa.normal, out);

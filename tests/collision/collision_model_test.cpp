@@ -210,8 +210,7 @@ TEST(CollisionModel, EvaluationDoesNotAllocate) {
   std::mt19937_64 rng(9);
   Eigen::VectorXd q(s.model.nq);
   kin::randomConfiguration(s.model, rng, q);
-  CollisionOptions options;
-  options.distance.penetration = PenetrationMethod::Mpr;
+  CollisionOptions options;  // default penetration (stance's EPA)
   stance::testing::AllocationScope scope;
   for (int i = 0; i < 100; ++i) {
     q[7 + i % 4] += 0.05;
@@ -219,6 +218,7 @@ TEST(CollisionModel, EvaluationDoesNotAllocate) {
     evaluateCollisions(s.collision, s.model, data, cdata, options);
   }
   EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(scope.mallocs(), 0u);
 }
 
 TEST(CollisionModel, LoadsTheHrp2Sidecar) {

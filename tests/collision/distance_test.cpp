@@ -88,8 +88,7 @@ TEST(Distance, EveryPairTypeAgreesWithBruteForceAndGjk) {
                     [&](const std::string& nameA, const Shape& a, const Transform& pa, const std::string& nameB,
                         const Shape& b, const Transform& pb, const DistanceResult& r, int trial) {
                       const std::string what = nameA + " vs " + nameB + " trial " + std::to_string(trial);
-                      const bool epa = r.method == Method::Epa;
-                      expectConsistent(a, pa, b, pb, r, epa ? 2e-5 : 1e-9, what);
+                      expectConsistent(a, pa, b, pb, r, 1e-9, what);
                       (r.distance > 0 ? separated : penetrating)++;
                       DistanceResult g;
                       computeDistanceGjk(a, pa, b, pb, g);
@@ -100,27 +99,40 @@ TEST(Distance, EveryPairTypeAgreesWithBruteForceAndGjk) {
   EXPECT_GT(penetrating, 600);
 }
 
-// libccd (whose EPA allocates with malloc, which the counting allocator cannot
-// see) is reached only by penetrating pairs with a hull: every pair of the shapes
-// the robot sidecars use (sphere, capsule, box, half-space) has a closed form or
-// GJK, and intersecting boxes are resolved by separating axes.
-TEST(Distance, OnlyHullPairsReachLibccd) {
+// With the default options no pair reaches libccd (whose EPA allocates with
+// malloc): closed forms or GJK for every pair, separating axes for intersecting
+// boxes, stance's EPA for intersecting pairs with a hull; and nothing allocates,
+// neither operator new nor malloc. libccd's EPA, asked for, is seen to malloc.
+TEST(Distance, DefaultPenetrationIsStanceEpaAndAllocatesNothing) {
   std::mt19937_64 rng(41);
   Catalogue cat(rng);
   int penetratingBoxPairs = 0, hullPenetrations = 0;
-  stance::testing::AllocationScope scope;  // default options (EPA): still no operator new
+  stance::testing::AllocationScope scope;
   forEveryPosedPair(cat, rng, 60, 0.2,
                     [&](const std::string& nameA, const Shape& a, const Transform&, const std::string& nameB,
                         const Shape& b, const Transform&, const DistanceResult& r, int) {
                       const bool hull = a.core == CoreType::Hull || b.core == CoreType::Hull;
-                      const bool libccd = r.method == Method::Epa || r.method == Method::Mpr;
-                      EXPECT_TRUE(hull || !libccd) << nameA << " vs " << nameB << " method " << int(r.method);
-                      if (hull && r.distance < 0.0) hullPenetrations += libccd;
+                      EXPECT_TRUE(r.method != Method::LibccdEpa && r.method != Method::Mpr)
+                          << nameA << " vs " << nameB << " method " << int(r.method);
+                      EXPECT_TRUE(hull || r.method != Method::Epa) << nameA << " vs " << nameB;
+                      EXPECT_EQ(r.status, QueryStatus::Ok) << nameA << " vs " << nameB;
+                      if (hull && r.distance < 0.0) hullPenetrations += r.method == Method::Epa;
                       penetratingBoxPairs += a.core == CoreType::Box && b.core == CoreType::Box && r.distance < 0.0;
                     });
   EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(scope.mallocs(), 0u);
   EXPECT_GT(penetratingBoxPairs, 100);
-  EXPECT_GT(hullPenetrations, 100);  // the test does see libccd where it is used
+  EXPECT_GT(hullPenetrations, 100);  // the test does see EPA where it is used
+  if (stance::testing::mallocCounted()) {
+    DistanceOptions libccd;
+    libccd.penetration = PenetrationMethod::LibccdEpa;
+    const Shape& hull = cat.shapes[4].second;
+    DistanceResult r;
+    stance::testing::AllocationScope reference;
+    computeDistance(hull, Transform(), hull, Transform(Matrix3::Identity(), Vector3(0.05, 0, 0)), r, nullptr, libccd);
+    EXPECT_EQ(r.method, Method::LibccdEpa);
+    EXPECT_GT(reference.mallocs(), 0u);  // the counter sees a C library's malloc
+  }
 }
 
 // The hull support scans vertices 4 at a time where the build has AVX2: it must
@@ -192,7 +204,7 @@ TEST(Distance, CoincidentCentresAndDeepPenetration) {
         computeDistance(a, pa, b, pb, r);
         const std::string what = nameA + " vs " + nameB;
         EXPECT_LT(r.distance, 0.0) << what;
-        expectConsistent(a, pa, b, pb, r, r.method == Method::Epa ? 2e-5 : 1e-9, what);
+        expectConsistent(a, pa, b, pb, r, 1e-9, what);
       }
     }
   }
@@ -306,14 +318,20 @@ TEST(Distance, QueriesDoNotAllocateAndRejectNonFiniteInput) {
   DistanceCache cache;
   DistanceOptions mpr;
   mpr.penetration = PenetrationMethod::Mpr;
-  stance::testing::AllocationScope scope;
-  for (const auto& [nameA, a] : cat.shapes)
-    for (const auto& [nameB, b] : cat.shapes)
-      for (int i = 0; i + 1 < 64; ++i) {
-        DistanceResult r;
-        computeDistance(a, poses[i], b, poses[i + 1], r, &cache, mpr);
-      }
+  int penetrating = 0;
+  stance::testing::AllocationScope scope;  // every pair type, apart and penetrating, EPA and MPR
+  for (const DistanceOptions& options : {DistanceOptions{}, mpr})
+    for (const auto& [nameA, a] : cat.shapes)
+      for (const auto& [nameB, b] : cat.shapes)
+        for (int i = 0; i + 1 < 64; ++i) {
+          DistanceResult r;
+          computeDistance(a, poses[i], b, poses[i + 1], r, &cache, options);
+          computeDistance(a, poses[i], b, poses[i + 1], r, nullptr, options);
+          penetrating += r.distance < 0.0;
+        }
   EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(scope.mallocs(), 0u);
+  EXPECT_GT(penetrating, 500);
   Transform nan;
   nan.translation.x() = std::nan("");
   for (const auto& [name, s] : cat.shapes) {

@@ -103,6 +103,85 @@ double bruteForceSignedDistance(const Shape& a, const Transform& pa, const Shape
   return best;
 }
 
+namespace {
+
+std::vector<Vector3> coreVertices(const Shape& s) {
+  switch (s.core) {
+    case CoreType::Point: return {Vector3::Zero()};
+    case CoreType::Segment: return {Vector3(0, 0, -s.halfLength), Vector3(0, 0, s.halfLength)};
+    case CoreType::Box: {
+      std::vector<Vector3> corners;
+      for (int c = 0; c < 8; ++c)
+        corners.push_back(s.halfExtents.cwiseProduct(Vector3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1)));
+      return corners;
+    }
+    case CoreType::Hull: return s.hull->vertices;
+    case CoreType::HalfSpace: return {};
+  }
+  return {};
+}
+
+}  // namespace
+
+PolytopeFeatures polytopeFeatures(const Shape& core) {
+  const std::vector<Vector3> v = coreVertices(core);
+  const int n = static_cast<int>(v.size());
+  double size = 0.0;
+  for (const Vector3& p : v) size = std::max(size, p.norm());
+  const double eps = 1e-12 * std::max(size, 1e-12);
+  PolytopeFeatures f;
+  std::vector<std::vector<bool>> edge(n, std::vector<bool>(n, false));
+  bool anyFace = false;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (int k = j + 1; k < n; ++k) {
+        const Vector3 normal = (v[j] - v[i]).cross(v[k] - v[i]);
+        if (normal.norm() <= eps * size) continue;
+        const Vector3 u = normal.normalized();
+        double above = 0.0, below = 0.0;
+        for (const Vector3& p : v) {
+          above = std::max(above, u.dot(p - v[i]));
+          below = std::min(below, u.dot(p - v[i]));
+        }
+        if (above > eps && below < -eps) continue;  // cuts through: not a face
+        anyFace = true;
+        f.faceNormals.push_back(u);
+        edge[i][j] = edge[j][i] = edge[i][k] = edge[k][i] = edge[j][k] = edge[k][j] = true;
+      }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if ((edge[i][j] || !anyFace) && (v[j] - v[i]).norm() > eps) f.edges.push_back((v[j] - v[i]).normalized());
+  return f;
+}
+
+double facetSignedDistance(const Shape& a, const PolytopeFeatures& fa, const Transform& pa, const Shape& b,
+                           const PolytopeFeatures& fb, const Transform& pb, Vector3* normal) {
+  Shape coreA = a, coreB = b;
+  coreA.radius = coreB.radius = 0.0;
+  double best = -1e300;
+  Vector3 bestU = Vector3::UnitZ();
+  auto consider = [&](const Vector3& direction) {
+    const double length = direction.norm();
+    if (!(length > 1e-12)) return;  // parallel edges: their facets are faces of A or B
+    for (const double sign : {1.0, -1.0}) {
+      const Vector3 u = sign * direction / length;
+      const double d = objective(coreA, pa, coreB, pb, u);
+      if (d > best) best = d, bestU = u;
+    }
+  };
+  for (const Vector3& n : fa.faceNormals) consider(pa.rotation * n);
+  for (const Vector3& n : fb.faceNormals) consider(pb.rotation * n);
+  for (const Vector3& ea : fa.edges)
+    for (const Vector3& eb : fb.edges) consider((pa.rotation * ea).cross(pb.rotation * eb));
+  // A Minkowski difference without facets (a segment or a point): any direction
+  // across it gives the (zero) depth.
+  consider(Vector3::UnitZ());
+  for (const Vector3& e : fa.edges) consider((pa.rotation * e).cross(Vector3(1.0, 0.3, 0.1)));
+  for (const Vector3& e : fb.edges) consider((pb.rotation * e).cross(Vector3(1.0, 0.3, 0.1)));
+  if (normal != nullptr) *normal = bestU;
+  return best;
+}
+
 double membershipViolation(const Shape& shape, const Transform& pose, const Vector3& p) {
   static const std::vector<Vector3> dirs = fibonacciSphere(200);
   double worst = -1e300;

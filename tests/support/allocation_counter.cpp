@@ -1,11 +1,13 @@
 #include "allocation_counter.hpp"
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <new>
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
+std::atomic<std::size_t> g_mallocs{0};
 
 void* countedAllocate(std::size_t size, std::size_t alignment) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -22,8 +24,55 @@ void* countedAllocate(std::size_t size, std::size_t alignment) {
 }
 }  // namespace
 
+// malloc and its family, replaced in this executable (glibc lets a program
+// interpose them; shared libraries such as libccd then call these too) and
+// forwarded to glibc's own. Not under a sanitizer, which interposes them itself.
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define STANCE_COUNT_MALLOC 1
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) { return memalign(alignment, size); }
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  void* p = memalign(alignment, size);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
+
 namespace stance::testing {
 std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+std::size_t mallocCount() { return g_mallocs.load(std::memory_order_relaxed); }
+bool mallocCounted() {
+#ifdef STANCE_COUNT_MALLOC
+  return true;
+#else
+  return false;
+#endif
+}
 }  // namespace stance::testing
 
 // Replacements of the global allocation functions (all forms the standard allows).

@@ -1,6 +1,8 @@
 #pragma once
 // Counts heap allocations made through the global operator new in this process,
-// so tests can prove that hot paths allocate nothing once their workspace exists.
+// and through malloc and its family (also from C libraries, and operator new's own
+// malloc), so tests can prove that hot paths allocate nothing once their
+// workspace exists.
 #include <cstddef>
 
 namespace stance::testing {
@@ -8,14 +10,21 @@ namespace stance::testing {
 // Number of calls to the global operator new (all forms) since program start.
 std::size_t allocationCount();
 
-// Counts allocations between construction and allocations().
+// Number of calls to malloc, calloc, realloc and the aligned forms since program
+// start; always 0 where they cannot be counted (sanitizer builds, see mallocCounted).
+std::size_t mallocCount();
+bool mallocCounted();
+
+// Counts allocations between construction and allocations() / mallocs().
 class AllocationScope {
  public:
-  AllocationScope() : start_(allocationCount()) {}
+  AllocationScope() : start_(allocationCount()), startMallocs_(mallocCount()) {}
   std::size_t allocations() const { return allocationCount() - start_; }
+  std::size_t mallocs() const { return mallocCount() - startMallocs_; }
 
  private:
   std::size_t start_;
+  std::size_t startMallocs_;
 };
 
 }  // namespace stance::testing

@@ -67,6 +67,9 @@ struct DistanceOptions {
   // Gap between EPA's upper and lower bounds on the depth at which it stops,
   // relative to the size of the Minkowski difference of the cores.
   double epaTolerance = 1e-10;
+  // EPA stops unconverged (status MaxIterations) after this many support points,
+  // or when its polytope (128 vertices, fixed) is full.
+  int epaMaxIterations = 128;
 };
 
 // The one entry point: picks the fastest exact method for the pair's core types
