@@ -37,18 +37,19 @@ fcl::Transform3d toFcl(const Transform& t) {
   return f;
 }
 
-// Separated pose pairs (both libraries then compute a distance, not a penetration).
+// Separated pose pairs (both libraries then compute a distance, not a penetration),
+// or intersecting ones (for the penetration benchmarks).
 struct PosePairs {
   std::vector<Transform> a, b;
   std::vector<fcl::Transform3d> fa, fb;
   PosePairs() = default;
-  PosePairs(const Shape& sa, const Shape& sb, unsigned seed, double spread) {
+  PosePairs(const Shape& sa, const Shape& sb, unsigned seed, double spread, bool penetrating = false) {
     std::mt19937_64 rng(seed);
     while (static_cast<int>(a.size()) < kPoses) {
       const Transform pa = randomPose(rng, spread), pb = randomPose(rng, spread);
       DistanceResult r;
       computeDistance(sa, pa, sb, pb, r);
-      if (r.distance <= 1e-3) continue;
+      if (penetrating ? r.distance >= -1e-3 : r.distance <= 1e-3) continue;
       a.push_back(pa);
       b.push_back(pb);
       fa.push_back(toFcl(pa));
@@ -112,12 +113,12 @@ struct Polytope {
 };
 
 void runStance(benchmark::State& state, const Shape& a, const Shape& b, const PosePairs& poses,
-               bool warm) {
+               bool warm, const DistanceOptions& options = {}) {
   DistanceCache cache;
   DistanceResult r;
   int i = 0;
   for (auto _ : state) {
-    computeDistance(a, poses.a[i], b, poses.b[i], r, warm ? &cache : nullptr);
+    computeDistance(a, poses.a[i], b, poses.b[i], r, warm ? &cache : nullptr, options);
     benchmark::DoNotOptimize(r);
     i = (i + 1) % kPoses;
   }
@@ -182,6 +183,19 @@ void ConvexConvexFcl(benchmark::State& state) {
   const auto a = polytopeA().fcl(), b = polytopeB().fcl();
   runFcl(state, *a, *b, convexTrajectory());
 }
+
+// The two polytopes intersecting (512 poses, depths from 1 mm to deep): stance's
+// EPA against libccd's EPA and MPR through the same entry point, cold (no cache).
+void HullPenetration(benchmark::State& state, PenetrationMethod method) {
+  static const ConvexHull ha(polytopeA().vertices), hb(polytopeB().vertices);
+  static const PosePairs poses(Shape::convex(ha), Shape::convex(hb), 13, 0.15, true);
+  DistanceOptions options;
+  options.penetration = method;
+  runStance(state, Shape::convex(ha), Shape::convex(hb), poses, false, options);
+}
+void HullPenetrationStance(benchmark::State& state) { HullPenetration(state, PenetrationMethod::Epa); }
+void HullPenetrationLibccdEpa(benchmark::State& state) { HullPenetration(state, PenetrationMethod::LibccdEpa); }
+void HullPenetrationLibccdMpr(benchmark::State& state) { HullPenetration(state, PenetrationMethod::Mpr); }
 
 // HRP-2-class robot (robots/hrp2c) at a table on a floor, leaning over it and
 // reaching onto the table top: 32 postures from half-sitting to hands on the table
@@ -276,6 +290,9 @@ BENCHMARK(CapsuleBoxFcl)->Name("CapsuleBox/fcl");
 BENCHMARK(ConvexConvexStance)->Name("ConvexConvex/stance");
 BENCHMARK(ConvexConvexStanceWarm)->Name("ConvexConvex/stance_warm");
 BENCHMARK(ConvexConvexFcl)->Name("ConvexConvex/fcl");
+BENCHMARK(HullPenetrationStance)->Name("HullPenetration/stance");
+BENCHMARK(HullPenetrationLibccdEpa)->Name("HullPenetration/libccd_epa");
+BENCHMARK(HullPenetrationLibccdMpr)->Name("HullPenetration/libccd_mpr");
 BENCHMARK(RobotSceneStance)->Name("RobotScene/stance")->Unit(benchmark::kMicrosecond);
 BENCHMARK(RobotSceneAllPairsStance)->Name("RobotSceneAllPairs/stance")->Unit(benchmark::kMicrosecond);
 
