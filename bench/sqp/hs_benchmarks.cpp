@@ -30,6 +30,7 @@ void solveHsProblem(benchmark::State& state, SolverAdapter* solver, sqp::hs::HsP
   state.counters["finished"] = outcome.finished ? 1.0 : 0.0;
   state.counters["iterations"] = outcome.iterations;
   state.counters["evaluations"] = outcome.evaluations;
+  state.counters["exact_hessian"] = outcome.exactHessian ? 1.0 : 0.0;
   state.counters["f"] = check.objective;
   state.counters["f_error"] = check.objectiveError;
   state.counters["violation"] = check.maxViolation;
@@ -61,6 +62,8 @@ class SummaryReporter final : public benchmark::BenchmarkReporter {
       entry.realSeconds.push_back(run.GetAdjustedRealTime() * toSeconds);
       entry.cpuSeconds.push_back(run.GetAdjustedCPUTime() * toSeconds);
       entry.solved += solved->second.value > 0.5 ? 1 : 0;
+      const auto exact = run.counters.find("exact_hessian");
+      entry.exactHessian += exact != run.counters.end() && exact->second.value > 0.5 ? 1 : 0;
     }
   }
 
@@ -73,12 +76,13 @@ class SummaryReporter final : public benchmark::BenchmarkReporter {
         dynamic_cast<benchmark::ConsoleReporter*>(display_) != nullptr ? GetOutputStream() : GetErrorStream();
     char line[160];
     out << "\nHock-Schittkowski summary (solved = known optimum reached; median over all problems)\n";
-    std::snprintf(line, sizeof line, "%-10s %8s %10s %18s %18s\n", "solver", "solved", "problems", "median real time",
-                  "median CPU time");
+    std::snprintf(line, sizeof line, "%-13s %8s %10s %18s %18s %16s\n", "solver", "solved", "problems",
+                  "median real time", "median CPU time", "exact Hessian on");
     out << line;
     for (auto& [solver, entry] : solvers_) {
-      std::snprintf(line, sizeof line, "%-10s %8d %10zu %15.1f us %15.1f us\n", solver.c_str(), entry.solved,
-                    entry.realSeconds.size(), median(entry.realSeconds) * 1e6, median(entry.cpuSeconds) * 1e6);
+      std::snprintf(line, sizeof line, "%-13s %8d %10zu %15.1f us %15.1f us %16d\n", solver.c_str(), entry.solved,
+                    entry.realSeconds.size(), median(entry.realSeconds) * 1e6, median(entry.cpuSeconds) * 1e6,
+                    entry.exactHessian);
       out << line;
     }
     out.flush();
@@ -94,6 +98,7 @@ class SummaryReporter final : public benchmark::BenchmarkReporter {
   struct Entry {
     std::vector<double> realSeconds, cpuSeconds;
     int solved = 0;
+    int exactHessian = 0;  // problems solved with the problem's Hessian (else quasi-Newton)
   };
   benchmark::BenchmarkReporter* display_;
   std::map<std::string, Entry> solvers_;

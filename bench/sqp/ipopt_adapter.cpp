@@ -189,6 +189,7 @@ SolveOutcome IpoptAdapter::solve(sqp::Problem& problem, const sqp::Vector& start
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = raw;
   const Ipopt::ApplicationReturnStatus status = app.OptimizeTNLP(tnlp);
   outcome.evaluations = raw->evaluations();
+  outcome.exactHessian = problem.hasHessian();
   outcome.status = "ipopt status " + std::to_string(static_cast<int>(status));
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app.Statistics(); Ipopt::IsValid(statistics)) {
     outcome.iterations = statistics->IterationCount();

@@ -28,6 +28,7 @@ struct SolveOutcome {
   sqp::Vector x;
   int iterations = 0;
   int evaluations = 0;    // calls into Problem::evaluate
+  bool exactHessian = false;  // the problem's Hessian was used (else a quasi-Newton model)
   std::string status;
 };
 

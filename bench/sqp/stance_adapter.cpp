@@ -1,10 +1,8 @@
 #include "stance_adapter.hpp"
 
-#include "hs_solver_settings.hpp"
-
 namespace stance::bench {
 
-StanceAdapter::StanceAdapter() : solver_(sqp::hs::hsSolverSettings()) {}
+StanceAdapter::StanceAdapter(const char* name, const sqp::Settings& settings) : name_(name), solver_(settings) {}
 
 SolveOutcome StanceAdapter::solve(sqp::Problem& problem, const sqp::Vector& start) {
   const sqp::Result& result = solver_.solve(problem, start);
@@ -14,6 +12,7 @@ SolveOutcome StanceAdapter::solve(sqp::Problem& problem, const sqp::Vector& star
   outcome.iterations = result.iterations;
   outcome.evaluations = result.functionEvaluations;
   outcome.status = sqp::toString(result.status);
+  outcome.exactHessian = result.exactHessianIterations > 0;
   return outcome;
 }
 

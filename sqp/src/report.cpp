@@ -16,6 +16,11 @@ std::string Result::briefReport() const {
                 feasibility, complementarity, seconds * 1e3);
   std::string report(text);
   if (acceptableLevel) report += " (at the acceptable level: the objective stalled)";
+  if (exactHessianIterations > 0) {
+    std::snprintf(text, sizeof text, "; exact Hessian in %d QPs (largest shift %.1e)", exactHessianIterations,
+                  hessianShift);
+    report += text;
+  }
   if (!message.empty()) report += " (" + message + ")";
   return report;
 }

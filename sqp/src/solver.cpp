@@ -23,6 +23,15 @@ const char* toString(Status status) {
   return "unknown";
 }
 
+const char* toString(HessianMode mode) {
+  switch (mode) {
+    case HessianMode::QuasiNewton: return "quasi-Newton";
+    case HessianMode::Exact: return "exact";
+    case HessianMode::Automatic: return "automatic";
+  }
+  return "unknown";
+}
+
 namespace {
 double maxAbs(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 
@@ -32,6 +41,21 @@ double maxAbs(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0
 template <class Matrix>
 bool finite(const Matrix& m) {
   return !std::isnan((m.array() * 0.0).sum());
+}
+
+// Runs a problem callback; an exception is caught and described in `message`
+// ("<callback> threw: <what>"). Returns false when it threw.
+template <class Call>
+bool callCaught(const char* callback, std::string& message, Call&& call) {
+  try {
+    call();
+    return true;
+  } catch (const std::exception& error) {
+    message.assign(callback).append(" threw: ").append(error.what());
+  } catch (...) {
+    message.assign(callback).append(" threw a non-standard exception");
+  }
+  return false;
 }
 }  // namespace
 
@@ -45,6 +69,9 @@ void Solver::setup(const Dimensions& d) {
   current_.resize(d);
   trial_.resize(d);
   hessian_.setIdentity(n, n);
+  exactHessian_.setZero(n, n);
+  shiftedHessian_.setZero(n, n);
+  model_ = &hessian_;
   qp_.setup(n, me, mi, settings_.qp);
   relaxedQp_.setup(n + 1, me, mi, settings_.qp);
   qpEqualityValues_.setZero(me);
@@ -76,16 +103,8 @@ void Solver::setup(const Dimensions& d) {
 Solver::Evaluated Solver::evaluate(Problem& problem, const Vector& x, Evaluation& out) {
   ++result_.functionEvaluations;
   bool ok = false;
-  try {
-    ok = problem.evaluate(x, true, out);
-  } catch (const std::exception& error) {
-    result_.message.assign("Problem::evaluate threw: ");
-    result_.message.append(error.what());
+  if (!callCaught("Problem::evaluate", result_.message, [&] { ok = problem.evaluate(x, true, out); }))
     return Evaluated::Threw;
-  } catch (...) {
-    result_.message.assign("Problem::evaluate threw a non-standard exception");
-    return Evaluated::Threw;
-  }
   const int n = dims_.variables, me = dims_.equalities, mi = dims_.inequalities;
   if (out.objectiveGradient.size() != n || out.equalities.size() != me ||
       out.inequalities.size() != mi || out.equalityJacobian.rows() != me ||
@@ -135,7 +154,7 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   }
   qpLower_ = lower_ - x_;
   qpUpper_ = upper_ - x_;
-  const QpProblem problem{hessian_,           e.objectiveGradient, e.equalityJacobian,
+  const QpProblem problem{*model_,           e.objectiveGradient, e.equalityJacobian,
                           qpEqualityValues_,  e.inequalityJacobian, qpInequalityLower_,
                           qpInequalityUpper_, qpLower_,             qpUpper_};
   const QpResult& regular = qp_.solve(problem, qpWarm_);
@@ -147,8 +166,8 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   if (regular.status != QpStatus::Infeasible || secondOrder) return &regular;
 
   // Powell's relaxed subproblem in (d, theta).
-  const double rho = 1e6 * std::max(1.0, hessian_.diagonal().maxCoeff());
-  relaxedHessian_.topLeftCorner(n, n) = hessian_;
+  const double rho = 1e6 * std::max(1.0, model_->diagonal().maxCoeff());
+  relaxedHessian_.topLeftCorner(n, n) = *model_;
   relaxedHessian_(n, n) = rho;
   relaxedGradient_.head(n) = e.objectiveGradient;
   relaxedGradient_[n] = -rho;
@@ -260,6 +279,44 @@ void Solver::updateHessian(const Evaluation& from, const Evaluation& to) {
   }
 }
 
+// The problem's Hessian of L = f + lambdaE' c_E + lambdaI' c_I at x_k, with the
+// multipliers of the last regular QP (zero before the first): the Newton-SQP model.
+Solver::Evaluated Solver::evaluateHessian(Problem& problem) {
+  bool ok = false;
+  if (!callCaught("Problem::lagrangianHessian", result_.message, [&] {
+        ok = problem.lagrangianHessian(x_, 1.0, result_.equalityMultipliers, result_.inequalityMultipliers,
+                                       exactHessian_);
+      }))
+    return Evaluated::Threw;
+  if (!ok || !finite(exactHessian_)) return Evaluated::Failed;
+  exactScale_ = std::max(1.0, exactHessian_.cwiseAbs().maxCoeff());
+  return Evaluated::Ok;
+}
+
+// The QP with the exact Hessian, shifted by delta I (delta relative to exactScale_)
+// until the QP's reduced Hessian factorises (HessianShift: IPOPT's inertia
+// correction schedule). nullptr when no shift up to HessianShift::kMaximum does:
+// the caller then uses the quasi-Newton model for this iteration.
+const QpResult* Solver::solveConvexified(const Evaluation& e, bool& relaxed, double& relaxation) {
+  model_ = &shiftedHessian_;
+  shiftedHessian_ = exactHessian_;
+  double shift = 0.0;
+  for (;;) {
+    const QpResult* qp = solveSubproblem(e, false, nullptr, relaxed, relaxation);
+    if (qp->status != QpStatus::NonConvex) {
+      if (qp->status == QpStatus::Solved) {
+        shift_.accept(shift);
+        result_.hessianShift = std::max(result_.hessianShift, shift);
+      }
+      return qp;
+    }
+    shift = shift > 0.0 ? shift_.grow(shift) : shift_.first();
+    if (shift > std::min(settings_.maxHessianShift, HessianShift::kMaximum)) return nullptr;
+    shiftedHessian_ = exactHessian_;
+    shiftedHessian_.diagonal().array() += shift * exactScale_;
+  }
+}
+
 // A start on a bound is moved inside by IPOPT's rule (Waechter & Biegler 2006,
 // eq. 14): min(k max(1, |bound|), k (upper - lower) / 2). A bound active at the start
 // is often a symmetry plane of the problem (f and c even in that variable), on which
@@ -299,6 +356,8 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   r.iterations = r.functionEvaluations = r.qpIterations = 0;
   r.secondOrderCorrections = r.restorationIterations = 0;
   r.acceptableLevel = false;
+  r.secondOrderCorrections = r.restorationIterations = r.exactHessianIterations = 0;
+  r.hessianShift = 0.0;
   r.stationarity = r.feasibility = r.complementarity = kInfinity;
   r.message.clear();
   r.equalityMultipliers.setZero();
@@ -306,6 +365,8 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   r.boundMultipliers.setZero();
   qpWarm_ = relaxedWarm_ = false;
   resetHessian(1.0);
+  shift_.reset();
+  model_ = &hessian_;
   auto elapsed = [&] {
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
@@ -316,6 +377,16 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     x_.setZero();
     current_.objective = 0.0;
     r.message.assign("start point or bounds invalid (size, NaN or lower > upper)");
+    finish(Status::NumericalFailure);
+    elapsed();
+    return r;
+  }
+  const bool exact = settings_.hessian == HessianMode::Exact ||
+                     (settings_.hessian == HessianMode::Automatic && problem.hasHessian());
+  if (exact && !problem.hasHessian()) {
+    x_ = x0;
+    current_.objective = 0.0;
+    r.message.assign("Settings::hessian is Exact but the problem has no Hessian");
     finish(Status::NumericalFailure);
     elapsed();
     return r;
@@ -337,11 +408,29 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   bool correctionFailed = false;
   int acceptableStreak = 0;
   double streakObjective = kInfinity;  // the objective at the previous regular iteration
+  // Set after an exact-Hessian iteration found no acceptable step: the next
+  // attempt uses the quasi-Newton model.
+  bool quasiNewtonRetry = false;
   Status status = Status::IterationLimit;
   for (r.iterations = 0; r.iterations < settings_.maxIterations; ++r.iterations) {
     bool relaxed = false;
     double relaxation = 1.0;
-    const QpResult* qp = solveSubproblem(current_, false, nullptr, relaxed, relaxation);
+    const QpResult* qp = nullptr;
+    if (exact && !quasiNewtonRetry) {
+      const Evaluated hessian = evaluateHessian(problem);
+      if (hessian == Evaluated::Threw) {
+        status = Status::EvaluationError;
+        break;
+      }
+      if (hessian == Evaluated::Ok) qp = solveConvexified(current_, relaxed, relaxation);
+    }
+    const bool usedExact = qp != nullptr && qp->status == QpStatus::Solved;
+    quasiNewtonRetry = false;
+    if (!usedExact) {
+      model_ = &hessian_;
+      qp = solveSubproblem(current_, false, nullptr, relaxed, relaxation);
+    }
+    r.exactHessianIterations += usedExact;
     if (qp->status != QpStatus::Solved) {
       if (!freshHessian) {  // a worn model can make the QP fail: retry once from identity
         resetHessian(1.0);
@@ -399,8 +488,10 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     // A solved regular QP satisfies its linearised constraints (to its tolerance):
     // only Powell's relaxed step leaves a linearised violation worth an O(m n) product.
     const double linearViolation = relaxed ? linearizedViolation(current_, step_) : 0.0;
-    bs_.noalias() = hessian_ * step_;
-    const double curvature = step_.dot(bs_);
+    bs_.noalias() = *model_ * step_;
+    // An exact model is convex on the equalities' null space only; N&W 18.36 counts
+    // the curvature term only where it is positive.
+    const double curvature = std::max(0.0, step_.dot(bs_));
     const double gradientStep = current_.objectiveGradient.dot(step_);
     // The penalty must exceed the multipliers (exactness) and make the model predict
     // descent (Nocedal & Wright 18.36); above that it decays like Powell's (1978)
@@ -492,6 +583,10 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
       break;
     }
     if (!accepted) {
+      if (usedExact) {  // the Newton model gave no descent: one try with the quasi-Newton one
+        quasiNewtonRetry = true;
+        continue;
+      }
       if (!freshHessian) {
         resetHessian(1.0);
         freshHessian = true;
@@ -518,7 +613,8 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     }
     // BFGS uses the multipliers measureKkt() took from the regular QP at x (a
     // correction QP has overwritten qp_'s result; relaxed multipliers mix in theta's,
-    // so a restoration step keeps the previous estimate).
+    // so a restoration step keeps the previous estimate). With the exact Hessian
+    // this keeps the quasi-Newton model current for the iterations that fall back to it.
     updateHessian(current_, trial_);
     freshHessian = false;
     if (historyObjective_.size() > 0) {

@@ -6,6 +6,7 @@ set(SQP_TEST_SOURCES
   qp_allocation_test.cpp
   sqp_solver_test.cpp
   sqp_solver_allocation_test.cpp
+  sqp_exact_hessian_test.cpp
 )
 
 # === Hock-Schittkowski problem set (tests/sqp/hs_*): add its files here ===

@@ -73,6 +73,9 @@ bool HsProblem::lagrangianHessian(const Eigen::Ref<const Vector>& x, double sigm
   lambdaG_ = -lambdaI;
   hessian.setZero();
   definition_.hessian(x, sigma, lambdaE, lambdaG_, hessian);
+  for (Eigen::Index j = 1; j < hessian.cols(); ++j) {
+    for (Eigen::Index i = 0; i < j; ++i) hessian(i, j) = hessian(j, i);
+  }
   return true;
 }
 

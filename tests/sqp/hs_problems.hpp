@@ -23,11 +23,13 @@ namespace stance::sqp::hs {
 // Jacobians and the gradient arrive zeroed, so only nonzeros need writing.
 using HsEvaluate = void (*)(const Eigen::Ref<const Vector>& x, bool derivatives, Evaluation& out);
 
-// Exact Hessian of sigma f + sum lambdaH_i h_i + sum lambdaG_i g_i (book convention),
-// written into a zeroed n x n matrix. Optional.
+// Exact Hessian of sigma f + sum lambdaH_i h_i + sum lambdaG_i g_i (book convention):
+// its lower triangle (i >= j) written into a zeroed n x n matrix, which HsProblem
+// mirrors. Optional; every one is checked against differenced gradients (hs_test.cpp).
+using HessianOut = Eigen::Ref<Eigen::MatrixXd>;
 using HsHessian = void (*)(const Eigen::Ref<const Vector>& x, double sigma,
                            const Eigen::Ref<const Vector>& lambdaH,
-                           const Eigen::Ref<const Vector>& lambdaG, Eigen::Ref<Eigen::MatrixXd> hessian);
+                           const Eigen::Ref<const Vector>& lambdaG, HessianOut hessian);
 
 inline constexpr double kNotPublished = std::numeric_limits<double>::quiet_NaN();
 
@@ -107,7 +109,17 @@ std::unique_ptr<HsProblem> makeProblem(const std::string& name);  // nullptr if 
 // Pieces two transcriptions share across translation units.
 // HS34 and HS66: x2 >= exp(x1), x3 >= exp(x2) (book form g >= 0), same bounds and start.
 void exponentialChainConstraints(const Eigen::Ref<const Vector>& x, bool derivatives, Evaluation& out);
+// The constraints' part of the Lagrangian Hessian (added to H's diagonal).
+void exponentialChainHessian(const Eigen::Ref<const Vector>& x, const Eigen::Ref<const Vector>& lambdaG,
+                             HessianOut hessian);
 HsDefinition exponentialChainDefinition(std::string name);
+// HS46 and HS77 (objectives differing by (x1 - 1)^2): the Hessian of HS46's Lagrangian,
+// (x1 - x2)^2 + (x3 - 1)^2 + (x4 - 1)^4 + (x5 - 1)^6 with x1^2 x4 + sin(x4 - x5) = c1,
+// x2 + x3^4 x4^2 = c2.
+void hs046Hessian(const Eigen::Ref<const Vector>& x, double sigma, const Eigen::Ref<const Vector>& lambdaH,
+                  const Eigen::Ref<const Vector>& lambdaG, HessianOut hessian);
+// H += scale times the Hessian of x1 x2 ... xn (HS45, HS78, HS80).
+void addProductHessian(const Eigen::Ref<const Vector>& x, double scale, HessianOut hessian);
 
 // Book order in groups, one translation unit each (hs_problems_*.cpp).
 void appendProblems001To024(std::vector<HsDefinition>& out);

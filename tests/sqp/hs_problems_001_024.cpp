@@ -21,6 +21,14 @@ void rosenbrock(X x, bool derivatives, Evaluation& e) {
   if (derivatives) e.objectiveGradient << -400.0 * x1 * r - 2.0 * (1.0 - x1), 200.0 * r;
 }
 
+// sigma times its Hessian (lower triangle).
+void rosenbrockHessian(X x, double sigma, HessianOut H) {
+  const double x1 = x[0], x2 = x[1];
+  H(0, 0) = sigma * (1200.0 * x1 * x1 - 400.0 * x2 + 2.0);
+  H(1, 0) = -400.0 * sigma * x1;
+  H(1, 1) = 200.0 * sigma;
+}
+
 HsDefinition hs001() {
   HsDefinition d = newDefinition("HS001", {2, 0, 0});
   d.start = {-2, 1};
@@ -29,6 +37,7 @@ HsDefinition hs001() {
   d.optimalObjective = 0;
   d.optimalPoint = {1, 1};
   d.evaluate = rosenbrock;
+  d.hessian = [](X x, double s, X, X, HessianOut H) { rosenbrockHessian(x, s, H); };
   return d;
 }
 
@@ -41,6 +50,7 @@ HsDefinition hs002() {
   d.optimalPoint = {1.224370749, 1.5};
   d.optimalPointAccuracy = 1e-9;
   d.evaluate = rosenbrock;
+  d.hessian = [](X x, double s, X, X, HessianOut H) { rosenbrockHessian(x, s, H); };
   return d;
 }
 
@@ -55,6 +65,10 @@ HsDefinition hs003() {
     const double x1 = x[0], x2 = x[1];
     e.objective = x2 + 1e-5 * (x2 - x1) * (x2 - x1);
     if (derivatives) e.objectiveGradient << -2e-5 * (x2 - x1), 1.0 + 2e-5 * (x2 - x1);
+  };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(0, 0) = H(1, 1) = 2e-5 * s;
+    H(1, 0) = -2e-5 * s;
   };
   return d;
 }
@@ -71,6 +85,7 @@ HsDefinition hs004() {
     e.objective = std::pow(x1 + 1.0, 3) / 3.0 + x2;
     if (derivatives) e.objectiveGradient << (x1 + 1.0) * (x1 + 1.0), 1.0;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) { H(0, 0) = 2.0 * s * (x[0] + 1.0); };
   return d;
 }
 
@@ -90,6 +105,11 @@ HsDefinition hs005() {
     const double c = std::cos(x1 + x2);
     e.objectiveGradient << c + 2.0 * (x1 - x2) - 1.5, c - 2.0 * (x1 - x2) + 2.5;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) {
+    const double sine = std::sin(x[0] + x[1]);
+    H(0, 0) = H(1, 1) = s * (2.0 - sine);
+    H(1, 0) = s * (-2.0 - sine);
+  };
   return d;
 }
 
@@ -107,6 +127,7 @@ HsDefinition hs006() {
     e.objectiveGradient << -2.0 * (1.0 - x1), 0.0;
     e.equalityJacobian.row(0) << -20.0 * x1, 10.0;
   };
+  d.hessian = [](X, double s, X lh, X, HessianOut H) { H(0, 0) = 2.0 * s - 20.0 * lh[0]; };
   return d;
 }
 
@@ -124,6 +145,11 @@ HsDefinition hs007() {
     if (!derivatives) return;
     e.objectiveGradient << 2.0 * x1 / s, -1.0;
     e.equalityJacobian.row(0) << 4.0 * x1 * s, 2.0 * x2;
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double x1 = x[0], q = 1.0 + x1 * x1;
+    H(0, 0) = s * 2.0 * (1.0 - x1 * x1) / (q * q) + lh[0] * (4.0 + 12.0 * x1 * x1);
+    H(1, 1) = 2.0 * lh[0];
   };
   return d;
 }
@@ -144,6 +170,10 @@ HsDefinition hs008() {
     e.equalityJacobian.row(0) << 2.0 * x1, 2.0 * x2;
     e.equalityJacobian.row(1) << x2, x1;
   };
+  d.hessian = [](X, double, X lh, X, HessianOut H) {
+    H(0, 0) = H(1, 1) = 2.0 * lh[0];
+    H(1, 0) = lh[1];
+  };
   return d;
 }
 
@@ -163,6 +193,13 @@ HsDefinition hs009() {
     e.objectiveGradient << pi / 12.0 * std::cos(a) * std::cos(b), -pi / 16.0 * std::sin(a) * std::sin(b);
     e.equalityJacobian.row(0) << 4.0, -3.0;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) {
+    using std::numbers::pi;
+    const double a = pi * x[0] / 12.0, b = pi * x[1] / 16.0;
+    H(0, 0) = -s * (pi / 12.0) * (pi / 12.0) * std::sin(a) * std::cos(b);
+    H(1, 0) = -s * (pi / 12.0) * (pi / 16.0) * std::cos(a) * std::sin(b);
+    H(1, 1) = -s * (pi / 16.0) * (pi / 16.0) * std::sin(a) * std::cos(b);
+  };
   return d;
 }
 
@@ -179,6 +216,11 @@ HsDefinition hs010() {
     if (!derivatives) return;
     e.objectiveGradient << 1.0, -1.0;
     e.inequalityJacobian.row(0) << -6.0 * x1 + 2.0 * x2, 2.0 * x1 - 2.0 * x2;
+  };
+  d.hessian = [](X, double, X, X lg, HessianOut H) {
+    H(0, 0) = -6.0 * lg[0];
+    H(1, 0) = 2.0 * lg[0];
+    H(1, 1) = -2.0 * lg[0];
   };
   return d;
 }
@@ -199,6 +241,10 @@ HsDefinition hs011() {
     e.objectiveGradient << 2.0 * (x1 - 5.0), 2.0 * x2;
     e.inequalityJacobian.row(0) << -2.0 * x1, 1.0;
   };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 2.0 * s - 2.0 * lg[0];
+    H(1, 1) = 2.0 * s;
+  };
   return d;
 }
 
@@ -215,6 +261,11 @@ HsDefinition hs012() {
     if (!derivatives) return;
     e.objectiveGradient << x1 - x2 - 7.0, 2.0 * x2 - x1 - 7.0;
     e.inequalityJacobian.row(0) << -8.0 * x1, -2.0 * x2;
+  };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = s - 8.0 * lg[0];
+    H(1, 0) = -s;
+    H(1, 1) = 2.0 * s - 2.0 * lg[0];
   };
   return d;
 }
@@ -239,6 +290,10 @@ HsDefinition hs014() {
     e.equalityJacobian.row(0) << 1.0, -2.0;
     e.inequalityJacobian.row(0) << -0.5 * x1, -2.0 * x2;
   };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 2.0 * s - 0.5 * lg[0];
+    H(1, 1) = 2.0 * s - 2.0 * lg[0];
+  };
   return d;
 }
 
@@ -256,6 +311,11 @@ HsDefinition hs015() {
     if (!derivatives) return;
     e.inequalityJacobian.row(0) << x2, x1;
     e.inequalityJacobian.row(1) << 1.0, 2.0 * x2;
+  };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    rosenbrockHessian(x, s, H);
+    H(1, 0) += lg[0];
+    H(1, 1) += 2.0 * lg[1];
   };
   return d;
 }
@@ -276,6 +336,11 @@ HsDefinition hs016() {
     e.inequalityJacobian.row(0) << 1.0, 2.0 * x2;
     e.inequalityJacobian.row(1) << 2.0 * x1, 1.0;
   };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    rosenbrockHessian(x, s, H);
+    H(1, 1) += 2.0 * lg[0];
+    H(0, 0) += 2.0 * lg[1];
+  };
   return d;
 }
 
@@ -294,6 +359,11 @@ HsDefinition hs017() {
     if (!derivatives) return;
     e.inequalityJacobian.row(0) << -1.0, 2.0 * x2;
     e.inequalityJacobian.row(1) << 2.0 * x1, -1.0;
+  };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    rosenbrockHessian(x, s, H);
+    H(1, 1) += 2.0 * lg[0];
+    H(0, 0) += 2.0 * lg[1];
   };
   return d;
 }
@@ -314,6 +384,11 @@ HsDefinition hs018() {
     e.objectiveGradient << 0.02 * x1, 2.0 * x2;
     e.inequalityJacobian.row(0) << x2, x1;
     e.inequalityJacobian.row(1) << 2.0 * x1, 2.0 * x2;
+  };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 0.02 * s + 2.0 * lg[1];
+    H(1, 0) = lg[0];
+    H(1, 1) = 2.0 * s + 2.0 * lg[1];
   };
   return d;
 }
@@ -337,6 +412,10 @@ HsDefinition hs019() {
     e.inequalityJacobian.row(0) << 2.0 * (x1 - 5.0), 2.0 * (x2 - 5.0);
     e.inequalityJacobian.row(1) << -2.0 * (x1 - 6.0), -2.0 * (x2 - 5.0);
   };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 6.0 * s * (x[0] - 10.0) + 2.0 * (lg[0] - lg[1]);
+    H(1, 1) = 6.0 * s * (x[1] - 20.0) + 2.0 * (lg[0] - lg[1]);
+  };
   return d;
 }
 
@@ -357,6 +436,11 @@ HsDefinition hs020() {
     e.inequalityJacobian.row(1) << 2.0 * x1, 1.0;
     e.inequalityJacobian.row(2) << 2.0 * x1, 2.0 * x2;
   };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    rosenbrockHessian(x, s, H);
+    H(0, 0) += 2.0 * (lg[1] + lg[2]);
+    H(1, 1) += 2.0 * (lg[0] + lg[2]);
+  };
   return d;
 }
 
@@ -376,6 +460,10 @@ HsDefinition hs021() {
     e.objectiveGradient << 0.02 * x1, 2.0 * x2;
     e.inequalityJacobian.row(0) << 10.0, -1.0;
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(0, 0) = 0.02 * s;
+    H(1, 1) = 2.0 * s;
+  };
   return d;
 }
 
@@ -393,6 +481,10 @@ HsDefinition hs022() {
     e.objectiveGradient << 2.0 * (x1 - 2.0), 2.0 * (x2 - 1.0);
     e.inequalityJacobian.row(0) << -1.0, -1.0;
     e.inequalityJacobian.row(1) << -2.0 * x1, 1.0;
+  };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 2.0 * s - 2.0 * lg[1];
+    H(1, 1) = 2.0 * s;
   };
   return d;
 }
@@ -418,6 +510,10 @@ HsDefinition hs023() {
     e.inequalityJacobian.row(3) << 2.0 * x1, -1.0;
     e.inequalityJacobian.row(4) << -1.0, 2.0 * x2;
   };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 2.0 * s + 2.0 * lg[1] + 18.0 * lg[2] + 2.0 * lg[3];
+    H(1, 1) = 2.0 * s + 2.0 * lg[1] + 2.0 * lg[2] + 2.0 * lg[4];
+  };
   return d;
 }
 
@@ -440,6 +536,13 @@ HsDefinition hs024() {
     e.inequalityJacobian.row(0) << 1.0 / s3, -1.0;
     e.inequalityJacobian.row(1) << 1.0, s3;
     e.inequalityJacobian.row(2) << -1.0, -s3;
+  };
+  d.hessian = [](X x, double s, X, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1];
+    const double c = s / (27.0 * std::sqrt(3.0));
+    H(0, 0) = 2.0 * c * x2 * x2 * x2;
+    H(1, 0) = 6.0 * c * (x1 - 3.0) * x2 * x2;
+    H(1, 1) = 6.0 * c * ((x1 - 3.0) * (x1 - 3.0) - 9.0) * x2;
   };
   return d;
 }

@@ -13,6 +13,23 @@ using X = const Eigen::Ref<const Vector>&;
 constexpr double inf = kInfinity;
 const double sqrt2 = std::sqrt(2.0);
 
+// sigma times the Hessian of (x1 - x2)^2 + (x2 - x3)^4, part of HS26's and HS60's objective.
+void pairTermsHessian(X x, double sigma, HessianOut H) {
+  const double q = 12.0 * sigma * (x[1] - x[2]) * (x[1] - x[2]);
+  H(0, 0) += 2.0 * sigma;
+  H(1, 0) += -2.0 * sigma;
+  H(1, 1) += 2.0 * sigma + q;
+  H(2, 1) += -q;
+  H(2, 2) += q;
+}
+
+// sigma times the Hessian of -x1 x2 x3 (HS29, 36, 37, and 41's 2 - x1 x2 x3); off-diagonal only.
+void negativeProduct3Hessian(X x, double sigma, HessianOut H) {
+  H(1, 0) = -sigma * x[2];
+  H(2, 0) = -sigma * x[1];
+  H(2, 1) = -sigma * x[0];
+}
+
 HsDefinition hs026() {
   HsDefinition d = newDefinition("HS026", {3, 1, 0});
   d.start = {-2.6, 2, 2};
@@ -27,6 +44,13 @@ HsDefinition hs026() {
     const double d23 = 4.0 * std::pow(x2 - x3, 3);
     e.objectiveGradient << 2.0 * (x1 - x2), -2.0 * (x1 - x2) + d23, -d23;
     e.equalityJacobian.row(0) << 1.0 + x2 * x2, 2.0 * x1 * x2, 4.0 * std::pow(x3, 3);
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2];
+    pairTermsHessian(x, s, H);
+    H(1, 0) += 2.0 * lh[0] * x2;
+    H(1, 1) += 2.0 * lh[0] * x1;
+    H(2, 2) += 12.0 * lh[0] * x3 * x3;
   };
   return d;
 }
@@ -46,6 +70,13 @@ HsDefinition hs027() {
     e.objectiveGradient << 0.02 * (x1 - 1.0) - 4.0 * x1 * r, 2.0 * r, 0.0;
     e.equalityJacobian.row(0) << 1.0, 0.0, 2.0 * x3;
   };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1];
+    H(0, 0) = s * (0.02 - 4.0 * x2 + 12.0 * x1 * x1);
+    H(1, 0) = -4.0 * s * x1;
+    H(1, 1) = 2.0 * s;
+    H(2, 2) = 2.0 * lh[0];
+  };
   return d;
 }
 
@@ -63,6 +94,10 @@ HsDefinition hs028() {
     e.objectiveGradient << 2.0 * (x1 + x2), 2.0 * (x1 + x2) + 2.0 * (x2 + x3), 2.0 * (x2 + x3);
     e.equalityJacobian.row(0) << 1.0, 2.0, 3.0;
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(0, 0) = H(2, 2) = H(1, 0) = H(2, 1) = 2.0 * s;
+    H(1, 1) = 4.0 * s;
+  };
   return d;
 }
 
@@ -79,6 +114,12 @@ HsDefinition hs029() {
     if (!derivatives) return;
     e.objectiveGradient << -x2 * x3, -x1 * x3, -x1 * x2;
     e.inequalityJacobian.row(0) << -2.0 * x1, -4.0 * x2, -8.0 * x3;
+  };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    negativeProduct3Hessian(x, s, H);
+    H(0, 0) = -2.0 * lg[0];
+    H(1, 1) = -4.0 * lg[0];
+    H(2, 2) = -8.0 * lg[0];
   };
   return d;
 }
@@ -99,6 +140,10 @@ HsDefinition hs030() {
     e.objectiveGradient << 2.0 * x1, 2.0 * x2, 2.0 * x3;
     e.inequalityJacobian.row(0) << 2.0 * x1, 2.0 * x2, 0.0;
   };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = H(1, 1) = 2.0 * s + 2.0 * lg[0];
+    H(2, 2) = 2.0 * s;
+  };
   return d;
 }
 
@@ -117,6 +162,11 @@ HsDefinition hs031() {
     if (!derivatives) return;
     e.objectiveGradient << 18.0 * x1, 2.0 * x2, 18.0 * x3;
     e.inequalityJacobian.row(0) << x2, x1, 0.0;
+  };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = H(2, 2) = 18.0 * s;
+    H(1, 1) = 2.0 * s;
+    H(1, 0) = lg[0];
   };
   return d;
 }
@@ -139,6 +189,15 @@ HsDefinition hs032() {
     e.equalityJacobian.row(0) << -1.0, -1.0, -1.0;
     e.inequalityJacobian.row(0) << -3.0 * x1 * x1, 6.0, 4.0;
   };
+  // f = a^2 + 4 b^2 with a, b linear: 2 grad a grad a' + 8 grad b grad b'.
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 10.0 * s - 6.0 * lg[0] * x[0];
+    H(1, 0) = -2.0 * s;
+    H(2, 0) = 2.0 * s;
+    H(1, 1) = 26.0 * s;
+    H(2, 1) = 6.0 * s;
+    H(2, 2) = 2.0 * s;
+  };
   return d;
 }
 
@@ -159,6 +218,11 @@ HsDefinition hs033() {
     e.inequalityJacobian.row(0) << -2.0 * x1, -2.0 * x2, 2.0 * x3;
     e.inequalityJacobian.row(1) << 2.0 * x1, 2.0 * x2, 2.0 * x3;
   };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    H(0, 0) = s * (6.0 * x[0] - 12.0) + 2.0 * (lg[1] - lg[0]);
+    H(1, 1) = 2.0 * (lg[1] - lg[0]);
+    H(2, 2) = 2.0 * (lg[0] + lg[1]);
+  };
   return d;
 }
 
@@ -172,6 +236,7 @@ HsDefinition hs034() {
     exponentialChainConstraints(x, derivatives, e);
     if (derivatives) e.objectiveGradient << -1.0, 0.0, 0.0;
   };
+  d.hessian = [](X x, double, X, X lg, HessianOut H) { exponentialChainHessian(x, lg, H); };
   return d;
 }
 
@@ -191,6 +256,10 @@ HsDefinition hs035() {
     e.objectiveGradient << -8.0 + 4.0 * x1 + 2.0 * x2 + 2.0 * x3, -6.0 + 4.0 * x2 + 2.0 * x1,
         -4.0 + 2.0 * x3 + 2.0 * x1;
     e.inequalityJacobian.row(0) << -1.0, -1.0, -2.0;
+  };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(0, 0) = H(1, 1) = 4.0 * s;
+    H(1, 0) = H(2, 0) = H(2, 2) = 2.0 * s;
   };
   return d;
 }
@@ -215,6 +284,7 @@ HsDefinition hs036() {
     e.inequalities[0] = 72.0 - x[0] - 2.0 * x[1] - 2.0 * x[2];
     if (derivatives) e.inequalityJacobian.row(0) << -1.0, -2.0, -2.0;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) { negativeProduct3Hessian(x, s, H); };
   return d;
 }
 
@@ -234,6 +304,7 @@ HsDefinition hs037() {
     e.inequalityJacobian.row(0) << -1.0, -2.0, -2.0;
     e.inequalityJacobian.row(1) << 1.0, 2.0, 2.0;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) { negativeProduct3Hessian(x, s, H); };
   return d;
 }
 
@@ -255,6 +326,16 @@ HsDefinition hs038() {
         200.0 * r1 + 20.2 * (x2 - 1.0) + 19.8 * (x4 - 1.0), -360.0 * x3 * r3 - 2.0 * (1.0 - x3),
         180.0 * r3 + 20.2 * (x4 - 1.0) + 19.8 * (x2 - 1.0);
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2], x4 = x[3];
+    H(0, 0) = s * (1200.0 * x1 * x1 - 400.0 * x2 + 2.0);
+    H(1, 0) = -400.0 * s * x1;
+    H(1, 1) = 220.2 * s;
+    H(2, 2) = s * (1080.0 * x3 * x3 - 360.0 * x4 + 2.0);
+    H(3, 2) = -360.0 * s * x3;
+    H(3, 3) = 200.2 * s;
+    H(3, 1) = 19.8 * s;
+  };
   return d;
 }
 
@@ -272,6 +353,11 @@ HsDefinition hs039() {
     e.objectiveGradient << -1.0, 0.0, 0.0, 0.0;
     e.equalityJacobian.row(0) << -3.0 * x1 * x1, 1.0, -2.0 * x3, 0.0;
     e.equalityJacobian.row(1) << 2.0 * x1, -1.0, 0.0, -2.0 * x4;
+  };
+  d.hessian = [](X x, double, X lh, X, HessianOut H) {
+    H(0, 0) = -6.0 * lh[0] * x[0] + 2.0 * lh[1];
+    H(2, 2) = -2.0 * lh[0];
+    H(3, 3) = -2.0 * lh[1];
   };
   return d;
 }
@@ -293,6 +379,18 @@ HsDefinition hs040() {
     e.equalityJacobian.row(1) << 2.0 * x1 * x4, 0.0, -1.0, x1 * x1;
     e.equalityJacobian.row(2) << 0.0, -1.0, 0.0, 2.0 * x4;
   };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2], x4 = x[3];
+    H(1, 0) = -s * x3 * x4;
+    H(2, 0) = -s * x2 * x4;
+    H(3, 0) = -s * x2 * x3 + 2.0 * lh[1] * x1;
+    H(2, 1) = -s * x1 * x4;
+    H(3, 1) = -s * x1 * x3;
+    H(3, 2) = -s * x1 * x2;
+    H(0, 0) = 6.0 * lh[0] * x1 + 2.0 * lh[1] * x4;
+    H(1, 1) = 2.0 * lh[0];
+    H(3, 3) = 2.0 * lh[2];
+  };
   return d;
 }
 
@@ -312,6 +410,7 @@ HsDefinition hs041() {
     e.objectiveGradient << -x2 * x3, -x1 * x3, -x1 * x2, 0.0;
     e.equalityJacobian.row(0) << 1.0, 2.0, 2.0, -1.0;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) { negativeProduct3Hessian(x, s, H); };
   return d;
 }
 
@@ -330,6 +429,10 @@ HsDefinition hs042() {
     e.objectiveGradient << 2.0 * (x1 - 1.0), 2.0 * (x2 - 2.0), 2.0 * (x3 - 3.0), 2.0 * (x4 - 4.0);
     e.equalityJacobian.row(0) << 1.0, 0.0, 0.0, 0.0;
     e.equalityJacobian.row(1) << 0.0, 0.0, 2.0 * x3, 2.0 * x4;
+  };
+  d.hessian = [](X, double s, X lh, X, HessianOut H) {
+    H(0, 0) = H(1, 1) = 2.0 * s;
+    H(2, 2) = H(3, 3) = 2.0 * s + 2.0 * lh[1];
   };
   return d;
 }
@@ -352,6 +455,12 @@ HsDefinition hs043() {
     e.inequalityJacobian.row(0) << -2.0 * x1 - 1.0, -2.0 * x2 + 1.0, -2.0 * x3 - 1.0, -2.0 * x4 + 1.0;
     e.inequalityJacobian.row(1) << -2.0 * x1 + 1.0, -4.0 * x2, -2.0 * x3, -4.0 * x4 + 1.0;
     e.inequalityJacobian.row(2) << -4.0 * x1 - 2.0, -2.0 * x2 + 1.0, -2.0 * x3, 1.0;
+  };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = 2.0 * s - 2.0 * lg[0] - 2.0 * lg[1] - 4.0 * lg[2];
+    H(1, 1) = 2.0 * s - 2.0 * lg[0] - 4.0 * lg[1] - 2.0 * lg[2];
+    H(2, 2) = 4.0 * s - 2.0 * lg[0] - 2.0 * lg[1] - 2.0 * lg[2];
+    H(3, 3) = 2.0 * s - 2.0 * lg[0] - 4.0 * lg[1];
   };
   return d;
 }
@@ -377,6 +486,10 @@ HsDefinition hs044() {
     e.inequalityJacobian.row(4) << 0.0, 0.0, -1.0, -2.0;
     e.inequalityJacobian.row(5) << 0.0, 0.0, -1.0, -1.0;
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(2, 0) = H(3, 1) = -s;
+    H(3, 0) = H(2, 1) = s;
+  };
   return d;
 }
 
@@ -400,7 +513,18 @@ HsDefinition hs045() {
       e.objectiveGradient[i] = -others / 120.0;
     }
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) { addProductHessian(x, -s / 120.0, H); };
   return d;
+}
+
+// sigma times the Hessian of (x1 - x2)^2 + (x3 - 1)^2 + (x4 - 1)^4 + (x5 - 1)^6 (HS46, HS49).
+void hs046ObjectiveHessian(X x, double sigma, HessianOut H) {
+  H(0, 0) += 2.0 * sigma;
+  H(1, 0) += -2.0 * sigma;
+  H(1, 1) += 2.0 * sigma;
+  H(2, 2) += 2.0 * sigma;
+  H(3, 3) += 12.0 * sigma * std::pow(x[3] - 1.0, 2);
+  H(4, 4) += 30.0 * sigma * std::pow(x[4] - 1.0, 4);
 }
 
 HsDefinition hs046() {
@@ -419,6 +543,7 @@ HsDefinition hs046() {
     e.equalityJacobian.row(0) << 2.0 * x1 * x4, 0.0, 0.0, x1 * x1 + c, -c;
     e.equalityJacobian.row(1) << 0.0, 1.0, 4.0 * std::pow(x3, 3) * x4 * x4, 2.0 * std::pow(x3, 4) * x4, 0.0;
   };
+  d.hessian = hs046Hessian;
   return d;
 }
 
@@ -440,6 +565,20 @@ HsDefinition hs047() {
     e.equalityJacobian.row(1) << 0.0, 1.0, -2.0 * x3, 1.0, 0.0;
     e.equalityJacobian.row(2) << x5, 0.0, 0.0, 0.0, x1;
   };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double x2 = x[1], x3 = x[2], x4 = x[3], x5 = x[4];
+    const double d23 = 6.0 * (x2 - x3), d34 = 12.0 * (x3 - x4) * (x3 - x4), d45 = 12.0 * (x4 - x5) * (x4 - x5);
+    H(0, 0) = 2.0 * s;
+    H(1, 0) = -2.0 * s;
+    H(1, 1) = s * (2.0 + d23) + 2.0 * lh[0];
+    H(2, 1) = -s * d23;
+    H(2, 2) = s * (d23 + d34) + 6.0 * lh[0] * x3 - 2.0 * lh[1];
+    H(3, 2) = -s * d34;
+    H(3, 3) = s * (d34 + d45);
+    H(4, 3) = -s * d45;
+    H(4, 4) = s * d45;
+    H(4, 0) = lh[2];
+  };
   return d;
 }
 
@@ -457,6 +596,10 @@ HsDefinition hs048() {
     e.objectiveGradient << 2.0 * (x1 - 1.0), 2.0 * (x2 - x3), -2.0 * (x2 - x3), 2.0 * (x4 - x5), -2.0 * (x4 - x5);
     e.equalityJacobian.row(0) << 1.0, 1.0, 1.0, 1.0, 1.0;
     e.equalityJacobian.row(1) << 0.0, 0.0, 1.0, -2.0, -2.0;
+  };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(0, 0) = H(1, 1) = H(2, 2) = H(3, 3) = H(4, 4) = 2.0 * s;
+    H(2, 1) = H(4, 3) = -2.0 * s;
   };
   return d;
 }
@@ -476,6 +619,7 @@ HsDefinition hs049() {
     e.equalityJacobian.row(0) << 1.0, 1.0, 1.0, 4.0, 0.0;
     e.equalityJacobian.row(1) << 0.0, 0.0, 1.0, 0.0, 5.0;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) { hs046ObjectiveHessian(x, s, H); };
   return d;
 }
 
@@ -497,6 +641,15 @@ HsDefinition hs050() {
     e.equalityJacobian.row(1) << 0.0, 1.0, 2.0, 3.0, 0.0;
     e.equalityJacobian.row(2) << 0.0, 0.0, 1.0, 2.0, 3.0;
   };
+  d.hessian = [](X x, double s, X, X, HessianOut H) {
+    const double d34 = 12.0 * (x[2] - x[3]) * (x[2] - x[3]);
+    H(0, 0) = H(4, 4) = 2.0 * s;
+    H(1, 1) = 4.0 * s;
+    H(2, 2) = s * (2.0 + d34);
+    H(3, 3) = s * (d34 + 2.0);
+    H(1, 0) = H(2, 1) = H(4, 3) = -2.0 * s;
+    H(3, 2) = -s * d34;
+  };
   return d;
 }
 
@@ -506,6 +659,13 @@ void hs051Objective(double a, X x, bool derivatives, Evaluation& e) {
   const double r1 = a * x1 - x2, r2 = x2 + x3 - 2.0;
   e.objective = r1 * r1 + r2 * r2 + (x4 - 1.0) * (x4 - 1.0) + (x5 - 1.0) * (x5 - 1.0);
   if (derivatives) e.objectiveGradient << 2.0 * a * r1, -2.0 * r1 + 2.0 * r2, 2.0 * r2, 2.0 * (x4 - 1.0), 2.0 * (x5 - 1.0);
+}
+
+void hs051ObjectiveHessian(double a, double sigma, HessianOut H) {
+  H(0, 0) = 2.0 * a * a * sigma;
+  H(1, 0) = -2.0 * a * sigma;
+  H(1, 1) = 4.0 * sigma;
+  H(2, 1) = H(2, 2) = H(3, 3) = H(4, 4) = 2.0 * sigma;
 }
 
 // x1 + 3 x2 = b, x3 + x4 - 2 x5 = 0, x2 - x5 = 0: HS51 has b = 4, HS52 and HS53 b = 0.
@@ -528,6 +688,7 @@ HsDefinition hs051() {
     hs051Objective(1.0, x, derivatives, e);
     hs051Constraints(4.0, x, derivatives, e);
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) { hs051ObjectiveHessian(1.0, s, H); };
   return d;
 }
 
@@ -540,6 +701,7 @@ HsDefinition hs052() {
     hs051Objective(4.0, x, derivatives, e);
     hs051Constraints(0.0, x, derivatives, e);
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) { hs051ObjectiveHessian(4.0, s, H); };
   return d;
 }
 
@@ -554,6 +716,7 @@ HsDefinition hs053() {
     hs051Objective(1.0, x, derivatives, e);
     hs051Constraints(0.0, x, derivatives, e);
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) { hs051ObjectiveHessian(1.0, s, H); };
   return d;
 }
 
@@ -565,6 +728,24 @@ void exponentialChainConstraints(X x, bool derivatives, Evaluation& e) {
   if (!derivatives) return;
   e.inequalityJacobian.row(0) << -std::exp(x1), 1.0, 0.0;
   e.inequalityJacobian.row(1) << 0.0, -std::exp(x2), 1.0;
+}
+
+void hs046Hessian(X x, double s, X lh, X, HessianOut H) {
+  const double x1 = x[0], x3 = x[2], x4 = x[3];
+  hs046ObjectiveHessian(x, s, H);
+  const double sine = std::sin(x4 - x[4]);
+  H(0, 0) += 2.0 * lh[0] * x4;
+  H(3, 0) += 2.0 * lh[0] * x1;
+  H(3, 3) += -lh[0] * sine + 2.0 * lh[1] * std::pow(x3, 4);
+  H(4, 3) += lh[0] * sine;
+  H(4, 4) += -lh[0] * sine;
+  H(2, 2) += 12.0 * lh[1] * x3 * x3 * x4 * x4;
+  H(3, 2) += 8.0 * lh[1] * x3 * x3 * x3 * x4;
+}
+
+void exponentialChainHessian(X x, X lambdaG, HessianOut H) {
+  H(0, 0) += -lambdaG[0] * std::exp(x[0]);
+  H(1, 1) += -lambdaG[1] * std::exp(x[1]);
 }
 
 HsDefinition exponentialChainDefinition(std::string name) {

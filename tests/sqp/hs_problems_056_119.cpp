@@ -1,5 +1,6 @@
 // Hock-Schittkowski problems 60-113, as published in the 1981 book.
 // Book convention: inequalities g(x) >= 0; HsProblem negates them.
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -11,6 +12,13 @@ namespace {
 
 using X = const Eigen::Ref<const Vector>&;
 const double sqrt2 = std::sqrt(2.0);
+
+// H += w v v' (lower triangle), for the Hessians of functions of linear forms.
+void addOuter(HessianOut H, double w, const std::array<double, 3>& v) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j <= i; ++j) H(i, j) += w * v[i] * v[j];
+  }
+}
 
 HsDefinition hs060() {
   HsDefinition d = newDefinition("HS060", {3, 1, 0});
@@ -30,6 +38,15 @@ HsDefinition hs060() {
     e.objectiveGradient << 2.0 * (x1 - 1.0) + 2.0 * (x1 - x2), -2.0 * (x1 - x2) + d23, -d23;
     e.equalityJacobian.row(0) << 1.0 + x2 * x2, 2.0 * x1 * x2, 4.0 * std::pow(x3, 3);
   };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2];
+    const double q = 12.0 * s * (x2 - x3) * (x2 - x3);
+    H(0, 0) = 4.0 * s;
+    H(1, 0) = -2.0 * s + 2.0 * lh[0] * x2;
+    H(1, 1) = 2.0 * s + q + 2.0 * lh[0] * x1;
+    H(2, 1) = -q;
+    H(2, 2) = q + 12.0 * lh[0] * x3 * x3;
+  };
   return d;
 }
 
@@ -48,6 +65,11 @@ HsDefinition hs061() {
     e.objectiveGradient << 8.0 * x1 - 33.0, 4.0 * x2 + 16.0, 4.0 * x3 - 24.0;
     e.equalityJacobian.row(0) << 3.0, -4.0 * x2, 0.0;
     e.equalityJacobian.row(1) << 4.0, 0.0, -2.0 * x3;
+  };
+  d.hessian = [](X, double s, X lh, X, HessianOut H) {
+    H(0, 0) = 8.0 * s;
+    H(1, 1) = 4.0 * s - 4.0 * lh[0];
+    H(2, 2) = 4.0 * s - 2.0 * lh[1];
   };
   return d;
 }
@@ -74,6 +96,17 @@ HsDefinition hs062() {
         k * (t1 + t2 + 290.0 * (1.0 / g - 0.13 / h));
     e.equalityJacobian.row(0) << 1.0, 1.0, 1.0;
   };
+  // f = k sum w (log u - log v) over linear u, v: grad^2 log u = -grad u grad u' / u^2.
+  d.hessian = [](X x, double s, X, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2];
+    const double k = -32.174 * s;
+    addOuter(H, -k * 255.0 / std::pow(x1 + x2 + x3 + 0.03, 2), {1.0, 1.0, 1.0});
+    addOuter(H, k * 255.0 / std::pow(0.09 * x1 + x2 + x3 + 0.03, 2), {0.09, 1.0, 1.0});
+    addOuter(H, -k * 280.0 / std::pow(x2 + x3 + 0.03, 2), {0.0, 1.0, 1.0});
+    addOuter(H, k * 280.0 / std::pow(0.07 * x2 + x3 + 0.03, 2), {0.0, 0.07, 1.0});
+    addOuter(H, -k * 290.0 / std::pow(x3 + 0.03, 2), {0.0, 0.0, 1.0});
+    addOuter(H, k * 290.0 / std::pow(0.13 * x3 + 0.03, 2), {0.0, 0.0, 0.13});
+  };
   return d;
 }
 
@@ -94,6 +127,12 @@ HsDefinition hs063() {
     e.equalityJacobian.row(0) << 8.0, 14.0, 7.0;
     e.equalityJacobian.row(1) << 2.0 * x1, 2.0 * x2, 2.0 * x3;
   };
+  d.hessian = [](X, double s, X lh, X, HessianOut H) {
+    H(0, 0) = -2.0 * s + 2.0 * lh[1];
+    H(1, 0) = H(2, 0) = -s;
+    H(1, 1) = -4.0 * s + 2.0 * lh[1];
+    H(2, 2) = -2.0 * s + 2.0 * lh[1];
+  };
   return d;
 }
 
@@ -112,6 +151,12 @@ HsDefinition hs064() {
     if (!derivatives) return;
     e.objectiveGradient << 5.0 - 50000.0 / (x1 * x1), 20.0 - 72000.0 / (x2 * x2), 10.0 - 144000.0 / (x3 * x3);
     e.inequalityJacobian.row(0) << 4.0 / (x1 * x1), 32.0 / (x2 * x2), 120.0 / (x3 * x3);
+  };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    const double c1 = 1.0 / std::pow(x[0], 3), c2 = 1.0 / std::pow(x[1], 3), c3 = 1.0 / std::pow(x[2], 3);
+    H(0, 0) = (100000.0 * s - 8.0 * lg[0]) * c1;
+    H(1, 1) = (144000.0 * s - 64.0 * lg[0]) * c2;
+    H(2, 2) = (288000.0 * s - 240.0 * lg[0]) * c3;
   };
   return d;
 }
@@ -135,6 +180,11 @@ HsDefinition hs065() {
     e.objectiveGradient << 2.0 * (x1 - x2) + 2.0 * s / 9.0, -2.0 * (x1 - x2) + 2.0 * s / 9.0, 2.0 * (x3 - 5.0);
     e.inequalityJacobian.row(0) << -2.0 * x1, -2.0 * x2, -2.0 * x3;
   };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = H(1, 1) = s * (2.0 + 2.0 / 9.0) - 2.0 * lg[0];
+    H(1, 0) = s * (-2.0 + 2.0 / 9.0);
+    H(2, 2) = 2.0 * s - 2.0 * lg[0];
+  };
   return d;
 }
 
@@ -149,6 +199,7 @@ HsDefinition hs066() {
     exponentialChainConstraints(x, derivatives, e);
     if (derivatives) e.objectiveGradient << -0.8, 0.0, 0.2;
   };
+  d.hessian = [](X x, double, X, X lg, HessianOut H) { exponentialChainHessian(x, lg, H); };
   return d;
 }
 
@@ -172,8 +223,8 @@ HsDefinition hs071() {
     e.equalityJacobian.row(0) << 2.0 * x1, 2.0 * x2, 2.0 * x3, 2.0 * x4;
     e.inequalityJacobian.row(0) << x2 * x3 * x4, x1 * x3 * x4, x1 * x2 * x4, x1 * x2 * x3;
   };
-  // sigma f'' + lambdaH h'' + lambdaG g'', lower and upper triangles both filled.
-  d.hessian = [](X x, double sigma, X lambdaH, X lambdaG, Eigen::Ref<Eigen::MatrixXd> H) {
+  // sigma f'' + lambdaH h'' + lambdaG g''.
+  d.hessian = [](X x, double sigma, X lambdaH, X lambdaG, HessianOut H) {
     const double x1 = x[0], x2 = x[1], x3 = x[2], x4 = x[3];
     const double lh = lambdaH[0], lg = lambdaG[0];
     H(0, 0) = sigma * 2.0 * x4 + 2.0 * lh;
@@ -186,7 +237,6 @@ HsDefinition hs071() {
     H(2, 1) = lg * x1 * x4;
     H(3, 1) = sigma * x1 + lg * x1 * x3;
     H(3, 2) = sigma * x1 + lg * x1 * x2;
-    H.triangularView<Eigen::StrictlyUpper>() = H.transpose().triangularView<Eigen::StrictlyUpper>();
   };
   return d;
 }
@@ -210,6 +260,10 @@ HsDefinition hs072() {
     const double q1 = 1.0 / (x1 * x1), q2 = 1.0 / (x2 * x2), q3 = 1.0 / (x3 * x3), q4 = 1.0 / (x4 * x4);
     e.inequalityJacobian.row(0) << 4.0 * q1, 2.25 * q2, q3, 0.25 * q4;
     e.inequalityJacobian.row(1) << 0.16 * q1, 0.36 * q2, 0.64 * q3, 0.64 * q4;
+  };
+  d.hessian = [](X x, double, X, X lg, HessianOut H) {
+    constexpr double a[4] = {4.0, 2.25, 1.0, 0.25}, b[4] = {0.16, 0.36, 0.64, 0.64};
+    for (int i = 0; i < 4; ++i) H(i, i) = -2.0 * (lg[0] * a[i] + lg[1] * b[i]) / std::pow(x[i], 3);
   };
   return d;
 }
@@ -236,6 +290,18 @@ HsDefinition hs073() {
     const double k = 1.645 / s;  // s > 0 wherever x is away from the origin, which x1+..+x4 = 1 keeps it
     e.inequalityJacobian.row(1) << 12.0 - k * 0.28 * x1, 11.9 - k * 0.19 * x2, 41.8 - k * 20.5 * x3,
         52.1 - k * 0.62 * x4;
+  };
+  // g2 = linear - 1.645 sqrt(q), q = sum a_i x_i^2:
+  // grad^2 sqrt(q) = diag(a) / sqrt(q) - (a x)(a x)' / q^(3/2).
+  d.hessian = [](X x, double, X, X lg, HessianOut H) {
+    constexpr double a[4] = {0.28, 0.19, 20.5, 0.62};
+    double q = 0.0;
+    for (int i = 0; i < 4; ++i) q += a[i] * x[i] * x[i];
+    const double root = std::sqrt(q), w = -1.645 * lg[1];
+    for (int i = 0; i < 4; ++i) {
+      H(i, i) = w * a[i] / root;
+      for (int j = 0; j <= i; ++j) H(i, j) -= w * a[i] * x[i] * a[j] * x[j] / (q * root);
+    }
   };
   return d;
 }
@@ -301,6 +367,12 @@ HsDefinition hs076() {
     e.inequalityJacobian.row(1) << -3.0, -1.0, -2.0, 1.0;
     e.inequalityJacobian.row(2) << 0.0, 1.0, 4.0, 0.0;
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(0, 0) = H(2, 2) = 2.0 * s;
+    H(1, 1) = H(3, 3) = s;
+    H(2, 0) = -s;
+    H(3, 2) = s;
+  };
   return d;
 }
 
@@ -323,6 +395,10 @@ HsDefinition hs077() {
     e.equalityJacobian.row(0) << 2.0 * x1 * x4, 0.0, 0.0, x1 * x1 + c, -c;
     e.equalityJacobian.row(1) << 0.0, 1.0, 4.0 * std::pow(x3, 3) * x4 * x4, 2.0 * std::pow(x3, 4) * x4, 0.0;
   };
+  d.hessian = [](X x, double s, X lh, X lg, HessianOut H) {
+    hs046Hessian(x, s, lh, lg, H);
+    H(0, 0) += 2.0 * s;
+  };
   return d;
 }
 
@@ -336,15 +412,27 @@ void hs078Constraints(X x, bool derivatives, Evaluation& e) {
   e.equalityJacobian.row(2) << 3.0 * x1 * x1, 3.0 * x2 * x2, 0.0, 0.0, 0.0;
 }
 
+// The constraints' part of the Lagrangian Hessian of HS78, HS80 and HS81.
+void hs078ConstraintsHessian(X x, X lh, HessianOut H) {
+  for (int i = 0; i < 5; ++i) H(i, i) += 2.0 * lh[0];
+  H(2, 1) += lh[1];
+  H(4, 3) += -5.0 * lh[1];
+  H(0, 0) += 6.0 * lh[2] * x[0];
+  H(1, 1) += 6.0 * lh[2] * x[1];
+}
+
+// The product of every x_j but x_i (and x_k): the derivatives of x1 ... xn.
+double productWithout(X x, int i, int k = -1) {
+  double product = 1.0;
+  for (int j = 0; j < x.size(); ++j) {
+    if (j != i && j != k) product *= x[j];
+  }
+  return product;
+}
+
 // Gradient of x1 x2 x3 x4 x5 scaled by `scale`, added to the objective gradient.
 void addProductGradient(X x, double scale, Evaluation& e) {
-  for (int i = 0; i < 5; ++i) {
-    double others = 1.0;
-    for (int j = 0; j < 5; ++j) {
-      if (j != i) others *= x[j];
-    }
-    e.objectiveGradient[i] += scale * others;
-  }
+  for (int i = 0; i < 5; ++i) e.objectiveGradient[i] += scale * productWithout(x, i);
 }
 
 const std::vector<double> kHs078Optimum = {-1.717143, 1.595709, 1.827247, -0.7636413, -0.7636450};
@@ -360,6 +448,10 @@ HsDefinition hs078() {
     e.objective = x.prod();
     hs078Constraints(x, derivatives, e);
     if (derivatives) addProductGradient(x, 1.0, e);
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    addProductHessian(x, s, H);
+    hs078ConstraintsHessian(x, lh, H);
   };
   return d;
 }
@@ -385,6 +477,18 @@ HsDefinition hs079() {
     e.equalityJacobian.row(1) << 0.0, 1.0, -2.0 * x3, 1.0, 0.0;
     e.equalityJacobian.row(2) << x5, 0.0, 0.0, 0.0, x1;
   };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double q34 = 12.0 * s * std::pow(x[2] - x[3], 2), q45 = 12.0 * s * std::pow(x[3] - x[4], 2);
+    H(0, 0) = 4.0 * s;
+    H(1, 0) = H(2, 1) = -2.0 * s;
+    H(1, 1) = 4.0 * s + 2.0 * lh[0];
+    H(2, 2) = 2.0 * s + q34 + 6.0 * lh[0] * x[2] - 2.0 * lh[1];
+    H(3, 2) = -q34;
+    H(3, 3) = q34 + q45;
+    H(4, 3) = -q45;
+    H(4, 4) = q45;
+    H(4, 0) = lh[2];
+  };
   return d;
 }
 
@@ -402,6 +506,15 @@ HsDefinition hs080() {
     e.objective = p;
     hs078Constraints(x, derivatives, e);
     if (derivatives) addProductGradient(x, p, e);
+  };
+  // f = exp(p), p = x1 ... x5: f'' = exp(p) (grad p grad p' + p'').
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double w = s * std::exp(x.prod());
+    addProductHessian(x, w, H);
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j <= i; ++j) H(i, j) += w * productWithout(x, i) * productWithout(x, j);
+    }
+    hs078ConstraintsHessian(x, lh, H);
   };
   return d;
 }
@@ -563,6 +676,12 @@ HsDefinition hs113() {
 }
 
 }  // namespace
+
+void addProductHessian(X x, double scale, HessianOut H) {
+  for (int i = 0; i < x.size(); ++i) {
+    for (int j = 0; j < i; ++j) H(i, j) += scale * productWithout(x, i, j);
+  }
+}
 
 void appendProblems056To119(std::vector<HsDefinition>& out) {
   for (auto make : {hs060, hs061, hs062, hs063, hs064, hs065, hs066, hs071, hs072, hs073, hs074, hs075, hs076,

@@ -5,6 +5,8 @@
 // max(1, ||grad f||)); the constraints are held to 1e-8 like IPOPT's constr_viol_tol
 // and SLSQP's per-row tolerance in bench/sqp/solver_adapter.hpp. The result itself
 // is judged by hs::checkAgainstOptimum, identically for every solver.
+// The quasi-Newton model, as SLSQP: with the exact Hessian (bench row stance_exact,
+// sqp/README.md) HS002 goes to the local minimum of its valley nearest the start.
 #include <stance/sqp/solver.hpp>
 
 namespace stance::sqp::hs {
@@ -13,6 +15,7 @@ inline Settings hsSolverSettings() {
   Settings settings;
   settings.maxIterations = 3000;
   settings.feasibilityTolerance = 1e-8;
+  settings.hessian = HessianMode::QuasiNewton;
   return settings;
 }
 

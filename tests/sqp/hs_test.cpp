@@ -163,13 +163,15 @@ std::vector<std::string> namesWithHessian() {
 
 class HsHessian : public HsTranscription {};
 
+// Every exact Hessian against central differences of the Lagrangian's gradient, near
+// the start and near the optimum (perturbed, so that no term vanishes by symmetry),
+// with multipliers of both signs: every term of every constraint is weighed.
 TEST_P(HsHessian, MatchesDifferencedLagrangianGradient) {
   ASSERT_TRUE(problem_->hasHessian());
   const int n = dims_.variables;
-  const Vector x = problem_->start().cwiseMax(lower_).cwiseMin(upper_);
   const double sigma = 0.7;
-  const Vector lambdaE = Vector::LinSpaced(dims_.equalities, 0.3, 1.1);
-  const Vector lambdaI = Vector::LinSpaced(dims_.inequalities, 0.5, 1.5);
+  const Vector lambdaE = Vector::LinSpaced(dims_.equalities, -0.9, 1.1);
+  const Vector lambdaI = Vector::LinSpaced(dims_.inequalities, 1.5, -0.5);
   auto lagrangianGradient = [&](const Vector& y) {
     const Evaluation e = evaluateAt(y, true);
     Vector g = sigma * e.objectiveGradient;
@@ -177,14 +179,32 @@ TEST_P(HsHessian, MatchesDifferencedLagrangianGradient) {
     g += e.inequalityJacobian.transpose() * lambdaI;
     return g;
   };
-  Eigen::MatrixXd hessian(n, n);
-  ASSERT_TRUE(problem_->lagrangianHessian(x, sigma, lambdaE, lambdaI, hessian));
-  for (int j = 0; j < n; ++j) {
-    const Vector column = centralDifference(lagrangianGradient, x, j);
-    for (int i = 0; i < n; ++i) {
-      EXPECT_NEAR(hessian(i, j), column[i], 1e-5 * std::max(1.0, std::abs(column[i]))) << i << "," << j;
+  std::mt19937 rng(11);
+  std::vector<Vector> points{perturbedInside(problem_->start().cwiseMax(lower_).cwiseMin(upper_), rng)};
+  if (problem_->optimalPoint().size() > 0) points.push_back(perturbedInside(problem_->optimalPoint(), rng));
+  for (const Vector& x : points) {
+    Eigen::MatrixXd hessian(n, n);
+    ASSERT_TRUE(problem_->lagrangianHessian(x, sigma, lambdaE, lambdaI, hessian));
+    for (int j = 0; j < n; ++j) {
+      const Vector column = centralDifference(lagrangianGradient, x, j);
+      for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(hessian(i, j), column[i], 1e-5 * std::max(1.0, std::abs(column[i])))
+            << "(" << i << ", " << j << ") at " << x.transpose();
+      }
     }
   }
+}
+
+// The solver's zero-allocation guarantee covers exact-Hessian solves only if the
+// problem's Hessian allocates nothing either.
+TEST_P(HsHessian, AllocatesNothing) {
+  const int n = dims_.variables;
+  const Vector x = problem_->start().cwiseMax(lower_).cwiseMin(upper_);
+  const Vector lambdaE = Vector::Ones(dims_.equalities), lambdaI = Vector::Ones(dims_.inequalities);
+  Eigen::MatrixXd hessian(n, n);
+  stance::testing::AllocationScope scope;
+  problem_->lagrangianHessian(x, 1.0, lambdaE, lambdaI, hessian);
+  EXPECT_EQ(scope.allocations(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(All, HsTranscription, ::testing::ValuesIn(allNames()), testName);

@@ -6,8 +6,9 @@
 //   if (r.status == Status::Converged) use(r.x);
 //   std::cout << r.briefReport() << "\n";
 //
-// Algorithm (sqp/README.md): SQP with a damped-BFGS (Powell) or limited-memory
-// damped-BFGS Hessian model, QP subproblems by QpSolver (warm-started from the
+// Algorithm (sqp/README.md): SQP with the problem's exact Lagrangian Hessian
+// (shifted by delta I until the QP is convex) or a damped-BFGS (Powell) or
+// limited-memory damped-BFGS Hessian model, QP subproblems by QpSolver (warm-started from the
 // previous active set), an l1 exact-penalty merit line search with a
 // second-order correction against the Maratos effect, and Powell's relaxed
 // subproblem as feasibility restoration when the linearised constraints are
@@ -18,6 +19,8 @@
 #include <stance/sqp/qp.hpp>
 
 #include <string>
+
+#include <stance/sqp/hessian_shift.hpp>
 
 namespace stance::sqp {
 
@@ -30,6 +33,18 @@ enum class Status {
   EvaluationError,   // the problem threw, returned false or non-finite values
 };
 const char* toString(Status status);
+
+// Which Hessian of the Lagrangian the QP subproblems use.
+enum class HessianMode {
+  QuasiNewton,  // damped BFGS (Settings::limitedMemory), whatever the problem offers
+  // Problem::lagrangianHessian at (x_k, lambda_k), plus delta I where the QP's
+  // reduced Hessian is not positive definite (sqp/README.md); the quasi-Newton
+  // model for an iteration where that fails. A problem without a Hessian is an
+  // error (NumericalFailure with a message).
+  Exact,
+  Automatic,  // Exact when Problem::hasHessian(), QuasiNewton otherwise
+};
+const char* toString(HessianMode mode);
 
 struct Settings {
   int maxIterations = 200;
@@ -49,6 +64,10 @@ struct Settings {
   int acceptableIterations = 10;
   double acceptableFactor = 100.0;
   double acceptableObjectiveChange = 1e-8;
+  HessianMode hessian = HessianMode::Automatic;
+  // Largest shift delta (relative to max |H_ij|, see HessianShift) put on an exact
+  // Hessian; an iteration that needs more uses the quasi-Newton model instead.
+  double maxHessianShift = 1e-2;
   // 0: dense damped BFGS; k > 0: limited memory, the model rebuilt from the last
   // k damped pairs (cheaper to keep, same QP cost).
   int limitedMemory = 0;
@@ -75,6 +94,9 @@ struct Result {
   int qpIterations = 0;
   int secondOrderCorrections = 0;
   int restorationIterations = 0;
+  // QPs (one per iteration, the final one included) solved with the problem's Hessian.
+  int exactHessianIterations = 0;
+  double hessianShift = 0.0;  // the largest delta added to it (relative to max |H_ij|)
   double objective = 0.0;
   double stationarity = 0.0;  // scaled, as in Settings
   double feasibility = 0.0;
@@ -113,6 +135,8 @@ class Solver {
   void updateHessian(const Evaluation& from, const Evaluation& to);
   void resetHessian(double scale);
   void rebuildLimitedMemory();
+  Evaluated evaluateHessian(Problem& problem);
+  const QpResult* solveConvexified(const Evaluation& e, bool& relaxed, double& relaxation);
   void pushInsideBounds();
   Status finish(Status status);
 
@@ -122,7 +146,13 @@ class Solver {
   // Storage (sized in setup).
   Vector lower_, upper_, x_, trialX_, step_, socStep_, bs_, sVec_, yVec_, scratchE_, scratchI_;
   Evaluation current_, trial_;
-  Eigen::MatrixXd hessian_;
+  Eigen::MatrixXd hessian_;  // the quasi-Newton model
+  // The problem's Lagrangian Hessian at x_k and the shifted copy the QP gets.
+  Eigen::MatrixXd exactHessian_, shiftedHessian_;
+  double exactScale_ = 1.0;
+  HessianShift shift_;
+  // The model the QPs of this iteration use: hessian_ or shiftedHessian_.
+  const Eigen::MatrixXd* model_ = &hessian_;
   QpSolver qp_, relaxedQp_;
   // QP data: the regular subproblem and Powell's relaxed one (one more variable).
   Vector qpEqualityValues_, qpInequalityLower_, qpInequalityUpper_, qpLower_, qpUpper_;
