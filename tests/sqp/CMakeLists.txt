@@ -10,8 +10,8 @@ set(SQP_TEST_SOURCES
 )
 
 # === Hock-Schittkowski problem set (tests/sqp/hs_*): add its files here ===
-# hs_solve_test.cpp holds the two known misses (HS016, HS020: another local minimum
-# from the standard start; see sqp/README.md) to the minimum they reach.
+# hs_solve_test.cpp holds the known misses (HS016, HS020, HS097, HS098: another local
+# minimum from the standard start; see sqp/README.md) to the minimum they reach.
 set(SQP_HS_TEST_SOURCES
   hs_problems.cpp
   hs_problems_001_024.cpp

@@ -2,6 +2,7 @@
 // Book convention: inequalities g(x) >= 0; HsProblem negates them.
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "hs_problems.hpp"
@@ -18,6 +19,45 @@ void addOuter(HessianOut H, double w, const std::array<double, 3>& v) {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j <= i; ++j) H(i, j) += w * v[i] * v[j];
   }
+}
+
+// Bounds x >= 0 as in Vanderbei's AMPL transcription (hs56.mod); the last four
+// components of the optimum are determined only up to the periodicity of sin^2.
+HsDefinition hs056() {
+  HsDefinition d = newDefinition("HS056", {7, 4, 0});
+  const double a = std::asin(std::sqrt(1.0 / 4.2)), b = std::asin(std::sqrt(5.0 / 7.2));
+  d.start = {1, 1, 1, a, a, a, b};
+  d.lower = std::vector<double>(7, 0.0);
+  d.startObjective = -1;
+  d.optimalObjective = -3.456;
+  d.optimalPoint = {2.4, 1.2, 1.2, std::asin(std::sqrt(4.0 / 7.0)), std::asin(std::sqrt(2.0 / 7.0)),
+                    std::asin(std::sqrt(2.0 / 7.0)), std::numbers::pi / 2.0};
+  d.optimalPointAccuracy = 1e-12;
+  // h_i = x_i - 4.2 sin^2 x_{i+3} (i = 1..3), h4 = x1 + 2 x2 + 2 x3 - 7.2 sin^2 x7;
+  // d/dt sin^2 t = sin 2t, d^2/dt^2 sin^2 t = 2 cos 2t.
+  d.evaluate = [](X x, bool derivatives, Evaluation& e) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2];
+    auto sine2 = [&](int i) { return std::pow(std::sin(x[i]), 2); };
+    e.objective = -x1 * x2 * x3;
+    e.equalities << x1 - 4.2 * sine2(3), x2 - 4.2 * sine2(4), x3 - 4.2 * sine2(5),
+        x1 + 2.0 * x2 + 2.0 * x3 - 7.2 * sine2(6);
+    if (!derivatives) return;
+    e.objectiveGradient.head<3>() << -x2 * x3, -x1 * x3, -x1 * x2;
+    for (int i = 0; i < 3; ++i) {
+      e.equalityJacobian(i, i) = 1.0;
+      e.equalityJacobian(i, 3 + i) = -4.2 * std::sin(2.0 * x[3 + i]);
+    }
+    e.equalityJacobian.row(3).head<3>() << 1.0, 2.0, 2.0;
+    e.equalityJacobian(3, 6) = -7.2 * std::sin(2.0 * x[6]);
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    H(1, 0) = -s * x[2];
+    H(2, 0) = -s * x[1];
+    H(2, 1) = -s * x[0];
+    for (int i = 0; i < 3; ++i) H(3 + i, 3 + i) = -8.4 * lh[i] * std::cos(2.0 * x[3 + i]);
+    H(6, 6) = -14.4 * lh[3] * std::cos(2.0 * x[6]);
+  };
+  return d;
 }
 
 HsDefinition hs060() {
@@ -575,6 +615,70 @@ HsDefinition hs083() {
   return d;
 }
 
+// HS95-98: linear cost, four bilinear constraints g_i(x) >= b_i, 0 <= x <= u; the four
+// problems differ only in b.
+void hs095Family(const std::array<double, 4>& b, X x, bool derivatives, Evaluation& e) {
+  const double x1 = x[0], x2 = x[1], x3 = x[2], x4 = x[3], x5 = x[4], x6 = x[5];
+  e.objective = 4.3 * x1 + 31.8 * x2 + 63.3 * x3 + 15.8 * x4 + 68.5 * x5 + 4.7 * x6;
+  e.inequalities << 17.1 * x1 + 38.2 * x2 + 204.2 * x3 + 212.3 * x4 + 623.4 * x5 + 1495.5 * x6 - 169.0 * x1 * x3 -
+                        3580.0 * x3 * x5 - 3810.0 * x4 * x5 - 18500.0 * x4 * x6 - 24300.0 * x5 * x6 - b[0],
+      17.9 * x1 + 36.8 * x2 + 113.9 * x3 + 169.7 * x4 + 337.8 * x5 + 1385.2 * x6 - 139.0 * x1 * x3 -
+          2450.0 * x4 * x5 - 16600.0 * x4 * x6 - 17200.0 * x5 * x6 - b[1],
+      -273.0 * x2 - 70.0 * x4 - 819.0 * x5 + 26000.0 * x4 * x5 - b[2],
+      159.9 * x1 - 311.0 * x2 + 587.0 * x4 + 391.0 * x5 + 2198.0 * x6 - 14000.0 * x1 * x6 - b[3];
+  if (!derivatives) return;
+  e.objectiveGradient << 4.3, 31.8, 63.3, 15.8, 68.5, 4.7;
+  e.inequalityJacobian.row(0) << 17.1 - 169.0 * x3, 38.2, 204.2 - 169.0 * x1 - 3580.0 * x5,
+      212.3 - 3810.0 * x5 - 18500.0 * x6, 623.4 - 3580.0 * x3 - 3810.0 * x4 - 24300.0 * x6,
+      1495.5 - 18500.0 * x4 - 24300.0 * x5;
+  e.inequalityJacobian.row(1) << 17.9 - 139.0 * x3, 36.8, 113.9 - 139.0 * x1, 169.7 - 2450.0 * x5 - 16600.0 * x6,
+      337.8 - 2450.0 * x4 - 17200.0 * x6, 1385.2 - 16600.0 * x4 - 17200.0 * x5;
+  e.inequalityJacobian.row(2) << 0.0, -273.0, 0.0, -70.0 + 26000.0 * x5, -819.0 + 26000.0 * x4, 0.0;
+  e.inequalityJacobian.row(3) << 159.9 - 14000.0 * x6, -311.0, 0.0, 587.0, 391.0, 2198.0 - 14000.0 * x1;
+}
+
+// The Lagrangian's Hessian is constant in x (bilinear constraints, linear cost).
+void hs095FamilyHessian(X, double, X, X lg, HessianOut H) {
+  H(2, 0) = -169.0 * lg[0] - 139.0 * lg[1];
+  H(4, 2) = -3580.0 * lg[0];
+  H(4, 3) = -3810.0 * lg[0] - 2450.0 * lg[1] + 26000.0 * lg[2];
+  H(5, 3) = -18500.0 * lg[0] - 16600.0 * lg[1];
+  H(5, 4) = -24300.0 * lg[0] - 17200.0 * lg[1];
+  H(5, 0) = -14000.0 * lg[3];
+}
+
+template <int kProblem>
+HsDefinition hs095FamilyDefinition() {
+  // Right-hand sides b of HS95, 96, 97, 98.
+  static constexpr std::array<std::array<double, 4>, 4> kRightHandSides = {{{4.97, -1.88, -29.08, -78.02},
+                                                                          {4.97, -1.88, -69.08, -118.02},
+                                                                          {32.97, 25.12, -29.08, -78.02},
+                                                                          {32.97, 25.12, -124.08, -173.02}}};
+  HsDefinition d = newDefinition("HS0" + std::to_string(95 + kProblem), {6, 0, 4});
+  d.start = std::vector<double>(6, 0.0);
+  d.lower = std::vector<double>(6, 0.0);
+  d.upper = {0.31, 0.046, 0.068, 0.042, 0.028, 0.0134};
+  d.startObjective = 0;
+  if (kProblem < 2) {
+    // Book: f* = 0.015619514, x* = (0, 0, 0, 0, 0, 0.00332331); with only g1 active,
+    // x6 = 4.97 / 1495.5 and f* = 4.7 x6 (the printed f* is off in its eighth digit).
+    d.optimalPoint = {0, 0, 0, 0, 0, 4.97 / 1495.5};
+    d.optimalObjective = 4.7 * 4.97 / 1495.5;
+  } else {
+    // Book: f* = 3.1358091, x* = (0.268564, 0, 0, 0, 0.028, 0.0134): x5, x6 on their
+    // upper bounds, x1 from the active g1.
+    const double x1 = (32.97 - 623.4 * 0.028 - 1495.5 * 0.0134 + 24300.0 * 0.028 * 0.0134) / 17.1;
+    d.optimalPoint = {x1, 0, 0, 0, 0.028, 0.0134};
+    d.optimalObjective = 4.3 * x1 + 68.5 * 0.028 + 4.7 * 0.0134;
+  }
+  d.optimalPointAccuracy = 1e-12;
+  d.evaluate = [](X x, bool derivatives, Evaluation& e) {
+    hs095Family(kRightHandSides[kProblem], x, derivatives, e);
+  };
+  d.hessian = hs095FamilyHessian;
+  return d;
+}
+
 HsDefinition hs100() {
   HsDefinition d = newDefinition("HS100", {7, 0, 4});
   d.start = {1, 2, 0, 4, 0, 1, 1};
@@ -684,8 +788,10 @@ void addProductHessian(X x, double scale, HessianOut H) {
 }
 
 void appendProblems056To119(std::vector<HsDefinition>& out) {
-  for (auto make : {hs060, hs061, hs062, hs063, hs064, hs065, hs066, hs071, hs072, hs073, hs074, hs075, hs076,
-                    hs077, hs078, hs079, hs080, hs081, hs083, hs100, hs104, hs113}) {
+  for (auto make : {hs056, hs060, hs061, hs062, hs063, hs064, hs065, hs066, hs071, hs072, hs073, hs074, hs075,
+                    hs076, hs077, hs078, hs079, hs080, hs081, hs083, hs095FamilyDefinition<0>,
+                    hs095FamilyDefinition<1>, hs095FamilyDefinition<2>, hs095FamilyDefinition<3>, hs100, hs104,
+                    hs113}) {
     out.push_back(make());
   }
 }
