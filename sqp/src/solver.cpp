@@ -71,7 +71,7 @@ void Solver::setup(const Dimensions& d) {
   hessian_.setIdentity(n, n);
   exactHessian_.setZero(n, n);
   shiftedHessian_.setZero(n, n);
-  model_ = &hessian_;
+  exactModel_ = false;
   qp_.setup(n, me, mi, settings_.qp);
   relaxedQp_.setup(n + 1, me, mi, settings_.qp);
   qpEqualityValues_.setZero(me);
@@ -154,7 +154,7 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   }
   qpLower_ = lower_ - x_;
   qpUpper_ = upper_ - x_;
-  const QpProblem problem{*model_,           e.objectiveGradient, e.equalityJacobian,
+  const QpProblem problem{model(),           e.objectiveGradient, e.equalityJacobian,
                           qpEqualityValues_,  e.inequalityJacobian, qpInequalityLower_,
                           qpInequalityUpper_, qpLower_,             qpUpper_};
   const QpResult& regular = qp_.solve(problem, qpWarm_);
@@ -166,8 +166,8 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   if (regular.status != QpStatus::Infeasible || secondOrder) return &regular;
 
   // Powell's relaxed subproblem in (d, theta).
-  const double rho = 1e6 * std::max(1.0, model_->diagonal().maxCoeff());
-  relaxedHessian_.topLeftCorner(n, n) = *model_;
+  const double rho = 1e6 * std::max(1.0, model().diagonal().maxCoeff());
+  relaxedHessian_.topLeftCorner(n, n) = model();
   relaxedHessian_(n, n) = rho;
   relaxedGradient_.head(n) = e.objectiveGradient;
   relaxedGradient_[n] = -rho;
@@ -298,7 +298,7 @@ Solver::Evaluated Solver::evaluateHessian(Problem& problem) {
 // correction schedule). nullptr when no shift up to HessianShift::kMaximum does:
 // the caller then uses the quasi-Newton model for this iteration.
 const QpResult* Solver::solveConvexified(const Evaluation& e, bool& relaxed, double& relaxation) {
-  model_ = &shiftedHessian_;
+  exactModel_ = true;
   shiftedHessian_ = exactHessian_;
   double shift = 0.0;
   for (;;) {
@@ -366,7 +366,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   qpWarm_ = relaxedWarm_ = false;
   resetHessian(1.0);
   shift_.reset();
-  model_ = &hessian_;
+  exactModel_ = false;
   auto elapsed = [&] {
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
@@ -427,7 +427,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     const bool usedExact = qp != nullptr && qp->status == QpStatus::Solved;
     quasiNewtonRetry = false;
     if (!usedExact) {
-      model_ = &hessian_;
+      exactModel_ = false;
       qp = solveSubproblem(current_, false, nullptr, relaxed, relaxation);
     }
     r.exactHessianIterations += usedExact;
@@ -488,7 +488,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
     // A solved regular QP satisfies its linearised constraints (to its tolerance):
     // only Powell's relaxed step leaves a linearised violation worth an O(m n) product.
     const double linearViolation = relaxed ? linearizedViolation(current_, step_) : 0.0;
-    bs_.noalias() = *model_ * step_;
+    bs_.noalias() = model() * step_;
     // An exact model is convex on the equalities' null space only; N&W 18.36 counts
     // the curvature term only where it is positive.
     const double curvature = std::max(0.0, step_.dot(bs_));

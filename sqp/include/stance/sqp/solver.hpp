@@ -151,8 +151,10 @@ class Solver {
   Eigen::MatrixXd exactHessian_, shiftedHessian_;
   double exactScale_ = 1.0;
   HessianShift shift_;
-  // The model the QPs of this iteration use: hessian_ or shiftedHessian_.
-  const Eigen::MatrixXd* model_ = &hessian_;
+  // The model the QPs of this iteration use: shiftedHessian_ or hessian_ (a flag,
+  // not a pointer, so that a Solver stays copyable and movable).
+  bool exactModel_ = false;
+  const Eigen::MatrixXd& model() const { return exactModel_ ? shiftedHessian_ : hessian_; }
   QpSolver qp_, relaxedQp_;
   // QP data: the regular subproblem and Powell's relaxed one (one more variable).
   Vector qpEqualityValues_, qpInequalityLower_, qpInequalityUpper_, qpLower_, qpUpper_;
