@@ -295,7 +295,7 @@ Solver::Evaluated Solver::evaluateHessian(Problem& problem) {
 
 // The QP with the exact Hessian, shifted by delta I (delta relative to exactScale_)
 // until the QP's reduced Hessian factorises (HessianShift: IPOPT's inertia
-// correction schedule). nullptr when no shift up to HessianShift::kMaximum does:
+// correction schedule). nullptr when no shift up to Settings::maxHessianShift does:
 // the caller then uses the quasi-Newton model for this iteration.
 const QpResult* Solver::solveConvexified(const Evaluation& e, bool& relaxed, double& relaxation) {
   exactModel_ = true;
@@ -384,7 +384,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   const bool exact = settings_.hessian == HessianMode::Exact ||
                      (settings_.hessian == HessianMode::Automatic && problem.hasHessian());
   if (exact && !problem.hasHessian()) {
-    x_ = x0;
+    x_ = x0.cwiseMax(lower_).cwiseMin(upper_);
     current_.objective = 0.0;
     r.message.assign("Settings::hessian is Exact but the problem has no Hessian");
     finish(Status::NumericalFailure);

@@ -366,6 +366,17 @@ void hs074Family(X x, bool derivatives, Evaluation& e) {
   e.equalityJacobian.row(2) << 0.0, 0.0, -c43, 1000.0 * std::cos(x4 - 0.25) + c43;
 }
 
+// The Lagrangian's Hessian of HS74/75 (the inequalities are linear); (sin t)'' = -sin t.
+void hs074FamilyHessian(X x, double s, X lh, X, HessianOut H) {
+  const double x3 = x[2], x4 = x[3];
+  const double s34 = 1000.0 * std::sin(x3 - x4 - 0.25), s43 = 1000.0 * std::sin(x4 - x3 - 0.25);
+  H(0, 0) = 6e-6 * s * x[0];
+  H(1, 1) = 4e-6 * s * x[1];
+  H(2, 2) = -lh[0] * 1000.0 * std::sin(-x3 - 0.25) - lh[1] * (1000.0 * std::sin(x3 - 0.25) + s34) - lh[2] * s43;
+  H(3, 3) = -lh[0] * 1000.0 * std::sin(-x4 - 0.25) - lh[1] * s34 - lh[2] * (1000.0 * std::sin(x4 - 0.25) + s43);
+  H(3, 2) = lh[1] * s34 + lh[2] * s43;
+}
+
 template <int kHalfWidthThousandths>
 HsDefinition hs074FamilyDefinition(const char* name, double optimalObjective, std::vector<double> optimalPoint) {
   constexpr double a = kHalfWidthThousandths / 1000.0;
@@ -378,6 +389,7 @@ HsDefinition hs074FamilyDefinition(const char* name, double optimalObjective, st
   d.optimalPoint = std::move(optimalPoint);
   d.optimalPointAccuracy = 1e-6;
   d.evaluate = hs074Family<kHalfWidthThousandths>;
+  d.hessian = hs074FamilyHessian;
   return d;
 }
 
@@ -475,6 +487,16 @@ void addProductGradient(X x, double scale, Evaluation& e) {
   for (int i = 0; i < 5; ++i) e.objectiveGradient[i] += scale * productWithout(x, i);
 }
 
+// sigma times the Hessian of exp(p), p = x1 ... x5 (HS80, HS81):
+// exp(p) (grad p grad p' + p'').
+void addExpProductHessian(X x, double sigma, HessianOut H) {
+  const double w = sigma * std::exp(x.prod());
+  addProductHessian(x, w, H);
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j <= i; ++j) H(i, j) += w * productWithout(x, i) * productWithout(x, j);
+  }
+}
+
 const std::vector<double> kHs078Optimum = {-1.717143, 1.595709, 1.827247, -0.7636413, -0.7636450};
 
 HsDefinition hs078() {
@@ -547,13 +569,8 @@ HsDefinition hs080() {
     hs078Constraints(x, derivatives, e);
     if (derivatives) addProductGradient(x, p, e);
   };
-  // f = exp(p), p = x1 ... x5: f'' = exp(p) (grad p grad p' + p'').
   d.hessian = [](X x, double s, X lh, X, HessianOut H) {
-    const double w = s * std::exp(x.prod());
-    addProductHessian(x, w, H);
-    for (int i = 0; i < 5; ++i) {
-      for (int j = 0; j <= i; ++j) H(i, j) += w * productWithout(x, i) * productWithout(x, j);
-    }
+    addExpProductHessian(x, s, H);
     hs078ConstraintsHessian(x, lh, H);
   };
   return d;
@@ -577,6 +594,15 @@ HsDefinition hs081() {
     addProductGradient(x, p, e);
     e.objectiveGradient[0] -= r * 3.0 * x1 * x1;
     e.objectiveGradient[1] -= r * 3.0 * x2 * x2;
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    addExpProductHessian(x, s, H);
+    // -r^2 / 2 with r = x1^3 + x2^3 + 1: -(grad r grad r' + r r'').
+    const double x1 = x[0], x2 = x[1], r = x1 * x1 * x1 + x2 * x2 * x2 + 1.0;
+    H(0, 0) -= s * (9.0 * std::pow(x1, 4) + 6.0 * r * x1);
+    H(1, 0) -= s * 9.0 * x1 * x1 * x2 * x2;
+    H(1, 1) -= s * (9.0 * std::pow(x2, 4) + 6.0 * r * x2);
+    hs078ConstraintsHessian(x, lh, H);
   };
   return d;
 }
@@ -611,6 +637,19 @@ HsDefinition hs083() {
     e.inequalityJacobian.row(3) = -dc2;
     e.inequalityJacobian.row(4) = dc3;
     e.inequalityJacobian.row(5) = -dc3;
+  };
+  // Bilinear and square terms only: constant second derivatives; c1, c2, c3 each enter
+  // two rows (lower and upper side of their band) with opposite signs.
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    const double w1 = lg[0] - lg[1], w2 = lg[2] - lg[3], w3 = lg[4] - lg[5];
+    H(2, 2) = 2.0 * 5.3578547 * s + 2.0 * 0.0021813 * w2;
+    H(4, 0) = 0.8356891 * s;
+    H(4, 1) = 0.0056858 * w1 + 0.0071317 * w2;
+    H(3, 0) = 0.0006262 * w1;
+    H(4, 2) = -0.0022053 * w1 + 0.0047026 * w3;
+    H(1, 0) = 0.0029955 * w2;
+    H(2, 0) = 0.0012547 * w3;
+    H(3, 2) = 0.0019085 * w3;
   };
   return d;
 }
@@ -702,6 +741,18 @@ HsDefinition hs100() {
     e.inequalityJacobian.row(2) << -23.0, -2.0 * x2, 0.0, 0.0, 0.0, -12.0 * x6, 8.0;
     e.inequalityJacobian.row(3) << -8.0 * x1 + 3.0 * x2, -2.0 * x2 + 3.0 * x1, -4.0 * x3, 0.0, 0.0, -5.0, 11.0;
   };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    const double x2 = x[1], x3 = x[2], x5 = x[4], x7 = x[6];
+    H(0, 0) = 2.0 * s - 4.0 * lg[0] - 8.0 * lg[3];
+    H(1, 0) = 3.0 * lg[3];
+    H(1, 1) = 10.0 * s - 36.0 * lg[0] * x2 * x2 - 2.0 * lg[2] - 2.0 * lg[3];
+    H(2, 2) = 12.0 * s * x3 * x3 - 20.0 * lg[1] - 4.0 * lg[3];
+    H(3, 3) = 6.0 * s - 8.0 * lg[0];
+    H(4, 4) = 300.0 * s * std::pow(x5, 4);
+    H(5, 5) = 14.0 * s - 12.0 * lg[2];
+    H(6, 5) = -4.0 * s;
+    H(6, 6) = 12.0 * s * x7 * x7;
+  };
   return d;
 }
 
@@ -775,6 +826,16 @@ HsDefinition hs113() {
     J.row(5) << -(x1 - 8.0), -4.0 * (x2 - 4.0), 0.0, 0.0, -6.0 * x5, 1.0, 0.0, 0.0, 0.0, 0.0;
     J.row(6) << -2.0 * x1 + 2.0 * x2, -4.0 * (x2 - 2.0) + 2.0 * x1, 0.0, 0.0, -14.0, 6.0, 0.0, 0.0, 0.0, 0.0;
     J.row(7) << 3.0, -6.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -24.0 * (x9 - 8.0), 7.0;
+  };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    constexpr double objective[10] = {2.0, 2.0, 2.0, 8.0, 2.0, 4.0, 10.0, 14.0, 4.0, 2.0};
+    for (int i = 0; i < 10; ++i) H(i, i) = objective[i] * s;
+    H(1, 0) = s + 2.0 * lg[6];
+    H(0, 0) += -6.0 * lg[3] - 10.0 * lg[4] - lg[5] - 2.0 * lg[6];
+    H(1, 1) += -8.0 * lg[3] - 4.0 * lg[5] - 4.0 * lg[6];
+    H(2, 2) += -4.0 * lg[3] - 2.0 * lg[4];
+    H(4, 4) += -6.0 * lg[5];
+    H(8, 8) += -24.0 * lg[7];
   };
   return d;
 }
