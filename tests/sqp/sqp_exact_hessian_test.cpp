@@ -51,8 +51,8 @@ TEST(SqpExactHessian, SameOptimaInFewerIterationsOnTheHsSet) {
     exactIterations += r.iterations;
     quasiNewtonIterations += q.iterations;
   }
-  EXPECT_GE(problems, 60);
-  // Measured: 502 against 829 (sqp/README.md).
+  EXPECT_GE(problems, 75);
+  // Measured: 570 against 967 on 77 problems (sqp/README.md).
   EXPECT_LT(exactIterations, 0.7 * quasiNewtonIterations)
       << exactIterations << " exact-Hessian iterations, " << quasiNewtonIterations << " quasi-Newton";
 }
