@@ -1,4 +1,4 @@
-// Hock-Schittkowski problems 60-113, as published in the 1981 book.
+// Hock-Schittkowski problems 56-113, as published in the 1981 book.
 // Book convention: inequalities g(x) >= 0; HsProblem negates them.
 #include <array>
 #include <cmath>
