@@ -1,6 +1,8 @@
-// Hock-Schittkowski problems 60-113, as published in the 1981 book.
+// Hock-Schittkowski problems 56-113, as published in the 1981 book.
 // Book convention: inequalities g(x) >= 0; HsProblem negates them.
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "hs_problems.hpp"
@@ -11,6 +13,52 @@ namespace {
 
 using X = const Eigen::Ref<const Vector>&;
 const double sqrt2 = std::sqrt(2.0);
+
+// H += w v v' (lower triangle), for the Hessians of functions of linear forms.
+void addOuter(HessianOut H, double w, const std::array<double, 3>& v) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j <= i; ++j) H(i, j) += w * v[i] * v[j];
+  }
+}
+
+// Bounds x >= 0 as in Vanderbei's AMPL transcription (hs56.mod); the last four
+// components of the optimum are determined only up to the periodicity of sin^2.
+HsDefinition hs056() {
+  HsDefinition d = newDefinition("HS056", {7, 4, 0});
+  const double a = std::asin(std::sqrt(1.0 / 4.2)), b = std::asin(std::sqrt(5.0 / 7.2));
+  d.start = {1, 1, 1, a, a, a, b};
+  d.lower = std::vector<double>(7, 0.0);
+  d.startObjective = -1;
+  d.optimalObjective = -3.456;
+  d.optimalPoint = {2.4, 1.2, 1.2, std::asin(std::sqrt(4.0 / 7.0)), std::asin(std::sqrt(2.0 / 7.0)),
+                    std::asin(std::sqrt(2.0 / 7.0)), std::numbers::pi / 2.0};
+  d.optimalPointAccuracy = 1e-12;
+  // h_i = x_i - 4.2 sin^2 x_{i+3} (i = 1..3), h4 = x1 + 2 x2 + 2 x3 - 7.2 sin^2 x7;
+  // d/dt sin^2 t = sin 2t, d^2/dt^2 sin^2 t = 2 cos 2t.
+  d.evaluate = [](X x, bool derivatives, Evaluation& e) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2];
+    auto sine2 = [&](int i) { return std::pow(std::sin(x[i]), 2); };
+    e.objective = -x1 * x2 * x3;
+    e.equalities << x1 - 4.2 * sine2(3), x2 - 4.2 * sine2(4), x3 - 4.2 * sine2(5),
+        x1 + 2.0 * x2 + 2.0 * x3 - 7.2 * sine2(6);
+    if (!derivatives) return;
+    e.objectiveGradient.head<3>() << -x2 * x3, -x1 * x3, -x1 * x2;
+    for (int i = 0; i < 3; ++i) {
+      e.equalityJacobian(i, i) = 1.0;
+      e.equalityJacobian(i, 3 + i) = -4.2 * std::sin(2.0 * x[3 + i]);
+    }
+    e.equalityJacobian.row(3).head<3>() << 1.0, 2.0, 2.0;
+    e.equalityJacobian(3, 6) = -7.2 * std::sin(2.0 * x[6]);
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    H(1, 0) = -s * x[2];
+    H(2, 0) = -s * x[1];
+    H(2, 1) = -s * x[0];
+    for (int i = 0; i < 3; ++i) H(3 + i, 3 + i) = -8.4 * lh[i] * std::cos(2.0 * x[3 + i]);
+    H(6, 6) = -14.4 * lh[3] * std::cos(2.0 * x[6]);
+  };
+  return d;
+}
 
 HsDefinition hs060() {
   HsDefinition d = newDefinition("HS060", {3, 1, 0});
@@ -30,6 +78,15 @@ HsDefinition hs060() {
     e.objectiveGradient << 2.0 * (x1 - 1.0) + 2.0 * (x1 - x2), -2.0 * (x1 - x2) + d23, -d23;
     e.equalityJacobian.row(0) << 1.0 + x2 * x2, 2.0 * x1 * x2, 4.0 * std::pow(x3, 3);
   };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2];
+    const double q = 12.0 * s * (x2 - x3) * (x2 - x3);
+    H(0, 0) = 4.0 * s;
+    H(1, 0) = -2.0 * s + 2.0 * lh[0] * x2;
+    H(1, 1) = 2.0 * s + q + 2.0 * lh[0] * x1;
+    H(2, 1) = -q;
+    H(2, 2) = q + 12.0 * lh[0] * x3 * x3;
+  };
   return d;
 }
 
@@ -48,6 +105,11 @@ HsDefinition hs061() {
     e.objectiveGradient << 8.0 * x1 - 33.0, 4.0 * x2 + 16.0, 4.0 * x3 - 24.0;
     e.equalityJacobian.row(0) << 3.0, -4.0 * x2, 0.0;
     e.equalityJacobian.row(1) << 4.0, 0.0, -2.0 * x3;
+  };
+  d.hessian = [](X, double s, X lh, X, HessianOut H) {
+    H(0, 0) = 8.0 * s;
+    H(1, 1) = 4.0 * s - 4.0 * lh[0];
+    H(2, 2) = 4.0 * s - 2.0 * lh[1];
   };
   return d;
 }
@@ -74,6 +136,17 @@ HsDefinition hs062() {
         k * (t1 + t2 + 290.0 * (1.0 / g - 0.13 / h));
     e.equalityJacobian.row(0) << 1.0, 1.0, 1.0;
   };
+  // f = k sum w (log u - log v) over linear u, v: grad^2 log u = -grad u grad u' / u^2.
+  d.hessian = [](X x, double s, X, X, HessianOut H) {
+    const double x1 = x[0], x2 = x[1], x3 = x[2];
+    const double k = -32.174 * s;
+    addOuter(H, -k * 255.0 / std::pow(x1 + x2 + x3 + 0.03, 2), {1.0, 1.0, 1.0});
+    addOuter(H, k * 255.0 / std::pow(0.09 * x1 + x2 + x3 + 0.03, 2), {0.09, 1.0, 1.0});
+    addOuter(H, -k * 280.0 / std::pow(x2 + x3 + 0.03, 2), {0.0, 1.0, 1.0});
+    addOuter(H, k * 280.0 / std::pow(0.07 * x2 + x3 + 0.03, 2), {0.0, 0.07, 1.0});
+    addOuter(H, -k * 290.0 / std::pow(x3 + 0.03, 2), {0.0, 0.0, 1.0});
+    addOuter(H, k * 290.0 / std::pow(0.13 * x3 + 0.03, 2), {0.0, 0.0, 0.13});
+  };
   return d;
 }
 
@@ -94,6 +167,12 @@ HsDefinition hs063() {
     e.equalityJacobian.row(0) << 8.0, 14.0, 7.0;
     e.equalityJacobian.row(1) << 2.0 * x1, 2.0 * x2, 2.0 * x3;
   };
+  d.hessian = [](X, double s, X lh, X, HessianOut H) {
+    H(0, 0) = -2.0 * s + 2.0 * lh[1];
+    H(1, 0) = H(2, 0) = -s;
+    H(1, 1) = -4.0 * s + 2.0 * lh[1];
+    H(2, 2) = -2.0 * s + 2.0 * lh[1];
+  };
   return d;
 }
 
@@ -112,6 +191,12 @@ HsDefinition hs064() {
     if (!derivatives) return;
     e.objectiveGradient << 5.0 - 50000.0 / (x1 * x1), 20.0 - 72000.0 / (x2 * x2), 10.0 - 144000.0 / (x3 * x3);
     e.inequalityJacobian.row(0) << 4.0 / (x1 * x1), 32.0 / (x2 * x2), 120.0 / (x3 * x3);
+  };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    const double c1 = 1.0 / std::pow(x[0], 3), c2 = 1.0 / std::pow(x[1], 3), c3 = 1.0 / std::pow(x[2], 3);
+    H(0, 0) = (100000.0 * s - 8.0 * lg[0]) * c1;
+    H(1, 1) = (144000.0 * s - 64.0 * lg[0]) * c2;
+    H(2, 2) = (288000.0 * s - 240.0 * lg[0]) * c3;
   };
   return d;
 }
@@ -135,6 +220,11 @@ HsDefinition hs065() {
     e.objectiveGradient << 2.0 * (x1 - x2) + 2.0 * s / 9.0, -2.0 * (x1 - x2) + 2.0 * s / 9.0, 2.0 * (x3 - 5.0);
     e.inequalityJacobian.row(0) << -2.0 * x1, -2.0 * x2, -2.0 * x3;
   };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    H(0, 0) = H(1, 1) = s * (2.0 + 2.0 / 9.0) - 2.0 * lg[0];
+    H(1, 0) = s * (-2.0 + 2.0 / 9.0);
+    H(2, 2) = 2.0 * s - 2.0 * lg[0];
+  };
   return d;
 }
 
@@ -149,6 +239,7 @@ HsDefinition hs066() {
     exponentialChainConstraints(x, derivatives, e);
     if (derivatives) e.objectiveGradient << -0.8, 0.0, 0.2;
   };
+  d.hessian = [](X x, double, X, X lg, HessianOut H) { exponentialChainHessian(x, lg, H); };
   return d;
 }
 
@@ -172,8 +263,8 @@ HsDefinition hs071() {
     e.equalityJacobian.row(0) << 2.0 * x1, 2.0 * x2, 2.0 * x3, 2.0 * x4;
     e.inequalityJacobian.row(0) << x2 * x3 * x4, x1 * x3 * x4, x1 * x2 * x4, x1 * x2 * x3;
   };
-  // sigma f'' + lambdaH h'' + lambdaG g'', lower and upper triangles both filled.
-  d.hessian = [](X x, double sigma, X lambdaH, X lambdaG, Eigen::Ref<Eigen::MatrixXd> H) {
+  // sigma f'' + lambdaH h'' + lambdaG g''.
+  d.hessian = [](X x, double sigma, X lambdaH, X lambdaG, HessianOut H) {
     const double x1 = x[0], x2 = x[1], x3 = x[2], x4 = x[3];
     const double lh = lambdaH[0], lg = lambdaG[0];
     H(0, 0) = sigma * 2.0 * x4 + 2.0 * lh;
@@ -186,7 +277,6 @@ HsDefinition hs071() {
     H(2, 1) = lg * x1 * x4;
     H(3, 1) = sigma * x1 + lg * x1 * x3;
     H(3, 2) = sigma * x1 + lg * x1 * x2;
-    H.triangularView<Eigen::StrictlyUpper>() = H.transpose().triangularView<Eigen::StrictlyUpper>();
   };
   return d;
 }
@@ -210,6 +300,10 @@ HsDefinition hs072() {
     const double q1 = 1.0 / (x1 * x1), q2 = 1.0 / (x2 * x2), q3 = 1.0 / (x3 * x3), q4 = 1.0 / (x4 * x4);
     e.inequalityJacobian.row(0) << 4.0 * q1, 2.25 * q2, q3, 0.25 * q4;
     e.inequalityJacobian.row(1) << 0.16 * q1, 0.36 * q2, 0.64 * q3, 0.64 * q4;
+  };
+  d.hessian = [](X x, double, X, X lg, HessianOut H) {
+    constexpr double a[4] = {4.0, 2.25, 1.0, 0.25}, b[4] = {0.16, 0.36, 0.64, 0.64};
+    for (int i = 0; i < 4; ++i) H(i, i) = -2.0 * (lg[0] * a[i] + lg[1] * b[i]) / std::pow(x[i], 3);
   };
   return d;
 }
@@ -237,6 +331,18 @@ HsDefinition hs073() {
     e.inequalityJacobian.row(1) << 12.0 - k * 0.28 * x1, 11.9 - k * 0.19 * x2, 41.8 - k * 20.5 * x3,
         52.1 - k * 0.62 * x4;
   };
+  // g2 = linear - 1.645 sqrt(q), q = sum a_i x_i^2:
+  // grad^2 sqrt(q) = diag(a) / sqrt(q) - (a x)(a x)' / q^(3/2).
+  d.hessian = [](X x, double, X, X lg, HessianOut H) {
+    constexpr double a[4] = {0.28, 0.19, 20.5, 0.62};
+    double q = 0.0;
+    for (int i = 0; i < 4; ++i) q += a[i] * x[i] * x[i];
+    const double root = std::sqrt(q), w = -1.645 * lg[1];
+    for (int i = 0; i < 4; ++i) {
+      H(i, i) = w * a[i] / root;
+      for (int j = 0; j <= i; ++j) H(i, j) -= w * a[i] * x[i] * a[j] * x[j] / (q * root);
+    }
+  };
   return d;
 }
 
@@ -260,6 +366,17 @@ void hs074Family(X x, bool derivatives, Evaluation& e) {
   e.equalityJacobian.row(2) << 0.0, 0.0, -c43, 1000.0 * std::cos(x4 - 0.25) + c43;
 }
 
+// The Lagrangian's Hessian of HS74/75 (the inequalities are linear); (sin t)'' = -sin t.
+void hs074FamilyHessian(X x, double s, X lh, X, HessianOut H) {
+  const double x3 = x[2], x4 = x[3];
+  const double s34 = 1000.0 * std::sin(x3 - x4 - 0.25), s43 = 1000.0 * std::sin(x4 - x3 - 0.25);
+  H(0, 0) = 6e-6 * s * x[0];
+  H(1, 1) = 4e-6 * s * x[1];
+  H(2, 2) = -lh[0] * 1000.0 * std::sin(-x3 - 0.25) - lh[1] * (1000.0 * std::sin(x3 - 0.25) + s34) - lh[2] * s43;
+  H(3, 3) = -lh[0] * 1000.0 * std::sin(-x4 - 0.25) - lh[1] * s34 - lh[2] * (1000.0 * std::sin(x4 - 0.25) + s43);
+  H(3, 2) = lh[1] * s34 + lh[2] * s43;
+}
+
 template <int kHalfWidthThousandths>
 HsDefinition hs074FamilyDefinition(const char* name, double optimalObjective, std::vector<double> optimalPoint) {
   constexpr double a = kHalfWidthThousandths / 1000.0;
@@ -272,6 +389,7 @@ HsDefinition hs074FamilyDefinition(const char* name, double optimalObjective, st
   d.optimalPoint = std::move(optimalPoint);
   d.optimalPointAccuracy = 1e-6;
   d.evaluate = hs074Family<kHalfWidthThousandths>;
+  d.hessian = hs074FamilyHessian;
   return d;
 }
 
@@ -301,6 +419,12 @@ HsDefinition hs076() {
     e.inequalityJacobian.row(1) << -3.0, -1.0, -2.0, 1.0;
     e.inequalityJacobian.row(2) << 0.0, 1.0, 4.0, 0.0;
   };
+  d.hessian = [](X, double s, X, X, HessianOut H) {
+    H(0, 0) = H(2, 2) = 2.0 * s;
+    H(1, 1) = H(3, 3) = s;
+    H(2, 0) = -s;
+    H(3, 2) = s;
+  };
   return d;
 }
 
@@ -323,6 +447,10 @@ HsDefinition hs077() {
     e.equalityJacobian.row(0) << 2.0 * x1 * x4, 0.0, 0.0, x1 * x1 + c, -c;
     e.equalityJacobian.row(1) << 0.0, 1.0, 4.0 * std::pow(x3, 3) * x4 * x4, 2.0 * std::pow(x3, 4) * x4, 0.0;
   };
+  d.hessian = [](X x, double s, X lh, X lg, HessianOut H) {
+    hs046Hessian(x, s, lh, lg, H);
+    H(0, 0) += 2.0 * s;
+  };
   return d;
 }
 
@@ -336,14 +464,36 @@ void hs078Constraints(X x, bool derivatives, Evaluation& e) {
   e.equalityJacobian.row(2) << 3.0 * x1 * x1, 3.0 * x2 * x2, 0.0, 0.0, 0.0;
 }
 
+// The constraints' part of the Lagrangian Hessian of HS78, HS80 and HS81.
+void hs078ConstraintsHessian(X x, X lh, HessianOut H) {
+  for (int i = 0; i < 5; ++i) H(i, i) += 2.0 * lh[0];
+  H(2, 1) += lh[1];
+  H(4, 3) += -5.0 * lh[1];
+  H(0, 0) += 6.0 * lh[2] * x[0];
+  H(1, 1) += 6.0 * lh[2] * x[1];
+}
+
+// The product of every x_j but x_i (and x_k): the derivatives of x1 ... xn.
+double productWithout(X x, int i, int k = -1) {
+  double product = 1.0;
+  for (int j = 0; j < x.size(); ++j) {
+    if (j != i && j != k) product *= x[j];
+  }
+  return product;
+}
+
 // Gradient of x1 x2 x3 x4 x5 scaled by `scale`, added to the objective gradient.
 void addProductGradient(X x, double scale, Evaluation& e) {
+  for (int i = 0; i < 5; ++i) e.objectiveGradient[i] += scale * productWithout(x, i);
+}
+
+// sigma times the Hessian of exp(p), p = x1 ... x5 (HS80, HS81):
+// exp(p) (grad p grad p' + p'').
+void addExpProductHessian(X x, double sigma, HessianOut H) {
+  const double w = sigma * std::exp(x.prod());
+  addProductHessian(x, w, H);
   for (int i = 0; i < 5; ++i) {
-    double others = 1.0;
-    for (int j = 0; j < 5; ++j) {
-      if (j != i) others *= x[j];
-    }
-    e.objectiveGradient[i] += scale * others;
+    for (int j = 0; j <= i; ++j) H(i, j) += w * productWithout(x, i) * productWithout(x, j);
   }
 }
 
@@ -360,6 +510,10 @@ HsDefinition hs078() {
     e.objective = x.prod();
     hs078Constraints(x, derivatives, e);
     if (derivatives) addProductGradient(x, 1.0, e);
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    addProductHessian(x, s, H);
+    hs078ConstraintsHessian(x, lh, H);
   };
   return d;
 }
@@ -385,6 +539,18 @@ HsDefinition hs079() {
     e.equalityJacobian.row(1) << 0.0, 1.0, -2.0 * x3, 1.0, 0.0;
     e.equalityJacobian.row(2) << x5, 0.0, 0.0, 0.0, x1;
   };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    const double q34 = 12.0 * s * std::pow(x[2] - x[3], 2), q45 = 12.0 * s * std::pow(x[3] - x[4], 2);
+    H(0, 0) = 4.0 * s;
+    H(1, 0) = H(2, 1) = -2.0 * s;
+    H(1, 1) = 4.0 * s + 2.0 * lh[0];
+    H(2, 2) = 2.0 * s + q34 + 6.0 * lh[0] * x[2] - 2.0 * lh[1];
+    H(3, 2) = -q34;
+    H(3, 3) = q34 + q45;
+    H(4, 3) = -q45;
+    H(4, 4) = q45;
+    H(4, 0) = lh[2];
+  };
   return d;
 }
 
@@ -402,6 +568,10 @@ HsDefinition hs080() {
     e.objective = p;
     hs078Constraints(x, derivatives, e);
     if (derivatives) addProductGradient(x, p, e);
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    addExpProductHessian(x, s, H);
+    hs078ConstraintsHessian(x, lh, H);
   };
   return d;
 }
@@ -424,6 +594,15 @@ HsDefinition hs081() {
     addProductGradient(x, p, e);
     e.objectiveGradient[0] -= r * 3.0 * x1 * x1;
     e.objectiveGradient[1] -= r * 3.0 * x2 * x2;
+  };
+  d.hessian = [](X x, double s, X lh, X, HessianOut H) {
+    addExpProductHessian(x, s, H);
+    // -r^2 / 2 with r = x1^3 + x2^3 + 1: -(grad r grad r' + r r'').
+    const double x1 = x[0], x2 = x[1], r = x1 * x1 * x1 + x2 * x2 * x2 + 1.0;
+    H(0, 0) -= s * (9.0 * std::pow(x1, 4) + 6.0 * r * x1);
+    H(1, 0) -= s * 9.0 * x1 * x1 * x2 * x2;
+    H(1, 1) -= s * (9.0 * std::pow(x2, 4) + 6.0 * r * x2);
+    hs078ConstraintsHessian(x, lh, H);
   };
   return d;
 }
@@ -459,6 +638,83 @@ HsDefinition hs083() {
     e.inequalityJacobian.row(4) = dc3;
     e.inequalityJacobian.row(5) = -dc3;
   };
+  // Bilinear and square terms only: constant second derivatives; c1, c2, c3 each enter
+  // two rows (lower and upper side of their band) with opposite signs.
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    const double w1 = lg[0] - lg[1], w2 = lg[2] - lg[3], w3 = lg[4] - lg[5];
+    H(2, 2) = 2.0 * 5.3578547 * s + 2.0 * 0.0021813 * w2;
+    H(4, 0) = 0.8356891 * s;
+    H(4, 1) = 0.0056858 * w1 + 0.0071317 * w2;
+    H(3, 0) = 0.0006262 * w1;
+    H(4, 2) = -0.0022053 * w1 + 0.0047026 * w3;
+    H(1, 0) = 0.0029955 * w2;
+    H(2, 0) = 0.0012547 * w3;
+    H(3, 2) = 0.0019085 * w3;
+  };
+  return d;
+}
+
+// HS95-98: linear cost, four bilinear constraints g_i(x) >= b_i, 0 <= x <= u; the four
+// problems differ only in b.
+void hs095Family(const std::array<double, 4>& b, X x, bool derivatives, Evaluation& e) {
+  const double x1 = x[0], x2 = x[1], x3 = x[2], x4 = x[3], x5 = x[4], x6 = x[5];
+  e.objective = 4.3 * x1 + 31.8 * x2 + 63.3 * x3 + 15.8 * x4 + 68.5 * x5 + 4.7 * x6;
+  e.inequalities << 17.1 * x1 + 38.2 * x2 + 204.2 * x3 + 212.3 * x4 + 623.4 * x5 + 1495.5 * x6 - 169.0 * x1 * x3 -
+                        3580.0 * x3 * x5 - 3810.0 * x4 * x5 - 18500.0 * x4 * x6 - 24300.0 * x5 * x6 - b[0],
+      17.9 * x1 + 36.8 * x2 + 113.9 * x3 + 169.7 * x4 + 337.8 * x5 + 1385.2 * x6 - 139.0 * x1 * x3 -
+          2450.0 * x4 * x5 - 16600.0 * x4 * x6 - 17200.0 * x5 * x6 - b[1],
+      -273.0 * x2 - 70.0 * x4 - 819.0 * x5 + 26000.0 * x4 * x5 - b[2],
+      159.9 * x1 - 311.0 * x2 + 587.0 * x4 + 391.0 * x5 + 2198.0 * x6 - 14000.0 * x1 * x6 - b[3];
+  if (!derivatives) return;
+  e.objectiveGradient << 4.3, 31.8, 63.3, 15.8, 68.5, 4.7;
+  e.inequalityJacobian.row(0) << 17.1 - 169.0 * x3, 38.2, 204.2 - 169.0 * x1 - 3580.0 * x5,
+      212.3 - 3810.0 * x5 - 18500.0 * x6, 623.4 - 3580.0 * x3 - 3810.0 * x4 - 24300.0 * x6,
+      1495.5 - 18500.0 * x4 - 24300.0 * x5;
+  e.inequalityJacobian.row(1) << 17.9 - 139.0 * x3, 36.8, 113.9 - 139.0 * x1, 169.7 - 2450.0 * x5 - 16600.0 * x6,
+      337.8 - 2450.0 * x4 - 17200.0 * x6, 1385.2 - 16600.0 * x4 - 17200.0 * x5;
+  e.inequalityJacobian.row(2) << 0.0, -273.0, 0.0, -70.0 + 26000.0 * x5, -819.0 + 26000.0 * x4, 0.0;
+  e.inequalityJacobian.row(3) << 159.9 - 14000.0 * x6, -311.0, 0.0, 587.0, 391.0, 2198.0 - 14000.0 * x1;
+}
+
+// The Lagrangian's Hessian is constant in x (bilinear constraints, linear cost).
+void hs095FamilyHessian(X, double, X, X lg, HessianOut H) {
+  H(2, 0) = -169.0 * lg[0] - 139.0 * lg[1];
+  H(4, 2) = -3580.0 * lg[0];
+  H(4, 3) = -3810.0 * lg[0] - 2450.0 * lg[1] + 26000.0 * lg[2];
+  H(5, 3) = -18500.0 * lg[0] - 16600.0 * lg[1];
+  H(5, 4) = -24300.0 * lg[0] - 17200.0 * lg[1];
+  H(5, 0) = -14000.0 * lg[3];
+}
+
+template <int kProblem>
+HsDefinition hs095FamilyDefinition() {
+  // Right-hand sides b of HS95, 96, 97, 98.
+  static constexpr std::array<std::array<double, 4>, 4> kRightHandSides = {{{4.97, -1.88, -29.08, -78.02},
+                                                                          {4.97, -1.88, -69.08, -118.02},
+                                                                          {32.97, 25.12, -29.08, -78.02},
+                                                                          {32.97, 25.12, -124.08, -173.02}}};
+  HsDefinition d = newDefinition("HS0" + std::to_string(95 + kProblem), {6, 0, 4});
+  d.start = std::vector<double>(6, 0.0);
+  d.lower = std::vector<double>(6, 0.0);
+  d.upper = {0.31, 0.046, 0.068, 0.042, 0.028, 0.0134};
+  d.startObjective = 0;
+  if (kProblem < 2) {
+    // Book: f* = 0.015619514, x* = (0, 0, 0, 0, 0, 0.00332331); with only g1 active,
+    // x6 = 4.97 / 1495.5 and f* = 4.7 x6 (the printed f* is off in its eighth digit).
+    d.optimalPoint = {0, 0, 0, 0, 0, 4.97 / 1495.5};
+    d.optimalObjective = 4.7 * 4.97 / 1495.5;
+  } else {
+    // Book: f* = 3.1358091, x* = (0.268564, 0, 0, 0, 0.028, 0.0134): x5, x6 on their
+    // upper bounds, x1 from the active g1.
+    const double x1 = (32.97 - 623.4 * 0.028 - 1495.5 * 0.0134 + 24300.0 * 0.028 * 0.0134) / 17.1;
+    d.optimalPoint = {x1, 0, 0, 0, 0.028, 0.0134};
+    d.optimalObjective = 4.3 * x1 + 68.5 * 0.028 + 4.7 * 0.0134;
+  }
+  d.optimalPointAccuracy = 1e-12;
+  d.evaluate = [](X x, bool derivatives, Evaluation& e) {
+    hs095Family(kRightHandSides[kProblem], x, derivatives, e);
+  };
+  d.hessian = hs095FamilyHessian;
   return d;
 }
 
@@ -484,6 +740,18 @@ HsDefinition hs100() {
     e.inequalityJacobian.row(1) << -7.0, -3.0, -20.0 * x3, -1.0, 1.0, 0.0, 0.0;
     e.inequalityJacobian.row(2) << -23.0, -2.0 * x2, 0.0, 0.0, 0.0, -12.0 * x6, 8.0;
     e.inequalityJacobian.row(3) << -8.0 * x1 + 3.0 * x2, -2.0 * x2 + 3.0 * x1, -4.0 * x3, 0.0, 0.0, -5.0, 11.0;
+  };
+  d.hessian = [](X x, double s, X, X lg, HessianOut H) {
+    const double x2 = x[1], x3 = x[2], x5 = x[4], x7 = x[6];
+    H(0, 0) = 2.0 * s - 4.0 * lg[0] - 8.0 * lg[3];
+    H(1, 0) = 3.0 * lg[3];
+    H(1, 1) = 10.0 * s - 36.0 * lg[0] * x2 * x2 - 2.0 * lg[2] - 2.0 * lg[3];
+    H(2, 2) = 12.0 * s * x3 * x3 - 20.0 * lg[1] - 4.0 * lg[3];
+    H(3, 3) = 6.0 * s - 8.0 * lg[0];
+    H(4, 4) = 300.0 * s * std::pow(x5, 4);
+    H(5, 5) = 14.0 * s - 12.0 * lg[2];
+    H(6, 5) = -4.0 * s;
+    H(6, 6) = 12.0 * s * x7 * x7;
   };
   return d;
 }
@@ -559,14 +827,32 @@ HsDefinition hs113() {
     J.row(6) << -2.0 * x1 + 2.0 * x2, -4.0 * (x2 - 2.0) + 2.0 * x1, 0.0, 0.0, -14.0, 6.0, 0.0, 0.0, 0.0, 0.0;
     J.row(7) << 3.0, -6.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -24.0 * (x9 - 8.0), 7.0;
   };
+  d.hessian = [](X, double s, X, X lg, HessianOut H) {
+    constexpr double objective[10] = {2.0, 2.0, 2.0, 8.0, 2.0, 4.0, 10.0, 14.0, 4.0, 2.0};
+    for (int i = 0; i < 10; ++i) H(i, i) = objective[i] * s;
+    H(1, 0) = s + 2.0 * lg[6];
+    H(0, 0) += -6.0 * lg[3] - 10.0 * lg[4] - lg[5] - 2.0 * lg[6];
+    H(1, 1) += -8.0 * lg[3] - 4.0 * lg[5] - 4.0 * lg[6];
+    H(2, 2) += -4.0 * lg[3] - 2.0 * lg[4];
+    H(4, 4) += -6.0 * lg[5];
+    H(8, 8) += -24.0 * lg[7];
+  };
   return d;
 }
 
 }  // namespace
 
+void addProductHessian(X x, double scale, HessianOut H) {
+  for (int i = 0; i < x.size(); ++i) {
+    for (int j = 0; j < i; ++j) H(i, j) += scale * productWithout(x, i, j);
+  }
+}
+
 void appendProblems056To119(std::vector<HsDefinition>& out) {
-  for (auto make : {hs060, hs061, hs062, hs063, hs064, hs065, hs066, hs071, hs072, hs073, hs074, hs075, hs076,
-                    hs077, hs078, hs079, hs080, hs081, hs083, hs100, hs104, hs113}) {
+  for (auto make : {hs056, hs060, hs061, hs062, hs063, hs064, hs065, hs066, hs071, hs072, hs073, hs074, hs075,
+                    hs076, hs077, hs078, hs079, hs080, hs081, hs083, hs095FamilyDefinition<0>,
+                    hs095FamilyDefinition<1>, hs095FamilyDefinition<2>, hs095FamilyDefinition<3>, hs100, hs104,
+                    hs113}) {
     out.push_back(make());
   }
 }
