@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_check.hpp"
@@ -64,7 +65,9 @@ TEST_P(ShippedScenario, PlansAndEveryNodeVerifies) {
   // -march the floating-point rounding (no FMA) takes the search down another path.
   // The Release build plans and verifies it; the sanitizers cover the same code
   // through the shorter scenarios.
-  if (GetParam() == std::string("under_table")) GTEST_SKIP() << "Release-build only";
+  if (GetParam() == std::string("under_table") || GetParam() == std::string("sit_glass")) {
+    GTEST_SKIP() << "Release-build only";
+  }
 #endif
   Scenario s = scenario(GetParam());
   // The search is deterministic: bound it by nodes, not by the speed of the build
@@ -79,13 +82,19 @@ TEST_P(ShippedScenario, PlansAndEveryNodeVerifies) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::Values("walk_flat", "stairs", "under_table"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::Values("walk_flat", "stairs", "under_table", "sit_glass"));
 
-TEST(ContactPlanner, SamePlanForOneAndTwoThreads) {
-  Scenario one = scenario("default");
+// Two threads speculate (start the sons of the probable next father early); the plan
+// and the search must not change.
+class ThreadCount : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
+  Scenario one = scenario(GetParam());
   one.planner.threads = 1;
-  Scenario two = scenario("default");
+  one.planner.maxSeconds = 1e6;
+  Scenario two = scenario(GetParam());
   two.planner.threads = 2;
+  two.planner.maxSeconds = 1e6;
   const Plan a = planContacts(one);
   const Plan b = planContacts(two);
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
@@ -95,7 +104,12 @@ TEST(ContactPlanner, SamePlanForOneAndTwoThreads) {
     EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
     EXPECT_EQ((a.nodes[i].q - b.nodes[i].q).cwiseAbs().maxCoeff(), 0.0) << "node " << i;
   }
+  EXPECT_EQ(a.statistics.speculativeGenerations, 0);
+  std::printf("%s: %d speculation hits, %d speculative generations\n", GetParam().c_str(),
+              b.statistics.speculationHits, b.statistics.speculativeGenerations);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ThreadCount, ::testing::Values("default", "stairs"));
 
 TEST(ContactPlanner, HonoursTheNodeLimit) {
   Scenario s = scenario("default");
