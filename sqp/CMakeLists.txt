@@ -13,3 +13,9 @@ stance_add_module(sqp
     src/report.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS SuiteSparse::ldl SuiteSparse::camd SuiteSparse::suitesparseconfig)
+
+# GCC turns the column-wise zeroing inside Eigen's products on sub-blocks into one
+# memset call per column (about 150 per factorisation); inline stores are cheaper here.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/qp_null_space.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)
+endif()

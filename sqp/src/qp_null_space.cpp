@@ -35,6 +35,8 @@ void QpNullSpace::reserve(int variables, int equalities) {
   wyProduct_.setZero(std::max(me_, 1), n_);
   upper_.setZero(n_, n_);
   hz_.setZero(n_, n_);
+  initialJ_.setZero(n_, n_);
+  reusable_ = false;
   symmetricHessian_.setZero(n_, n_);
   reduced_.setZero(n_, n_);
   d_.setZero(n_);
@@ -75,10 +77,34 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
                                             const Eigen::Ref<const RowMatrix>& equalityRows,
                                             const Eigen::Ref<const Vector>& equalityValues,
                                             Vector& xEqualities) {
+  reusable_ = false;
   q_ = 0;
+  factorEqualityRows(equalityRows);
+  Outcome outcome = particularSolution(equalityRows, equalityValues, xEqualities);
+  if (outcome == Outcome::Ok) outcome = factorReducedHessian(hessian);
+  if (outcome != Outcome::Ok) return outcome;
+  reusable_ = true;
+  return equalityMinimiser(gradient, xEqualities);
+}
+
+QpNullSpace::Outcome QpNullSpace::refactorize(const Eigen::Ref<const Vector>& gradient,
+                                              const Eigen::Ref<const RowMatrix>& equalityRows,
+                                              const Eigen::Ref<const Vector>& equalityValues,
+                                              Vector& xEqualities) {
+  if (!reusable_) return Outcome::NumericalFailure;
+  q_ = 0;
+  // Undo the active set's rotations: any rotation of J gives the same M = JJ', but
+  // the unrotated J makes the result bit-identical to a fresh factorize().
+  j_.leftCols(r_) = initialJ_.leftCols(r_);
+  const Outcome outcome = particularSolution(equalityRows, equalityValues, xEqualities);
+  return outcome == Outcome::Ok ? equalityMinimiser(gradient, xEqualities) : outcome;
+}
+
+// Householder QR of A_E' with column pivoting (largest remaining column first),
+// norms recomputed exactly at each step: me is small and this is rank revealing.
+void QpNullSpace::factorEqualityRows(const Eigen::Ref<const RowMatrix>& equalityRows) {
   rank_ = 0;
-  // Householder QR of A_E' with column pivoting (largest remaining column first),
-  // norms recomputed exactly at each step: me is small and this is rank revealing.
+  finiteRows_ = true;
   if (me_ > 0) qr_ = equalityRows.transpose();
   double largest = 0.0;
   for (int k = 0; k < std::min(n_, me_); ++k) {
@@ -95,7 +121,10 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
       largest = bestNorm;
       for (int c = 0; c < me_; ++c) pivot_[static_cast<std::size_t>(c)] = c;
     }
-    if (!std::isfinite(bestNorm)) return Outcome::NumericalFailure;
+    if (!std::isfinite(bestNorm)) {  // the particular solution reports it
+      finiteRows_ = false;
+      break;
+    }
     if (bestNorm <= kRankTolerance * kRankTolerance * largest || bestNorm == 0.0) break;
     if (best != k) {
       qr_.col(k).swap(qr_.col(best));
@@ -113,9 +142,13 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
     rank_ = k + 1;
   }
   r_ = n_ - rank_;
-  const int r = r_;
+}
 
-  // Particular solution x_p = Q [R11^-T (P'b)_1; 0] and its consistency.
+// x_p = Q [R11^-T (P'b)_1; 0] and the consistency of A_E x = b.
+QpNullSpace::Outcome QpNullSpace::particularSolution(const Eigen::Ref<const RowMatrix>& equalityRows,
+                                                     const Eigen::Ref<const Vector>& equalityValues,
+                                                     Vector& xEqualities) {
+  if (!finiteRows_) return Outcome::NumericalFailure;
   scratch_.setZero();
   for (int i = 0; i < rank_; ++i) {
     double value = equalityValues[pivot_[static_cast<std::size_t>(i)]];
@@ -131,7 +164,12 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
     if (!small_.head(me_).allFinite()) return Outcome::NumericalFailure;
     if (small_.head(me_).cwiseAbs().maxCoeff() > 1e-6 * bScale) return Outcome::Infeasible;
   }
+  return Outcome::Ok;
+}
 
+// Z, the reduced Hessian's Cholesky factor and J = Z L^-T (kept for refactorize()).
+QpNullSpace::Outcome QpNullSpace::factorReducedHessian(const Eigen::Ref<const Eigen::MatrixXd>& hessian) {
+  const int r = r_;
   // Z = Q[:, rank:] = Q [0; I] in compact WY form (Schreiber & Van Loan 1989):
   // Q = I - V T V' with V the unit lower-trapezoidal reflectors and T upper triangular
   // (LAPACK dlarft), so Z = [0; I] - V (T V2') with V2 = V[rank:, :] is one matrix
@@ -139,12 +177,13 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   auto z = j_.leftCols(r);
   auto v = wyVectors_.leftCols(rank_);
   auto t = wyFactor_.topLeftCorner(rank_, rank_);
-  v.setZero();
+  // V's strict upper triangle is never written: zero since reserve(). T's strict lower
+  // triangle is never read. (Zeroing them per column cost 125 memset calls per
+  // factorisation once GCC turned the column loops into calls.)
   for (int k = 0; k < rank_; ++k) {
     v(k, k) = 1.0;
     v.col(k).tail(n_ - k - 1) = qr_.col(k).tail(n_ - k - 1);
   }
-  t.setZero();
   for (int k = 0; k < rank_; ++k) {
     // T(0:k, k) = -tau_k T(0:k, 0:k) V(:, 0:k)' v_k
     auto product = small_.head(k);  // workspace: the triangular product must not alias
@@ -168,9 +207,11 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
     reduced = symmetricHessian_;  // Z = I: no products
   } else {
     hz_.leftCols(r).noalias() = symmetricHessian_ * z;
-    reduced.noalias() = z.transpose() * hz_.leftCols(r);
+    // Lower triangle only (what the Cholesky factorisation reads): half the product.
+    reduced.triangularView<Eigen::Lower>() = z.transpose() * hz_.leftCols(r);
   }
-  if (!reduced.allFinite()) return Outcome::NumericalFailure;
+  for (int c = 0; c < r; ++c)
+    if (!reduced.col(c).tail(r - c).allFinite()) return Outcome::NumericalFailure;
   const double scale = std::max(reduced.diagonal().cwiseAbs().maxCoeff(), 1e-300);
   {
     // In place, blocked (Eigen's LLT on a Ref); a pivot below 1e-14 of the
@@ -183,8 +224,13 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
   reduced.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(j_.leftCols(r));
 
   curvatureScale_ = r > 0 ? j_.leftCols(r).squaredNorm() / r : 1.0;
+  initialJ_.leftCols(r) = j_.leftCols(r);
+  return Outcome::Ok;
+}
 
-  // Equality-constrained minimiser x_E = x_p - J J'(H x_p + g).
+// Equality-constrained minimiser x_E = x_p - J J'(H x_p + g), x_p given in xEqualities.
+QpNullSpace::Outcome QpNullSpace::equalityMinimiser(const Eigen::Ref<const Vector>& gradient, Vector& xEqualities) {
+  const int r = r_;
   scratch_.noalias() = symmetricHessian_ * xEqualities;
   scratch_ += gradient;
   small_.head(r).noalias() = j_.leftCols(r).transpose() * scratch_;

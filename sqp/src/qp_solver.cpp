@@ -34,6 +34,7 @@ void QpSolver::setup(int variables, int equalities, int inequalities, const QpSe
   me_ = equalities;
   mi_ = inequalities;
   maxActive_ = n_;
+  factorized_ = false;
   nullSpaceFactor_.reserve(n_, me_);
   kkt_.reserve(n_, me_, settings_.kktBackend);
   rowInverseNorm_.setOnes(mi_);
@@ -340,7 +341,14 @@ const QpResult& QpSolver::solve(const QpProblem& problem, bool warmStart) {
   return result_;
 }
 
-void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace) {
+const QpResult& QpSolver::resolve(const QpProblem& problem, bool warmStart) {
+  // The null-space factors survive a solve (the range-space path refactorises).
+  if (!(nullSpace_ && factorized_)) return solve(problem, warmStart);
+  solveOnce(problem, warmStart, /*nullSpace=*/true, /*reuseFactors=*/true);
+  return result_;
+}
+
+void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace, bool reuseFactors) {
   problem_ = &problem;
   factorized_ = false;
   referenceValid_ = false;
@@ -364,18 +372,24 @@ void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpac
   rowUpper_ = problem.inequalityUpper;
   boundLower_ = problem.lowerBounds;
   boundUpper_ = problem.upperBounds;
-  if (mi_ > 0) rowInverseNorm_.noalias() = problem.inequalityRows.rowwise().norm();
+  if (mi_ > 0 && !reuseFactors) rowInverseNorm_.noalias() = problem.inequalityRows.rowwise().norm();
   // A non-finite row entry makes its norm non-finite.
   if (!rowInverseNorm_.allFinite() || rowLower_.hasNaN() || rowUpper_.hasNaN() || boundLower_.hasNaN() ||
       boundUpper_.hasNaN()) {
     finish(QpStatus::NumericalFailure);
     return;
   }
-  for (int i = 0; i < mi_; ++i) rowInverseNorm_[i] = rowInverseNorm_[i] > 0.0 ? 1.0 / rowInverseNorm_[i] : 1.0;
+  if (!reuseFactors) {
+    for (int i = 0; i < mi_; ++i) rowInverseNorm_[i] = rowInverseNorm_[i] > 0.0 ? 1.0 / rowInverseNorm_[i] : 1.0;
+  }
 
   if (nullSpace_) {
-    switch (nullSpaceFactor_.factorize(problem.hessian, problem.gradient, problem.equalityRows,
-                                       problem.equalityValues, unconstrainedX_)) {
+    const QpNullSpace::Outcome outcome =
+        reuseFactors ? nullSpaceFactor_.refactorize(problem.gradient, problem.equalityRows, problem.equalityValues,
+                                                    unconstrainedX_)
+                     : nullSpaceFactor_.factorize(problem.hessian, problem.gradient, problem.equalityRows,
+                                                  problem.equalityValues, unconstrainedX_);
+    switch (outcome) {
       case QpNullSpace::Outcome::Ok: break;
       case QpNullSpace::Outcome::Infeasible: finish(QpStatus::Infeasible); return;
       case QpNullSpace::Outcome::NonConvex: finish(QpStatus::NonConvex); return;

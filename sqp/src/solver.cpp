@@ -157,7 +157,8 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   const QpProblem problem{model(),           e.objectiveGradient, e.equalityJacobian,
                           qpEqualityValues_,  e.inequalityJacobian, qpInequalityLower_,
                           qpInequalityUpper_, qpLower_,             qpUpper_};
-  const QpResult& regular = qp_.solve(problem, qpWarm_);
+  // A correction keeps the model and the Jacobians of the QP just solved.
+  const QpResult& regular = secondOrder ? qp_.resolve(problem, qpWarm_) : qp_.solve(problem, qpWarm_);
   result_.qpIterations += regular.iterations;
   if (regular.status == QpStatus::Solved) {
     qpWarm_ = true;

@@ -3,6 +3,8 @@
 #include "qp_reference.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <stance/sqp/qp.hpp>
 #include <stance/sqp/test_problems.hpp>
 
@@ -239,6 +241,59 @@ TEST(QpSolver, WarmStartGivesTheColdSolution) {
     EXPECT_LT((warmMoved.x - coldMoved.x).cwiseAbs().maxCoeff(), 1e-8);
     EXPECT_LT(kktErrors(moved, warmMoved).worst(), 1e-7);
   }
+}
+
+// A second-order correction changes only the right-hand sides and the gradient:
+// resolve() reuses the factors (which the previous solve's active set rotated) and
+// must give what a fresh solver gives; on the range-space path it refactorises.
+TEST(QpSolver, ResolveWithNewRightHandSidesGivesTheFreshSolution) {
+  for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      HumanoidLikeQpOptions options;
+      options.variables = 48;
+      options.equalities = 18;
+      options.inequalities = 150;
+      options.denseHessian = true;
+      options.seed = seed;
+      const OwnedQp qp = makeHumanoidLikeQp(options);
+      QpSolver solver = solverFor(qp, backend);
+      const QpResult first = solver.solve(qp.view());
+      ASSERT_EQ(first.status, QpStatus::Solved);
+      ASSERT_GT(first.activeCount, 0);  // J was rotated
+      OwnedQp corrected = qp;
+      corrected.gradient += 0.2 * Vector::Ones(qp.gradient.size());
+      corrected.equalityValues.array() += 0.01;
+      corrected.inequalityUpper.array() -= 0.02;
+      corrected.upperBounds.array() -= 0.01;
+      for (bool warm : {false, true}) {
+        QpSolver fresh = solverFor(corrected, backend);
+        const QpResult expected = fresh.solve(corrected.view());
+        ASSERT_EQ(expected.status, QpStatus::Solved);
+        solver.solve(qp.view());  // the factors of qp again, rotated by its active set
+        const QpResult& again = solver.resolve(corrected.view(), warm);
+        ASSERT_EQ(again.status, QpStatus::Solved) << seed;
+        // Cold, the reused factors are the fresh ones bit for bit (J J' is the same for
+        // any rotation of J, so only the rounding would tell a stale J).
+        if (!warm) EXPECT_EQ((again.x - expected.x).cwiseAbs().maxCoeff(), 0.0) << seed;
+        EXPECT_LT((again.x - expected.x).cwiseAbs().maxCoeff(), 1e-9) << seed;
+        EXPECT_LT((again.equalityMultipliers - expected.equalityMultipliers).cwiseAbs().maxCoeff(),
+                  1e-7 * (1.0 + expected.equalityMultipliers.cwiseAbs().maxCoeff()))
+            << seed;
+        EXPECT_LT(kktErrors(corrected, again).worst(), 1e-7) << seed;
+      }
+    }
+  }
+  // Nothing to reuse after a failed factorisation: resolve() is a solve().
+  const OwnedQp qp = makeHumanoidLikeQp(36, 30, 100, 3);
+  QpSolver solver = solverFor(qp, KktBackend::Dense);
+  OwnedQp broken = qp;
+  broken.hessian(0, 0) = std::nan("");
+  EXPECT_EQ(solver.solve(broken.view()).status, QpStatus::NumericalFailure);
+  QpSolver fresh = solverFor(qp, KktBackend::Dense);
+  const QpResult expected = fresh.solve(qp.view());
+  const QpResult& again = solver.resolve(qp.view());
+  ASSERT_EQ(again.status, QpStatus::Solved);
+  EXPECT_LT((again.x - expected.x).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(QpSolver, NullSpaceFormNeedsConvexityOnTheEqualitiesOnly) {

@@ -107,6 +107,10 @@ class QpSolver {
   // warmStart: start from the active set of the previous solve (same sizes);
   // constraints of it that are now dependent or have negative multipliers are dropped.
   const QpResult& solve(const QpProblem& problem, bool warmStart = false);
+  // The same hessian, equality and inequality rows as the previous solve() (a
+  // second-order correction changes only the right-hand sides and the gradient):
+  // the factorisation is reused where the previous solve made one, else as solve().
+  const QpResult& resolve(const QpProblem& problem, bool warmStart = false);
   const QpResult& result() const { return result_; }
   const KktFactorization& kkt() const { return kkt_; }
 
@@ -121,7 +125,7 @@ class QpSolver {
   void dropActive(int position);
   void restoreFromActiveSet();
   int mostViolated();
-  void solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace);
+  void solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace, bool reuseFactors = false);
   void finish(QpStatus status);
 
   QpSettings settings_;

@@ -31,6 +31,12 @@ class QpNullSpace {
                     const Eigen::Ref<const RowMatrix>& equalityRows, const Eigen::Ref<const Vector>& equalityValues,
                     Vector& xEqualities);
 
+  // The same H and A_E as the last successful factorize(), new g and b_E (a
+  // second-order correction): only the equality solution is redone. Resets the
+  // active set to empty.
+  Outcome refactorize(const Eigen::Ref<const Vector>& gradient, const Eigen::Ref<const RowMatrix>& equalityRows,
+                      const Eigen::Ref<const Vector>& equalityValues, Vector& xEqualities);
+
   int reducedDimension() const { return r_; }
   // H of the last factorize(), both triangles filled.
   const Eigen::MatrixXd& symmetricHessian() const { return symmetricHessian_; }
@@ -53,10 +59,17 @@ class QpNullSpace {
   void equalityMultipliers(Eigen::Ref<Vector> residual, Eigen::Ref<Vector> y) const;
 
  private:
+  void factorEqualityRows(const Eigen::Ref<const RowMatrix>& equalityRows);
+  Outcome particularSolution(const Eigen::Ref<const RowMatrix>& equalityRows,
+                             const Eigen::Ref<const Vector>& equalityValues, Vector& xEqualities);
+  Outcome factorReducedHessian(const Eigen::Ref<const Eigen::MatrixXd>& hessian);
+  Outcome equalityMinimiser(const Eigen::Ref<const Vector>& gradient, Vector& xEqualities);
   void applyReflectors(Eigen::Ref<Vector> v, bool transpose) const;
   void reflect(int k, Eigen::Ref<Eigen::MatrixXd> block);
 
   int n_ = 0, me_ = 0, rank_ = 0, r_ = 0, q_ = 0;
+  bool finiteRows_ = true;  // the QR met no NaN or infinity
+  bool reusable_ = false;   // initialJ_ and the QR belong to the last factorize()
   double curvatureScale_ = 1.0;
   // Householder QR of A_E' with column pivoting: reflectors below the diagonal.
   Eigen::MatrixXd qr_;
@@ -64,6 +77,7 @@ class QpNullSpace {
   std::vector<int> pivot_;
   Eigen::MatrixXd wyVectors_, wyFactor_, wyProduct_;  // V, T and T V2' of Q's compact WY form
   Eigen::MatrixXd j_;          // J_q (n x r), rotated in place
+  Eigen::MatrixXd initialJ_;   // J before any rotation (q = 0)
   Eigen::MatrixXd upper_;     // R (r x r), upper triangle used
   Eigen::MatrixXd symmetricHessian_;  // H with its upper triangle mirrored
   Eigen::MatrixXd hz_;         // H Z (n x r)
