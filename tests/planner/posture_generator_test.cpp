@@ -72,7 +72,9 @@ TEST(PostureGenerator, SpendsAtMostTheIterationBudget) {
     request.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "l_sole", "floor"),
                         contact(scene, "l_palm", "table")};
     const PostureResult& result = generator.generate(request);
-    if (budget < 10) EXPECT_NE(result.status, PostureStatus::Solved);
+    if (budget < 10) {
+      EXPECT_NE(result.status, PostureStatus::Solved);
+    }
     EXPECT_LE(result.solve.iterations, budget) << result.solve.briefReport();
     EXPECT_GE(result.solves, 1);
   }
