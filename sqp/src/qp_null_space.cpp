@@ -167,14 +167,28 @@ QpNullSpace::Outcome QpNullSpace::particularSolution(const Eigen::Ref<const RowM
   return Outcome::Ok;
 }
 
-// Z, the reduced Hessian's Cholesky factor and J = Z L^-T (kept for refactorize()).
-QpNullSpace::Outcome QpNullSpace::factorReducedHessian(const Eigen::Ref<const Eigen::MatrixXd>& hessian) {
+// Z = Q[:, rank:] = H_0 ... H_{rank-1} [0; I], by whichever costs fewer flops
+// (halved for the WY form, whose blocked products run about twice as fast):
+// * the reflectors one by one, bottom up: 2 r sum_k (n - k) -- QP36 (rank 30, r 6);
+// * the compact WY form (Schreiber & Van Loan 1989): Q = I - V T V' with V the unit
+//   lower-trapezoidal reflectors and T upper triangular (LAPACK dlarft), so
+//   Z = [0; I] - V (T V2') with V2 = V[rank:, :] is one matrix product -- the posture
+//   generator (rank ~24, r ~44), where it halved the instructions of the loop.
+void QpNullSpace::formNullSpaceBasis() {
   const int r = r_;
-  // Z = Q[:, rank:] = Q [0; I] in compact WY form (Schreiber & Van Loan 1989):
-  // Q = I - V T V' with V the unit lower-trapezoidal reflectors and T upper triangular
-  // (LAPACK dlarft), so Z = [0; I] - V (T V2') with V2 = V[rank:, :] is one matrix
-  // product instead of `rank` rank-one updates (a seventh of a posture solve).
   auto z = j_.leftCols(r);
+  double oneByOne = 0.0, compact = 0.0;
+  for (int k = 0; k < rank_; ++k) {
+    oneByOne += 2.0 * r * (n_ - k);
+    compact += static_cast<double>(k) * (n_ - k) + 0.5 * k * k;
+  }
+  compact += 0.5 * rank_ * rank_ * r + static_cast<double>(n_) * rank_ * r;
+  if (oneByOne < 0.5 * compact) {
+    z.setZero();
+    z.bottomRows(r).setIdentity();
+    for (int k = rank_ - 1; k >= 0; --k) reflect(k, z.bottomRows(n_ - k));
+    return;
+  }
   auto v = wyVectors_.leftCols(rank_);
   auto t = wyFactor_.topLeftCorner(rank_, rank_);
   // V's strict upper triangle is never written: zero since reserve(). T's strict lower
@@ -196,6 +210,13 @@ QpNullSpace::Outcome QpNullSpace::factorReducedHessian(const Eigen::Ref<const Ei
   product.noalias() = t.triangularView<Eigen::Upper>() * v.bottomRows(r).transpose();
   z.noalias() = -v * product;
   z.bottomRows(r).diagonal().array() += 1.0;
+}
+
+// Z, the reduced Hessian's Cholesky factor and J = Z L^-T (kept for refactorize()).
+QpNullSpace::Outcome QpNullSpace::factorReducedHessian(const Eigen::Ref<const Eigen::MatrixXd>& hessian) {
+  const int r = r_;
+  formNullSpaceBasis();
+  auto z = j_.leftCols(r);
 
   // Reduced Hessian Z'HZ = LL' (H's lower triangle read).
   // H mirrored from its lower triangle: plain products then pick Eigen's small-size

@@ -62,6 +62,7 @@ class QpNullSpace {
   void factorEqualityRows(const Eigen::Ref<const RowMatrix>& equalityRows);
   Outcome particularSolution(const Eigen::Ref<const RowMatrix>& equalityRows,
                              const Eigen::Ref<const Vector>& equalityValues, Vector& xEqualities);
+  void formNullSpaceBasis();
   Outcome factorReducedHessian(const Eigen::Ref<const Eigen::MatrixXd>& hessian);
   Outcome equalityMinimiser(const Eigen::Ref<const Vector>& gradient, Vector& xEqualities);
   void applyReflectors(Eigen::Ref<Vector> v, bool transpose) const;
