@@ -56,20 +56,29 @@ PostureGenerator& PostureGenerator::operator=(PostureGenerator&&) noexcept = def
 const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
   budgetLeft_ = settings_.iterationBudget;
   solve(request);
-  if (result_.status == PostureStatus::Failed && budgetLeft_ > 0 &&
-      std::max(result_.violations.collision, result_.violations.contact) > settings_.checkTolerance &&
-      std::isfinite(settings_.reachDistance)) {
-    // A pair or polygon edge left out for being out of reach came into reach: every
-    // one this time.
+  if (!std::isfinite(settings_.reachDistance)) return result_;
+  // A pair or polygon edge left out for being out of reach of the start came into
+  // reach: again with the rows within reach of the failed witness too, and if that
+  // fails the same way, with every row. (From the start again: from the failed
+  // witness the solver must first undo its penetrations, which took more iterations.)
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (result_.status != PostureStatus::Failed || budgetLeft_ <= 0 ||
+        std::max(result_.violations.collision, result_.violations.contact) <= settings_.checkTolerance)
+      break;
     const double seconds = result_.solve.seconds;
     const int iterations = result_.solve.iterations, solves = result_.solves;
-    problem_->setReachDistance(std::numeric_limits<double>::infinity());
+    if (attempt == 0) {
+      problem_->setReachPosture(result_.q);
+    } else {
+      problem_->setReachDistance(std::numeric_limits<double>::infinity());
+    }
     solve(request);
-    problem_->setReachDistance(settings_.reachDistance);
     result_.solve.seconds += seconds;
     result_.solve.iterations += iterations;
     result_.solves += solves;
   }
+  problem_->setReachPosture({});
+  problem_->setReachDistance(settings_.reachDistance);
   return result_;
 }
 

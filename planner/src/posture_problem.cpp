@@ -42,6 +42,7 @@ PostureProblem::PostureProblem(const Scene& scene, const PostureSettings& settin
       settings_(settings),
       nv_(scene.robot->model.nv),
       data_(scene.robot->model),
+      reachData_(scene.robot->model),
       collisionData_(scene.collision, scene.robot->model),
       q_(scene.robot->model.nq),
       comJacobian_(3, nv_),
@@ -117,6 +118,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
 
   int equalities = 0, inequalities = 0;
   kinematics::forwardKinematics(model, data_, q0_);  // for what is within reach of the start
+  const bool reachPosture = reachPosture_.size() == model.nq;
+  if (reachPosture) kinematics::forwardKinematics(model, reachData_, reachPosture_);
   forceCount_ = 0;
   contacts_.resize(request.contacts.size());
   contactPoints_.resize(request.contacts.size());
@@ -135,8 +138,16 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     // Edges of the environment polygon; one farther inside than the reach distance
     // from the robot surface at the start (the floor's) gets no rows.
     const auto& polygon = layout.environment->polygon;
-    const Vector3 startCentre =
-        kinematics::frameTransform(model, data_, layout.surfaceFrame).act(onSurface(layout.robot->centre));
+    // How far inside the edge the robot surface's centre is, at the start (and at the
+    // reach posture): the smaller.
+    auto depthInside = [&](const Vector3& normal, const Vector3& point) {
+      double depth = -normal.dot(kinematics::frameTransform(model, data_, layout.surfaceFrame)
+                                     .act(onSurface(layout.robot->centre)) - point);
+      if (reachPosture)
+        depth = std::min(depth, -normal.dot(kinematics::frameTransform(model, reachData_, layout.surfaceFrame)
+                                                .act(onSurface(layout.robot->centre)) - point));
+      return depth;
+    };
     layout.edgeNormals.clear();
     layout.edgePoints.clear();
     for (std::size_t k = 0; k < polygon.size(); ++k) {
@@ -144,7 +155,7 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       const Vector2 outward = Vector2(edge.y(), -edge.x()).normalized();
       const Vector3 normal = layout.environment->worldFromSurface.rotation * onSurface(outward);
       const Vector3 point = layout.environment->worldFromSurface.act(onSurface(polygon[k]));
-      if (normal.dot(startCentre - point) < -reachDistance_) continue;
+      if (depthInside(normal, point) > reachDistance_) continue;
       layout.edgeNormals.push_back(normal);
       layout.edgePoints.push_back(point);
     }
@@ -176,6 +187,19 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
   const auto& pairs = scene_->collision.pairs();
   const auto& robotShapes = scene_->collision.robotShapes();
   const auto& environmentShapes = scene_->collision.environmentShapes();
+  // The distance of a pair at the start, or at the reach posture where that is less.
+  auto reachGap = [&](const collision::Shape& a, Index bodyA, const Transform& shapeA, const collision::Shape& b,
+                      const Transform* worldFromB, Index bodyB, const Transform& shapeB) {
+    double gap = sqp::kInfinity;
+    for (const kinematics::Data* d : {&data_, reachPosture ? &reachData_ : nullptr}) {
+      if (!d) continue;
+      collision::DistanceResult distance;
+      collision::computeDistance(a, d->worldFromBody[bodyA] * shapeA, b,
+                                 worldFromB ? *worldFromB : d->worldFromBody[bodyB] * shapeB, distance);
+      gap = std::min(gap, distance.distance);
+    }
+    return gap;
+  };
   pairRow_.assign(pairs.size(), -1);
   cornerPairs_.clear();
   collisionRow_ = inequalities;
@@ -184,10 +208,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     const collision::RobotShape& a = robotShapes[pair.shapeA];
     if (!pair.environment && std::isfinite(reachDistance_)) {
       const collision::RobotShape& b = robotShapes[pair.shapeB];
-      collision::DistanceResult distance;
-      collision::computeDistance(a.shape, data_.worldFromBody[a.body] * a.bodyFromShape, b.shape,
-                                 data_.worldFromBody[b.body] * b.bodyFromShape, distance);
-      if (distance.distance > reachDistance_) continue;
+      if (reachGap(a.shape, a.body, a.bodyFromShape, b.shape, nullptr, b.body, b.bodyFromShape) > reachDistance_)
+        continue;
     }
     if (pair.environment) {
       bool resting = false;
@@ -196,12 +218,9 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       }
       if (resting) continue;
       const collision::EnvironmentShape& b = environmentShapes[pair.shapeB];
-      if (std::isfinite(reachDistance_)) {
-        collision::DistanceResult distance;
-        collision::computeDistance(a.shape, data_.worldFromBody[a.body] * a.bodyFromShape, b.shape, b.worldFromShape,
-                                   distance);
-        if (distance.distance > reachDistance_) continue;
-      }
+      if (std::isfinite(reachDistance_) &&
+          reachGap(a.shape, a.body, a.bodyFromShape, b.shape, &b.worldFromShape, 0, b.worldFromShape) > reachDistance_)
+        continue;
       if (a.shape.core == collision::CoreType::Box && b.shape.core == collision::CoreType::HalfSpace) {
         cornerPairs_.push_back({static_cast<int>(p), 0});
         continue;
@@ -553,6 +572,13 @@ void PostureProblem::addObjective(const Eigen::Ref<const sqp::Vector>& x, bool d
     out.objectiveGradient.tail(forceCount_) += settings_.forceRegularization * forces;
   }
   out.objective = value;
+}
+
+bool PostureProblem::knownCurvature(Eigen::Ref<sqp::Vector> diagonal) const {
+  if (forceCount_ == 0 || !(settings_.forceRegularization > 0.0)) return false;
+  diagonal.setZero();
+  diagonal.tail(forceCount_).setConstant(settings_.forceRegularization);
+  return true;
 }
 
 double PostureProblem::criterion(const Eigen::Ref<const Eigen::VectorXd>& x) {

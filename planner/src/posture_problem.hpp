@@ -38,6 +38,9 @@ class PostureProblem final : public sqp::Problem {
 
   sqp::Dimensions dimensions() const override { return dimensions_; }
   void bounds(Eigen::Ref<sqp::Vector> lower, Eigen::Ref<sqp::Vector> upper) const override;
+  // The forces' curvature: the regularisation's weight (every row is linear in each
+  // force; the equilibrium's torques are bilinear in forces and positions).
+  bool knownCurvature(Eigen::Ref<sqp::Vector> diagonal) const override;
   bool evaluate(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out) override;
 
   // The start point of the solve: the start posture and an even force split.
@@ -52,6 +55,10 @@ class PostureProblem final : public sqp::Problem {
   // Environment pairs farther apart than this at the start get no row (infinity:
   // every pair). Takes effect at the next configure().
   void setReachDistance(double distance) { reachDistance_ = distance; }
+  // A second posture (nq) whose pairs and polygon edges within the reach distance get
+  // rows too, as the start's do; empty: the start alone. Takes effect at the next
+  // configure().
+  void setReachPosture(const Eigen::VectorXd& q) { reachPosture_ = q; }
   bool usesSupportPolygon() const { return supportPolygon_; }
   int forceVariableCount() const { return forceCount_; }
   // A necessary condition of equilibrium, exact for the NLP's own pyramids: the
@@ -128,6 +135,8 @@ class PostureProblem final : public sqp::Problem {
 
   // Workspace.
   kinematics::Data data_;
+  Eigen::VectorXd reachPosture_;
+  kinematics::Data reachData_;  // kinematics at reachPosture_
   collision::CollisionData collisionData_;
   collision::CollisionOptions collisionOptions_;
   Eigen::VectorXd q_;

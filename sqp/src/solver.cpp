@@ -62,7 +62,7 @@ bool callCaught(const char* callback, std::string& message, Call&& call) {
 void Solver::setup(const Dimensions& d) {
   dims_ = d;
   const int n = d.variables, me = d.equalities, mi = d.inequalities;
-  for (Vector* v : {&lower_, &upper_, &x_, &trialX_, &step_, &socStep_, &bs_, &sVec_, &yVec_})
+  for (Vector* v : {&lower_, &upper_, &x_, &trialX_, &step_, &socStep_, &bs_, &sVec_, &yVec_, &knownCurvature_})
     v->setZero(n);
   scratchE_.setZero(me);
   scratchI_.setZero(mi);
@@ -232,17 +232,21 @@ void Solver::measureKkt(const Evaluation& e, const QpResult& qp) {
   result_.complementarity = complementarity / scale;
 }
 
+void Solver::initialModel(double scale) {
+  hessian_.setZero();
+  for (Eigen::Index k = 0; k < hessian_.rows(); ++k)
+    hessian_(k, k) = knownCurvature_[k] > 0.0 ? knownCurvature_[k] : scale;
+}
+
 void Solver::resetHessian(double scale) {
-  hessian_.setIdentity();
-  hessian_ *= scale;
+  initialModel(scale);
   memoryCount_ = memoryNext_ = 0;
   memoryScale_ = scale;
   hessianScaled_ = false;
 }
 
 void Solver::rebuildLimitedMemory() {
-  hessian_.setIdentity();
-  hessian_ *= memoryScale_;
+  initialModel(memoryScale_);
   const int memory = static_cast<int>(memoryS_.cols());
   for (int k = 0; k < memoryCount_; ++k) {
     const int slot = (memoryNext_ - memoryCount_ + k + memory) % memory;
@@ -264,8 +268,7 @@ void Solver::updateHessian(const Evaluation& from, const Evaluation& to) {
   if (!hessianScaled_ && sy > 0.0) {
     // Shanno-Phua initial scaling before the first update.
     memoryScale_ = std::clamp(yVec_.squaredNorm() / sy, 1e-6, 1e6);
-    hessian_.setIdentity();
-    hessian_ *= memoryScale_;
+    initialModel(memoryScale_);
     hessianScaled_ = true;
   }
   if (settings_.limitedMemory > 0) {
@@ -365,7 +368,6 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   r.inequalityMultipliers.setZero();
   r.boundMultipliers.setZero();
   qpWarm_ = relaxedWarm_ = false;
-  resetHessian(1.0);
   shift_.reset();
   exactModel_ = false;
   auto elapsed = [&] {
@@ -394,6 +396,18 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   }
   x_ = x0.cwiseMax(lower_).cwiseMin(upper_);  // every iterate honours the bounds
   pushInsideBounds();
+  knownCurvature_.setZero();
+  if (!callCaught("Problem::knownCurvature", r.message, [&] {
+        if (!problem.knownCurvature(knownCurvature_)) knownCurvature_.setZero();
+      })) {
+    current_.objective = 0.0;
+    finish(Status::EvaluationError);
+    elapsed();
+    return r;
+  }
+  for (double& curvature : knownCurvature_)
+    if (!(curvature > 0.0 && std::isfinite(curvature))) curvature = 0.0;  // unknown, or not a curvature
+  resetHessian(1.0);
   if (evaluate(problem, x_, current_) != Evaluated::Ok) {
     if (r.message.empty()) r.message.assign("not evaluable at the start point");
     current_.objective = 0.0;

@@ -96,9 +96,6 @@ struct CatalogueEntry {
   // contacts shared with it fixed at the placements it found; `contacts` are the
   // parent's with one added or one left out.
   std::string parent;
-  // Not solved yet, and why: the test skips it with this message (the benchmark
-  // still counts it as a failure).
-  std::string knownIssue;
 };
 
 // The request of an entry: its contacts (the first one fixed when asked), the glass task.
@@ -251,11 +248,6 @@ inline std::vector<CatalogueEntry> postureCatalogue() {
              false);
   transition("add_r_palm_on_table", "hand_on_table",
              {{"r_sole", "floor"}, {"l_sole", "floor"}, {"l_palm", "table"}, {"r_palm", "table"}}, false);
-  for (CatalogueEntry& e : all) {
-    if (e.name == "four_legged_remove_r_palm") {
-      e.knownIssue = "lifting the right hand off the floor: iteration limit from the unperturbed parent (9/10 perturbed solve)";
-    }
-  }
   all.push_back(makeEntry("hand_on_far_table", {{"r_sole", "floor"}, {"l_sole", "floor"}, {"r_palm", "far_table"}},
                           halfSittingAt(0, 0, h), false, true));
   // Within reach but without equilibrium: the wall can only push, never hold up.

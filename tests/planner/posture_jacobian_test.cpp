@@ -2,6 +2,7 @@
 // against central finite differences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
@@ -133,6 +134,45 @@ TEST_P(PostureJacobianTest, ReusedStorageMatchesFreshStorage) {
     EXPECT_LE((reused.equalityJacobian - fresh.equalityJacobian).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
   }
   EXPECT_EQ(leftOver, 0);
+}
+
+// The reach posture adds the rows within reach of a second posture to the start's:
+// the start itself adds none, a posture elsewhere adds some, every row is a superset
+// of both, and an empty one restores the start's rows.
+TEST(PostureProblemReach, ReachPostureAddsTheRowsWithinItsReach) {
+  static const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  const std::vector<CatalogueEntry> catalogue = postureCatalogue();
+  const auto entry = std::find_if(catalogue.begin(), catalogue.end(),
+                                  [](const CatalogueEntry& e) { return e.name == "four_legged"; });
+  ASSERT_NE(entry, catalogue.end());
+  PostureProblem problem(scene, PostureSettings{});
+  PostureRequest request;
+  for (const auto& [robot, env] : entry->contacts) request.contacts.push_back(contact(scene, robot, env));
+  request.start = entry->start;
+  std::string message;
+  ASSERT_TRUE(problem.configure(request, message)) << message;
+  const int alone = problem.dimensions().inequalities;
+  problem.setReachPosture(request.start);
+  ASSERT_TRUE(problem.configure(request, message));
+  EXPECT_EQ(problem.dimensions().inequalities, alone);
+  // Standing up with the arms folded in, a metre away: other pairs come near.
+  Eigen::VectorXd elsewhere = halfSittingAt(0.0, 1.0, 0.6487);
+  const kinematics::Model& model = hrp2c().model;
+  for (Index b = 1; b < model.bodyCount(); ++b) {
+    if (model.jointNames[b] == "RARM_JOINT1") elsewhere[model.qIndex[b]] = 0.6;
+    if (model.jointNames[b] == "LARM_JOINT1") elsewhere[model.qIndex[b]] = -0.6;
+  }
+  problem.setReachPosture(elsewhere);
+  ASSERT_TRUE(problem.configure(request, message));
+  const int both = problem.dimensions().inequalities;
+  EXPECT_GT(both, alone);
+  problem.setReachDistance(std::numeric_limits<double>::infinity());
+  ASSERT_TRUE(problem.configure(request, message));
+  EXPECT_GE(problem.dimensions().inequalities, both);
+  problem.setReachDistance(PostureSettings{}.reachDistance);
+  problem.setReachPosture({});
+  ASSERT_TRUE(problem.configure(request, message));
+  EXPECT_EQ(problem.dimensions().inequalities, alone);
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, PostureJacobianTest, ::testing::ValuesIn(postureCatalogue()),

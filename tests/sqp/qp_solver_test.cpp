@@ -274,7 +274,9 @@ TEST(QpSolver, ResolveWithNewRightHandSidesGivesTheFreshSolution) {
         ASSERT_EQ(again.status, QpStatus::Solved) << seed;
         // Cold, the reused factors are the fresh ones bit for bit (J J' is the same for
         // any rotation of J, so only the rounding would tell a stale J).
-        if (!warm) EXPECT_EQ((again.x - expected.x).cwiseAbs().maxCoeff(), 0.0) << seed;
+        if (!warm) {
+          EXPECT_EQ((again.x - expected.x).cwiseAbs().maxCoeff(), 0.0) << seed;
+        }
         EXPECT_LT((again.x - expected.x).cwiseAbs().maxCoeff(), 1e-9) << seed;
         EXPECT_LT((again.equalityMultipliers - expected.equalityMultipliers).cwiseAbs().maxCoeff(),
                   1e-7 * (1.0 + expected.equalityMultipliers.cwiseAbs().maxCoeff()))

@@ -127,6 +127,76 @@ LambdaProblem maratos() {
   return p;
 }
 
+// A posture-like NLP: two "configuration" variables in a curved valley and six
+// "forces" f with a light regularisation eps/2 |f|^2, held by two rows linear in f
+// (one bilinear in f and x): sum f = 1, sum f_i (x0 - i/5) = 0. d^2 L / df_i^2 = eps
+// exactly, a thousand times below the valley's curvature.
+struct ForcesProblem : Problem {
+  static constexpr int kForces = 6;
+  static constexpr double kEps = 1e-3;
+  Vector hint = Vector::Zero(2 + kForces);
+  bool give = false, throws = false;
+  Dimensions dimensions() const override { return {2 + kForces, 2, 0}; }
+  bool evaluate(const Eigen::Ref<const Vector>& x, bool, Evaluation& e) override {
+    const auto f = x.tail<kForces>();
+    const double a = x[1] - x[0] * x[0], b = x[0] - 0.5;
+    e.objective = 10.0 * a * a + b * b + 0.5 * kEps * f.squaredNorm();
+    e.objectiveGradient.setZero();
+    e.objectiveGradient[0] = -40.0 * a * x[0] + 2.0 * b;
+    e.objectiveGradient[1] = 20.0 * a;
+    e.objectiveGradient.tail<kForces>() = kEps * f;
+    e.equalities[0] = f.sum() - 1.0;
+    e.equalities[1] = 0.0;
+    e.equalityJacobian.setZero();
+    for (int i = 0; i < kForces; ++i) {
+      e.equalities[1] += f[i] * (x[0] - i / 5.0);
+      e.equalityJacobian(0, 2 + i) = 1.0;
+      e.equalityJacobian(1, 2 + i) = x[0] - i / 5.0;
+      e.equalityJacobian(1, 0) += f[i];
+    }
+    return true;
+  }
+  bool knownCurvature(Eigen::Ref<Vector> d) const override {
+    if (throws) throw std::runtime_error("no curvature today");
+    d = hint;
+    return give;
+  }
+};
+
+TEST(SqpSolver, KnownCurvatureStartsTheModelAndSavesIterations) {
+  const Vector x0 = (Vector(2 + ForcesProblem::kForces) << 1.5, 0.0, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3).finished();
+  ForcesProblem plain;
+  Solver solver;
+  const Result without = solver.solve(plain, x0);
+  ASSERT_EQ(without.status, Status::Converged);
+  ForcesProblem hinted;
+  hinted.give = true;
+  hinted.hint.tail<ForcesProblem::kForces>().setConstant(ForcesProblem::kEps);
+  const Result with = solver.solve(hinted, x0);
+  ASSERT_EQ(with.status, Status::Converged);
+  EXPECT_LT((with.x - without.x).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_NEAR(with.objective, without.objective, 1e-8);
+  EXPECT_LT(with.iterations, without.iterations) << with.iterations << " vs " << without.iterations;
+  // Entries that are no curvature (<= 0, NaN, infinite) count as unknown: all of
+  // them is the plain run, bit for bit.
+  ForcesProblem junk;
+  junk.give = true;
+  junk.hint << 0.0, -1.0, std::nan(""), kInfinity, -kInfinity, 0.0, -2.0, std::nan("");
+  const Result same = solver.solve(junk, x0);
+  EXPECT_EQ(same.iterations, without.iterations);
+  EXPECT_EQ((same.x - without.x).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(SqpSolver, KnownCurvatureThatThrowsIsAnEvaluationError) {
+  ForcesProblem p;
+  p.throws = true;
+  Solver solver;
+  const Result& r = solver.solve(p, Vector::Constant(2 + ForcesProblem::kForces, 0.2));
+  EXPECT_EQ(r.status, Status::EvaluationError);
+  EXPECT_NE(r.message.find("no curvature today"), std::string::npos);
+  EXPECT_TRUE(r.x.allFinite());
+}
+
 TEST(SqpSolver, StartOnASymmetryPlaneIsPushedOffIt) {
   LambdaProblem p = symmetricAtItsStart();
   Vector x0(3);

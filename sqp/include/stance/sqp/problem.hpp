@@ -85,6 +85,15 @@ class Problem {
     return false;
   }
 
+  // Optional diagonal of the Lagrangian's Hessian where the problem knows it
+  // exactly: d_k > 0 where d^2 L / dx_k^2 = d_k everywhere (a variable that no
+  // constraint is more than linear in, with a quadratic regularisation), 0 where
+  // unknown. The quasi-Newton model starts (and restarts) from diag(d) on those
+  // variables and the scaled identity on the others, instead of learning over many
+  // iterations a curvature orders of magnitude from the rest. Return false (the
+  // default): none known.
+  virtual bool knownCurvature(Eigen::Ref<Vector> /*diagonal*/) const { return false; }
+
   // Optional sparsity of the constraint Jacobians (see JacobianStructure).
   virtual JacobianStructure jacobianStructure() const { return {}; }
 };

@@ -134,6 +134,8 @@ class Solver {
   void measureKkt(const Evaluation& e, const QpResult& qp);
   void updateHessian(const Evaluation& from, const Evaluation& to);
   void resetHessian(double scale);
+  // hessian_ = diag(knownCurvature_ where known, scale elsewhere).
+  void initialModel(double scale);
   void rebuildLimitedMemory();
   Evaluated evaluateHessian(Problem& problem);
   const QpResult* solveConvexified(const Evaluation& e, bool& relaxed, double& relaxation);
@@ -169,6 +171,7 @@ class Solver {
   Vector historyObjective_, historyViolation_;
   int historyCount_ = 0, historyNext_ = 0;
   double memoryScale_ = 1.0;
+  Vector knownCurvature_;  // Problem::knownCurvature (zeros: none known)
   bool hessianScaled_ = false;
   bool qpWarm_ = false, relaxedWarm_ = false;
 };
