@@ -259,12 +259,16 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
                       abandoned.end());
       batch = startBatch(father, false);
     }
-    // When this thread runs out of the round's jobs, the other workers start on the
-    // sons of the node most likely to be expanded next: the best son solved so far,
-    // unless the open list already holds a better node.
+    // When a worker runs out of the round's jobs, it starts on the sons of the node
+    // most likely to be expanded next: the best son solved so far, unless the open
+    // list already holds a better node. Not before a son has finished: a guess from
+    // the open list alone is mostly wrong in a chain-shaped search, and would keep
+    // the worker from the next round's jobs.
     bool speculated = queue.size() < 2;
     queue.wait(batch->tickets, [&] {
       if (speculated) return;
+      if (std::none_of(batch->tickets.begin(), batch->tickets.end(), [&](int t) { return queue.finished(t); }))
+        return;
       speculated = true;
       const TreeNode* next = open.empty() ? nullptr : &tree[open.top().second];
       double best = next ? open.top().first : std::numeric_limits<double>::infinity();

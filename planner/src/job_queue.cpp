@@ -72,7 +72,7 @@ int JobQueue::speculativeRuns() const {
 }
 
 // Called with the lock held; runs the job without it.
-void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker) {
+void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob) {
   const auto t = static_cast<std::size_t>(ticket);
   states_[t] = State::Running;
   Job job = std::move(jobs_[t]);
@@ -82,6 +82,24 @@ void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker) {
   states_[t] = State::Done;
   speculativeRuns_ += speculative_[t] ? 1 : 0;
   changed_.notify_all();
+  // This worker runs out of round jobs: the moment to speculate, with every result
+  // of the round so far.
+  if (roundJob && round_.empty()) callIdle(lock);
+}
+
+// Called with the lock held; calls idle_ without it.
+void JobQueue::callIdle(std::unique_lock<std::mutex>& lock) {
+  if (!idle_) return;
+  const std::function<void()>* idle = idle_;
+  ++idleCalls_;
+  lock.unlock();
+  {
+    std::lock_guard<std::mutex> one(idleMutex_);
+    (*idle)();
+  }
+  lock.lock();
+  --idleCalls_;
+  changed_.notify_all();
 }
 
 void JobQueue::work(int worker) {
@@ -89,10 +107,11 @@ void JobQueue::work(int worker) {
   for (;;) {
     changed_.wait(lock, [&] { return stopping_ || !round_.empty() || !speculation_.empty(); });
     if (stopping_) return;
-    std::deque<int>& from = round_.empty() ? speculation_ : round_;
+    const bool roundJob = !round_.empty();
+    std::deque<int>& from = roundJob ? round_ : speculation_;
     const int ticket = from.front();
     from.pop_front();
-    run(lock, ticket, worker);
+    run(lock, ticket, worker, roundJob);
   }
 }
 
@@ -102,28 +121,20 @@ void JobQueue::wait(const std::vector<int>& tickets, const std::function<void()>
     return std::all_of(tickets.begin(), tickets.end(),
                        [&](int t) { return states_[static_cast<std::size_t>(t)] == State::Done; });
   };
+  idle_ = idle ? &idle : nullptr;
   while (!allDone()) {
     if (!round_.empty()) {
       const int ticket = round_.front();
       round_.pop_front();
-      if (round_.empty() && idle) {
-        // The other workers are about to run out of round jobs: let them speculate
-        // while this thread runs the last one.
-        lock.unlock();
-        idle();
-        lock.lock();
-      }
-      run(lock, ticket, 0);
+      run(lock, ticket, 0, true);
       continue;
     }
-    if (idle) {
-      lock.unlock();
-      idle();
-      lock.lock();
-      if (!round_.empty() || allDone()) continue;
-    }
+    callIdle(lock);
+    if (!round_.empty() || allDone()) continue;
     changed_.wait(lock, [&] { return !round_.empty() || allDone(); });
   }
+  idle_ = nullptr;  // no call starts after this
+  changed_.wait(lock, [&] { return idleCalls_ == 0; });
 }
 
 }  // namespace stance::planner::detail

@@ -35,9 +35,10 @@ class JobQueue {
   // Finished, or dropped before it started: nothing will touch its data any more.
   bool settled(int ticket) const;
   // Runs round jobs on the calling thread until every ticket has finished. `idle`
-  // is called, outside the lock, when the calling thread takes the last waiting
-  // round job and whenever it finds none to start (the moments to submit a
-  // speculation).
+  // (the moment to submit a speculation) is called whenever a worker, this thread
+  // included, finishes a round job and finds no other waiting, and whenever this
+  // thread finds none to start: on any thread, never two at once, outside the
+  // queue's lock, and never after wait() has returned.
   void wait(const std::vector<int>& tickets, const std::function<void()>& idle);
   // Speculative jobs that ran to completion since construction.
   int speculativeRuns() const;
@@ -45,7 +46,8 @@ class JobQueue {
  private:
   enum class State { Pending, Running, Done, Dropped };
   void work(int worker);
-  void run(std::unique_lock<std::mutex>& lock, int ticket, int worker);
+  void run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob);
+  void callIdle(std::unique_lock<std::mutex>& lock);
 
   std::vector<std::thread> threads_;
   mutable std::mutex mutex_;
@@ -54,6 +56,9 @@ class JobQueue {
   std::vector<State> states_;
   std::vector<bool> speculative_;
   std::deque<int> round_, speculation_;
+  const std::function<void()>* idle_ = nullptr;  // wait()'s, while it runs
+  int idleCalls_ = 0;                            // calls of idle_ under way
+  std::mutex idleMutex_;                         // one call of idle_ at a time
   int speculativeRuns_ = 0;
   bool stopping_ = false;
 };

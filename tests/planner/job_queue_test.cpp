@@ -25,7 +25,7 @@ TEST(JobQueue, OneThreadRunsRoundJobsInlineAndNeverASpeculation) {
   queue.wait(tickets, [&] { ++idleCalls; });
   EXPECT_EQ(order, (std::vector<int>{0, 1, 2}));
   EXPECT_FALSE(queue.finished(speculative));
-  EXPECT_GE(idleCalls, 1);  // at the last round job
+  EXPECT_GE(idleCalls, 1);  // after the last round job
   queue.promote(speculative);
   queue.wait({speculative}, nullptr);
   EXPECT_EQ(order.back(), 99);
@@ -90,6 +90,49 @@ TEST(JobQueue, TwoThreadsRunEveryJobOnceAndSpeculateOnlyOffTheCallingThread) {
     EXPECT_EQ(runs[i].load(), queue.finished(speculative[k]) ? 1 : 0) << i;
   }
   EXPECT_EQ(speculativeOnCaller.load(), 0);
+}
+
+// The idle hook: called by the worker that finishes a round job while none waits
+// (here the other thread, while the calling thread still runs its job), one call at
+// a time, none after wait() returns; a speculation it submits runs on that worker.
+TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
+  JobQueue queue(2);
+  const auto deadline = [] { return std::chrono::steady_clock::now() + std::chrono::seconds(20); };
+  for (int trial = 0; trial < 5; ++trial) {
+    std::atomic<bool> aStarted{false}, bStarted{false}, calledOffCaller{false}, returned{false};
+    std::atomic<int> inside{0}, overlaps{0}, lateCalls{0};
+    const std::thread::id caller = std::this_thread::get_id();
+    // A runs on the worker (the queue's only other thread) and ends once the calling
+    // thread has taken B; B ends once the worker has called the hook.
+    const int a = queue.submit([&](int) {
+      aStarted = true;
+      for (const auto end = deadline(); !bStarted && std::chrono::steady_clock::now() < end;) std::this_thread::yield();
+    }, false);
+    for (const auto end = deadline(); !aStarted && std::chrono::steady_clock::now() < end;) std::this_thread::yield();
+    ASSERT_TRUE(aStarted.load());
+    const int b = queue.submit([&](int worker) {
+      EXPECT_EQ(worker, 0);
+      bStarted = true;
+      for (const auto end = deadline(); !calledOffCaller && std::chrono::steady_clock::now() < end;) std::this_thread::yield();
+    }, false);
+    int speculation = -1;
+    queue.wait({a, b}, [&] {
+      if (returned) lateCalls.fetch_add(1);
+      if (inside.fetch_add(1) != 0) overlaps.fetch_add(1);
+      if (speculation < 0) speculation = queue.submit([](int worker) { EXPECT_NE(worker, 0); }, true);
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+      inside.fetch_sub(1);
+      if (std::this_thread::get_id() != caller) calledOffCaller = true;
+    });
+    returned = true;
+    EXPECT_TRUE(calledOffCaller.load());
+    EXPECT_EQ(overlaps.load(), 0);
+    EXPECT_EQ(lateCalls.load(), 0);
+    ASSERT_GE(speculation, 0);
+    for (const auto end = deadline(); !queue.finished(speculation) && std::chrono::steady_clock::now() < end;)
+      std::this_thread::yield();
+    EXPECT_TRUE(queue.finished(speculation));
+  }
 }
 
 }  // namespace
