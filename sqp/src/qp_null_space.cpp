@@ -79,7 +79,7 @@ QpNullSpace::Outcome QpNullSpace::factorize(const Eigen::Ref<const Eigen::Matrix
                                             Vector& xEqualities) {
   reusable_ = false;
   q_ = 0;
-  factorEqualityRows(equalityRows);
+  if (!factorEqualityRows(equalityRows)) return Outcome::NumericalFailure;
   Outcome outcome = particularSolution(equalityRows, equalityValues, xEqualities);
   if (outcome == Outcome::Ok) outcome = factorReducedHessian(hessian);
   if (outcome != Outcome::Ok) return outcome;
@@ -102,9 +102,10 @@ QpNullSpace::Outcome QpNullSpace::refactorize(const Eigen::Ref<const Vector>& gr
 
 // Householder QR of A_E' with column pivoting (largest remaining column first),
 // norms recomputed exactly at each step: me is small and this is rank revealing.
-void QpNullSpace::factorEqualityRows(const Eigen::Ref<const RowMatrix>& equalityRows) {
+// False when the rows hold a NaN or an infinity.
+bool QpNullSpace::factorEqualityRows(const Eigen::Ref<const RowMatrix>& equalityRows) {
   rank_ = 0;
-  finiteRows_ = true;
+  bool finite = true;
   if (me_ > 0) qr_ = equalityRows.transpose();
   double largest = 0.0;
   for (int k = 0; k < std::min(n_, me_); ++k) {
@@ -121,8 +122,8 @@ void QpNullSpace::factorEqualityRows(const Eigen::Ref<const RowMatrix>& equality
       largest = bestNorm;
       for (int c = 0; c < me_; ++c) pivot_[static_cast<std::size_t>(c)] = c;
     }
-    if (!std::isfinite(bestNorm)) {  // the particular solution reports it
-      finiteRows_ = false;
+    if (!std::isfinite(bestNorm)) {
+      finite = false;
       break;
     }
     if (bestNorm <= kRankTolerance * kRankTolerance * largest || bestNorm == 0.0) break;
@@ -142,13 +143,13 @@ void QpNullSpace::factorEqualityRows(const Eigen::Ref<const RowMatrix>& equality
     rank_ = k + 1;
   }
   r_ = n_ - rank_;
+  return finite;
 }
 
 // x_p = Q [R11^-T (P'b)_1; 0] and the consistency of A_E x = b.
 QpNullSpace::Outcome QpNullSpace::particularSolution(const Eigen::Ref<const RowMatrix>& equalityRows,
                                                      const Eigen::Ref<const Vector>& equalityValues,
                                                      Vector& xEqualities) {
-  if (!finiteRows_) return Outcome::NumericalFailure;
   scratch_.setZero();
   for (int i = 0; i < rank_; ++i) {
     double value = equalityValues[pivot_[static_cast<std::size_t>(i)]];

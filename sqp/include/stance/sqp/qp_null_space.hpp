@@ -59,7 +59,7 @@ class QpNullSpace {
   void equalityMultipliers(Eigen::Ref<Vector> residual, Eigen::Ref<Vector> y) const;
 
  private:
-  void factorEqualityRows(const Eigen::Ref<const RowMatrix>& equalityRows);
+  bool factorEqualityRows(const Eigen::Ref<const RowMatrix>& equalityRows);
   Outcome particularSolution(const Eigen::Ref<const RowMatrix>& equalityRows,
                              const Eigen::Ref<const Vector>& equalityValues, Vector& xEqualities);
   void formNullSpaceBasis();
@@ -69,7 +69,6 @@ class QpNullSpace {
   void reflect(int k, Eigen::Ref<Eigen::MatrixXd> block);
 
   int n_ = 0, me_ = 0, rank_ = 0, r_ = 0, q_ = 0;
-  bool finiteRows_ = true;  // the QR met no NaN or infinity
   bool reusable_ = false;   // initialJ_ and the QR belong to the last factorize()
   double curvatureScale_ = 1.0;
   // Householder QR of A_E' with column pivoting: reflectors below the diagonal.
