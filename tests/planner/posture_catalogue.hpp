@@ -258,4 +258,12 @@ inline std::vector<CatalogueEntry> postureCatalogue() {
   return all;
 }
 
+// The entry of postureCatalogue() called `name` (throws when there is none).
+inline CatalogueEntry catalogueEntry(const std::string& name) {
+  for (const CatalogueEntry& e : postureCatalogue()) {
+    if (e.name == name) return e;
+  }
+  throw std::invalid_argument("catalogue: no entry named '" + name + "'");
+}
+
 }  // namespace stance::testing

@@ -146,12 +146,9 @@ TEST_P(PostureJacobianTest, ReusedStorageMatchesFreshStorage) {
 // fixed; they are constraints, not excluded.)
 TEST(PostureProblemRows, NoCollisionRowBetweenBodiesThatFixedContactsHold) {
   static const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
-  const std::vector<CatalogueEntry> catalogue = postureCatalogue();
-  const auto entry = std::find_if(catalogue.begin(), catalogue.end(),
-                                  [](const CatalogueEntry& e) { return e.name == "remove_l_palm_from_table"; });
-  ASSERT_NE(entry, catalogue.end());
   PostureGenerator generator(scene);
-  const std::optional<PostureRequest> request = entryRequest(generator, scene, *entry, catalogue);
+  const std::optional<PostureRequest> request =
+      entryRequest(generator, scene, catalogueEntry("remove_l_palm_from_table"), postureCatalogue());
   ASSERT_TRUE(request.has_value()) << "parent not solved";
   ASSERT_TRUE(std::all_of(request->contacts.begin(), request->contacts.end(), [](const Contact& c) { return c.fixed; }));
   PostureSettings settings;
@@ -184,14 +181,11 @@ TEST(PostureProblemRows, NoCollisionRowBetweenBodiesThatFixedContactsHold) {
 // of both, and an empty one restores the start's rows.
 TEST(PostureProblemReach, ReachPostureAddsTheRowsWithinItsReach) {
   static const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
-  const std::vector<CatalogueEntry> catalogue = postureCatalogue();
-  const auto entry = std::find_if(catalogue.begin(), catalogue.end(),
-                                  [](const CatalogueEntry& e) { return e.name == "four_legged"; });
-  ASSERT_NE(entry, catalogue.end());
+  const CatalogueEntry entry = catalogueEntry("four_legged");
   PostureProblem problem(scene, PostureSettings{});
   PostureRequest request;
-  for (const auto& [robot, env] : entry->contacts) request.contacts.push_back(contact(scene, robot, env));
-  request.start = entry->start;
+  for (const auto& [robot, env] : entry.contacts) request.contacts.push_back(contact(scene, robot, env));
+  request.start = entry.start;
   std::string message;
   ASSERT_TRUE(problem.configure(request, message)) << message;
   const int alone = problem.dimensions().inequalities;
