@@ -141,11 +141,8 @@ TEST_P(PostureJacobianTest, ReusedStorageMatchesFreshStorage) {
 // of both, and an empty one restores the start's rows.
 TEST(PostureProblemReach, ReachPostureAddsTheRowsWithinItsReach) {
   static const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
-  const CatalogueEntry entry = catalogueEntry("four_legged");
   PostureProblem problem(scene, PostureSettings{});
-  PostureRequest request;
-  for (const auto& [robot, env] : entry.contacts) request.contacts.push_back(contact(scene, robot, env));
-  request.start = entry.start;
+  const PostureRequest request = catalogueRequest(scene, catalogueEntry("four_legged"));
   std::string message;
   ASSERT_TRUE(problem.configure(request, message)) << message;
   const int alone = problem.dimensions().inequalities;
