@@ -57,10 +57,10 @@ void printProgress(const PlannerProgress& p) {
 
 void printSummary(const Plan& plan) {
   const PlanStatistics& s = plan.statistics;
-  std::fprintf(stderr, "\n%s: %s after %d nodes (%d posture generations, %d solved, %d discarded as too close), "
+  std::fprintf(stderr, "\n%s: %s after %d nodes (%d posture generations, %d solved, %d discarded as too close, %d known duplicates skipped), "
                        "tree %d, %.2f s on %d thread%s; plan of %zu nodes\n",
                plan.scenario.c_str(), s.stopReason.c_str(), s.nodesGenerated, s.postureGenerations, s.postureSuccesses,
-               s.discardedTooClose, s.treeSize, s.seconds, s.threads, s.threads == 1 ? "" : "s", plan.nodes.size());
+               s.discardedTooClose, s.duplicatesSkipped, s.treeSize, s.seconds, s.threads, s.threads == 1 ? "" : "s", plan.nodes.size());
 }
 
 int plan(const std::vector<std::string>& args) {

@@ -35,7 +35,10 @@ bool sameSurfaceSet(const ContactSet& a, const ContactSet& b) {
   });
 }
 
-bool tooClose(const ContactSet& a, const ContactSet& b, double distance) {
+// `slack` tightens both bounds: a son whose fixed contacts may still move by up to
+// the re-check's tolerance is too close whatever its witness, once tooClose with
+// that slack holds.
+bool tooClose(const ContactSet& a, const ContactSet& b, double distance, double slack = 0.0) {
   if (!sameSurfaceSet(a, b)) return false;
   for (const Contact& c : a) {
     for (const Contact& d : b) {
@@ -43,7 +46,7 @@ bool tooClose(const ContactSet& a, const ContactSet& b, double distance) {
       const double move = (c.worldFromRobotSurface.translation - d.worldFromRobotSurface.translation).norm();
       const double turn = kinematics::rotationLog(c.worldFromRobotSurface.rotation *
                                                   d.worldFromRobotSurface.rotation.transpose()).norm();
-      if (move > distance || turn > 4.0 * distance) return false;
+      if (move > distance - slack || turn > 4.0 * distance - slack) return false;
     }
   }
   return true;
@@ -85,6 +88,7 @@ struct Batch {
   std::vector<PostureRequest> requests;
   std::vector<PostureResult> results;
   std::vector<int> tickets;
+  int knownDuplicates = 0;  // sons not generated: their contact set is a node already
 };
 
 }  // namespace
@@ -159,10 +163,16 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     son.parent = parent;
     return son;
   };
-  auto isDuplicate = [&](const TreeNode& son) {
+  auto isDuplicate = [&](const ContactSet& contacts, double slack) {
     return std::any_of(tree.begin(), tree.end(), [&](const TreeNode& node) {
-      return tooClose(node.contacts, son.contacts, settings.minNodeDistance);
+      return tooClose(node.contacts, contacts, settings.minNodeDistance, slack);
     });
+  };
+  // A son whose contacts are all fixed (one removed from its father) and whose set
+  // is a node already would be discarded whatever its witness.
+  auto knownDuplicate = [&](const ContactSet& contacts) {
+    return std::all_of(contacts.begin(), contacts.end(), [](const Contact& c) { return c.fixed; }) &&
+           isDuplicate(contacts, scenario.posture.checkTolerance);
   };
   auto reachesGoal = [&](const TreeNode& node) {
     kinematics::forwardKinematics(model, data, node.q);
@@ -182,10 +192,17 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       r.criterion = &potential;
       batch->requests.push_back(std::move(r));
     };
+    // A son that removes a contact keeps the others where they are: when that set is
+    // a node already (typically the grandfather, after the contact just added is taken
+    // away again), it is not generated.
     if (father.contacts.size() > 1) {
       for (std::size_t i = 0; i < father.contacts.size(); ++i) {
         ContactSet fewer = father.contacts;
         fewer.erase(fewer.begin() + static_cast<long>(i));
+        if (knownDuplicate(fewer)) {
+          ++batch->knownDuplicates;
+          continue;
+        }
         request(std::move(fewer));
       }
     }
@@ -276,7 +293,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       for (std::size_t k = 0; k < batch->requests.size(); ++k) {
         if (!queue.finished(batch->tickets[k]) || batch->results[k].status != PostureStatus::Solved) continue;
         TreeNode candidate = makeSon(batch->requests[k], batch->results[k], fatherId);
-        if (candidate.potential >= best || isDuplicate(candidate)) continue;
+        if (candidate.potential >= best || isDuplicate(candidate.contacts, 0.0)) continue;
         best = candidate.potential;
         son = std::move(candidate);
         next = &son;
@@ -285,15 +302,24 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     });
     const std::vector<PostureResult>& results = batch->results;
     const std::vector<PostureRequest>& requests = batch->requests;
-    stats.postureGenerations += static_cast<int>(requests.size());
+    // A speculative batch was made with fewer nodes in the tree: its sons that are
+    // known duplicates by now are skipped as if never generated, so the statistics do
+    // not depend on the thread count either. (A removal son cannot duplicate a son of
+    // its own round: their surface sets differ.)
+    std::vector<char> skipped(requests.size());
+    for (std::size_t k = 0; k < requests.size(); ++k) skipped[k] = knownDuplicate(requests[k].contacts);
+    const int skips = static_cast<int>(std::count(skipped.begin(), skipped.end(), 1));
+    stats.duplicatesSkipped += batch->knownDuplicates + skips;
+    stats.postureGenerations += static_cast<int>(requests.size()) - skips;
 
     // Merge in request order: identical for any number of threads.
     for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
+      if (skipped[k]) continue;
       const PostureResult& result = results[k];
       if (result.status != PostureStatus::Solved) continue;
       ++stats.postureSuccesses;
       TreeNode son = makeSon(requests[k], result, fatherId);
-      const bool duplicate = isDuplicate(son);
+      const bool duplicate = isDuplicate(son.contacts, 0.0);
       if (settings.recordExploration) plan.exploration.push_back({son.q.head<3>(), !duplicate});
       if (duplicate) {
         ++stats.discardedTooClose;

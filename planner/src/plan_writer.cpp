@@ -105,6 +105,7 @@ void writeStatistics(Json& json, const PlanStatistics& s) {
   json.raw(",\n    ").key("posture_generations").integer(s.postureGenerations);
   json.raw(",\n    ").key("posture_successes").integer(s.postureSuccesses);
   json.raw(",\n    ").key("discarded_too_close").integer(s.discardedTooClose);
+  json.raw(",\n    ").key("duplicates_skipped").integer(s.duplicatesSkipped);
   json.raw(",\n    ").key("speculation_hits").integer(s.speculationHits);
   json.raw(",\n    ").key("speculative_generations").integer(s.speculativeGenerations);
   json.raw(",\n    ").key("tree_size").integer(s.treeSize);

@@ -100,6 +100,7 @@ TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
   EXPECT_EQ(a.statistics.nodesGenerated, b.statistics.nodesGenerated);
   EXPECT_EQ(a.statistics.postureGenerations, b.statistics.postureGenerations);
+  EXPECT_EQ(a.statistics.duplicatesSkipped, b.statistics.duplicatesSkipped);
   for (std::size_t i = 0; i < a.nodes.size(); ++i) {
     EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
     EXPECT_EQ((a.nodes[i].q - b.nodes[i].q).cwiseAbs().maxCoeff(), 0.0) << "node " << i;
@@ -110,6 +111,17 @@ TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ThreadCount, ::testing::Values("default", "stairs"));
+
+// Walking, each step's son that lifts the foot just put down is its grandfather
+// again: known before any generation, never generated, never a node.
+TEST(ContactPlanner, SkipsSonsKnownToBeDuplicatesBeforeGenerating) {
+  const Scenario s = scenario("default");
+  const Plan plan = planContacts(s);
+  ASSERT_TRUE(plan.statistics.success);
+  EXPECT_GT(plan.statistics.duplicatesSkipped, 0);
+  // Those were all the sons a walk discards.
+  EXPECT_EQ(plan.statistics.discardedTooClose, 0);
+}
 
 TEST(ContactPlanner, HonoursTheNodeLimit) {
   Scenario s = scenario("default");

@@ -32,6 +32,9 @@ struct PlanStatistics {
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
   int discardedTooClose = 0;
+  // Sons that remove a contact from a set whose remainder is a node already: known
+  // to be too close before any generation, so none is run for them.
+  int duplicatesSkipped = 0;
   // Expansions whose generations had been started speculatively, while the previous
   // round finished (threads > 1), and the speculative generations run in all
   // (a miss's are wasted). Neither changes the plan.
