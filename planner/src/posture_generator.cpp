@@ -55,27 +55,32 @@ PostureGenerator& PostureGenerator::operator=(PostureGenerator&&) noexcept = def
 
 const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
   budgetLeft_ = settings_.iterationBudget;
-  solve(request);
+  solve(request, -1);
   if (!std::isfinite(settings_.reachDistance)) return result_;
   // A pair or polygon edge left out for being out of reach of the start came into
   // reach: again with the rows within reach of the failed witness too, and if that
   // fails the same way, with every row. (From the start again: from the failed
   // witness the solver must first undo its penetrations, which took more iterations.)
+  // A retry whose rows are those of the solve before is that solve again (from the
+  // same start, with less budget): not run. Rows only ever grow from one attempt to
+  // the next, so the same count means the same rows.
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (result_.status != PostureStatus::Failed || budgetLeft_ <= 0 ||
         std::max(result_.violations.collision, result_.violations.contact) <= settings_.checkTolerance)
       break;
-    const double seconds = result_.solve.seconds;
-    const int iterations = result_.solve.iterations, solves = result_.solves;
     if (attempt == 0) {
       problem_->setReachPosture(result_.q);
     } else {
       problem_->setReachDistance(std::numeric_limits<double>::infinity());
     }
-    solve(request);
-    result_.solve.seconds += seconds;
-    result_.solve.iterations += iterations;
-    result_.solves += solves;
+    PostureResult failed = std::move(result_);
+    if (!solve(request, solvedRows_)) {
+      result_ = std::move(failed);
+      continue;
+    }
+    result_.solve.seconds += failed.solve.seconds;
+    result_.solve.iterations += failed.solve.iterations;
+    result_.solves += failed.solves;
   }
   problem_->setReachPosture({});
   problem_->setReachDistance(settings_.reachDistance);
@@ -89,25 +94,28 @@ const sqp::Result& PostureGenerator::budgetedSolve(const Eigen::VectorXd& x0) {
   return r;
 }
 
-void PostureGenerator::solve(const PostureRequest& request) {
+bool PostureGenerator::solve(const PostureRequest& request, int unlessRows) {
   result_ = PostureResult{};
   std::string message;
   if (!problem_->configure(request, message)) {
     result_.status = PostureStatus::InvalidRequest;
     result_.message = message;
-    return;
+    return true;
   }
+  const int rows = problem_->dimensions().inequalities;
+  if (rows == unlessRows) return false;
+  solvedRows_ = rows;
   // Metres of slack over the exact reach bound: the re-check's contact tolerance.
   const std::string conflict = detail::reachConflict(*scene_, request.contacts, 1e-3);
   if (!conflict.empty()) {
     result_.status = PostureStatus::Infeasible;
     result_.message = "out of reach: " + conflict;
-    return;
+    return true;
   }
   if (!problem_->forcesCanHoldTheWeight()) {
     result_.status = PostureStatus::Infeasible;
     result_.message = "no combination of the contacts' friction cones holds the weight";
-    return;
+    return true;
   }
   const int n = problem_->dimensions().variables;
   Eigen::VectorXd x0(n);
@@ -177,6 +185,7 @@ void PostureGenerator::solve(const PostureRequest& request) {
       if (!solve.message.empty()) result_.message += ": " + solve.message;
       break;
   }
+  return true;
 }
 
 }  // namespace stance::planner

@@ -454,6 +454,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
         --r.iterations;
         continue;
       }
+      r.message.assign("QP subproblem: ").append(toString(qp->status));
       status = Status::NumericalFailure;
       break;
     }

@@ -130,7 +130,9 @@ class PostureGenerator {
   PostureProblem& problem() { return *problem_; }  // for tests and benchmarks
 
  private:
-  void solve(const PostureRequest& request);  // one configuration of the NLP, with the staged retry
+  // One configuration of the NLP, with the staged retry. Returns false, leaving the
+  // result as it was, when the configured NLP has `unlessRows` inequality rows.
+  bool solve(const PostureRequest& request, int unlessRows);
   // One SQP solve within what is left of the iteration budget.
   const sqp::Result& budgetedSolve(const Eigen::VectorXd& x0);
 
@@ -140,6 +142,7 @@ class PostureGenerator {
   sqp::Solver solver_;
   PostureResult result_;
   int budgetLeft_ = 0;
+  int solvedRows_ = 0;  // inequality rows of the NLP last solved
 };
 
 }  // namespace stance::planner
