@@ -46,4 +46,4 @@ posture:
 limits:
   max_nodes: 2000
   max_seconds: 30
-  seed: 1
+  seed: 0

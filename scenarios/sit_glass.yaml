@@ -87,4 +87,4 @@ posture:
 limits:
   max_nodes: 6000
   max_seconds: 120
-  seed: 1
+  seed: 0

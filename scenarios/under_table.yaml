@@ -73,4 +73,4 @@ posture:
 limits:
   max_nodes: 20000
   max_seconds: 300
-  seed: 1
+  seed: 0

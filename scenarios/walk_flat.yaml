@@ -46,4 +46,4 @@ posture:
 limits:
   max_nodes: 4000
   max_seconds: 60
-  seed: 1
+  seed: 0

@@ -34,7 +34,9 @@ int usage(const char* why) {
                "  stance view PLAN.json -o PLAN.html [--robots DIR]\n"
                "  stance figures PLAN.json [MORE.json ...] -o DIR [--every K] [--columns C] [--format svg|png]\n"
                "                                                  [--robots DIR]\n"
-               "  stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]\n";
+               "  stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]\n"
+               "--seed S > 0 starts each posture generation from its father's witness with the joints\n"
+               "jittered (limits.start_jitter, drawn from S): another search, the same for any thread count.\n";
   return 2;
 }
 

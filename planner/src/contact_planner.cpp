@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <queue>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -79,6 +82,29 @@ bool sameNode(const TreeNode& a, const TreeNode& b) {
     }
   }
   return true;
+}
+
+// Where a son's generation starts (PlannerSettings::seed): the father's witness, or
+// under a seed that witness with its joints jittered. The stream is drawn from the
+// seed, the witness's bits and the son's index alone, so whichever thread builds the
+// request (speculation included) gets the same start.
+Eigen::VectorXd sonStart(const kinematics::Model& model, const Eigen::VectorXd& father, const PlannerSettings& settings,
+                         std::size_t son) {
+  if (settings.seed == 0 || settings.startJitter <= 0.0) return father;
+  std::uint64_t hash = 0xcbf29ce484222325ULL ^ settings.seed;  // FNV-1a over the words
+  for (Eigen::Index i = 0; i < father.size(); ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &father[i], sizeof bits);
+    hash = (hash ^ bits) * 0x100000001b3ULL;
+  }
+  std::mt19937_64 random(hash ^ (0x9e3779b97f4a7c15ULL * (son + 1)));
+  Eigen::VectorXd start = father;
+  for (int i = model.hasFreeFlyer() ? 7 : 0; i < model.nq; ++i) {
+    const double unit = static_cast<double>(random() >> 11) * 0x1.0p-53;  // [0, 1), the same on every platform
+    start[i] = std::clamp(father[i] + settings.startJitter * (2.0 * unit - 1.0), model.lowerLimit[i],
+                          model.upperLimit[i]);
+  }
+  return start;
 }
 
 // One expansion's posture generations: the father's sons, each request's result,
@@ -187,7 +213,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       PostureRequest r;
       r.contacts = std::move(contacts);
       r.tasks = scenario.tasks;
-      r.start = father.q;
+      r.start = sonStart(model, father.q, settings, batch->requests.size());
       r.reference = father.q;
       r.criterion = &potential;
       batch->requests.push_back(std::move(r));

@@ -450,11 +450,13 @@ class ScenarioReader {
   }
 
   PlannerSettings readLimits(const YAML::Node& node) const {
-    requireKeys(node, "limits", {"max_nodes", "max_seconds", "seed", "threads", "min_node_distance", "record_exploration"});
+    requireKeys(node, "limits", {"max_nodes", "max_seconds", "seed", "start_jitter", "threads", "min_node_distance",
+                                 "record_exploration"});
     PlannerSettings p;
     if (node["max_nodes"]) p.maxNodes = integerAtLeast(node["max_nodes"], "limits.max_nodes", 1);
     if (node["max_seconds"]) p.maxSeconds = in_.positive(node["max_seconds"], "limits.max_seconds");
     if (node["seed"]) p.seed = static_cast<unsigned>(integerAtLeast(node["seed"], "limits.seed", 0));
+    if (node["start_jitter"]) p.startJitter = nonNegative(node["start_jitter"], "limits.start_jitter");
     if (node["threads"]) p.threads = integerAtLeast(node["threads"], "limits.threads", 0);
     if (node["min_node_distance"]) p.minNodeDistance = nonNegative(node["min_node_distance"], "limits.min_node_distance");
     if (node["record_exploration"]) p.recordExploration = in_.boolean(node["record_exploration"], "limits.record_exploration");

@@ -123,6 +123,31 @@ TEST(ContactPlanner, SkipsSonsKnownToBeDuplicatesBeforeGenerating) {
   EXPECT_EQ(plan.statistics.discardedTooClose, 0);
 }
 
+// A seed starts each generation from a jittered father witness: another search of
+// the same scenario, whose plan still verifies and does not depend on the threads.
+TEST(ContactPlanner, ASeedGivesAnotherSearchTheSameForAnyThreadCount) {
+  Scenario plain = scenario("default");
+  ASSERT_EQ(plain.planner.seed, 0u);
+  const Plan a = planContacts(plain);
+  Scenario one = scenario("default");
+  one.planner.seed = 3;
+  one.planner.threads = 1;
+  const Plan b = planContacts(one);
+  verifyPlan(one, b);
+  if (HasFatalFailure()) return;
+  Scenario two = scenario("default");
+  two.planner.seed = 3;
+  two.planner.threads = 2;
+  const Plan c = planContacts(two);
+  ASSERT_EQ(b.nodes.size(), c.nodes.size());
+  for (std::size_t i = 0; i < b.nodes.size(); ++i) EXPECT_EQ(b.nodes[i].q, c.nodes[i].q) << "node " << i;
+  // The jitter changed the witnesses.
+  ASSERT_FALSE(a.nodes.empty());
+  bool differs = a.nodes.size() != b.nodes.size();
+  for (std::size_t i = 1; !differs && i < a.nodes.size(); ++i) differs = a.nodes[i].q != b.nodes[i].q;
+  EXPECT_TRUE(differs);
+}
+
 TEST(ContactPlanner, HonoursTheNodeLimit) {
   Scenario s = scenario("default");
   s.planner.maxNodes = 3;

@@ -141,7 +141,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_unknown_tool.yaml", 19, "got 'cup'"},
                       BadFile{"bad_start_not_touching.yaml", 14, "start_contacts[0]: expected robot surface 'r_sole'"},
                       BadFile{"bad_face.yaml", 10, "surfaces[0].face: expected one of +x"},
-                      BadFile{"bad_robot_path.yaml", 3, "robot: expected the path of a robot sidecar"}),
+                      BadFile{"bad_robot_path.yaml", 3, "robot: expected the path of a robot sidecar"},
+                      BadFile{"bad_start_jitter.yaml", 22, "limits.start_jitter"}),
     [](const ::testing::TestParamInfo<BadFile>& param) {
       return std::filesystem::path(param.param.file).stem().string();
     });

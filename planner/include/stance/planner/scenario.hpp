@@ -41,7 +41,13 @@ struct EndCondition {
 struct PlannerSettings {
   int maxNodes = 5000;           // nodes generated (successful posture generations)
   double maxSeconds = 120.0;
-  unsigned seed = 1;
+  // 0: every son's generation starts from its father's witness. S > 0: from that
+  // witness with each joint moved by a pseudo-random offset within +-startJitter
+  // (radians, or metres for a prismatic joint), drawn from S, the father's posture
+  // and the son's index: another search of the same scenario, still the same for
+  // any thread count. (The search itself makes no random choice.)
+  unsigned seed = 0;
+  double startJitter = 0.02;
   int threads = 0;               // 0: all cores
   double minNodeDistance = 0.05; // sons closer than this (config distance) to a node are discarded
   bool recordExploration = false;  // keep every generated waist position (Fig. 6)
