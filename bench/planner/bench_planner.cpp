@@ -13,19 +13,24 @@ using namespace stance::planner;
 void planScenario(benchmark::State& state, const std::string& name, int threads) {
   Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   scenario.planner.threads = threads;
-  double nodes = 0, generations = 0, successes = 0, runs = 0;
+  double nodes = 0, generations = 0, successes = 0, runs = 0, busy = 0, wall = 0;
   for (auto _ : state) {
     const Plan plan = planContacts(scenario);
     nodes += plan.statistics.nodesGenerated;
     generations += plan.statistics.postureGenerations;
     successes += plan.statistics.success ? 1 : 0;
     ++runs;
+    busy += plan.statistics.workerSeconds;
+    wall += plan.statistics.seconds * plan.statistics.threads;
     benchmark::DoNotOptimize(plan.nodes.data());
   }
   state.counters["nodes_per_second"] = benchmark::Counter(nodes, benchmark::Counter::kIsRate);
   state.counters["generations_per_second"] = benchmark::Counter(generations, benchmark::Counter::kIsRate);
   state.counters["success"] = successes / runs;
   state.counters["nodes"] = nodes / runs;
+  // How busy the workers were: the scheduler's share of the speed-up, which the
+  // host's cores (here two of unequal speed) do not change.
+  state.counters["busy"] = wall > 0 ? busy / wall : 0.0;
 }
 
 // The optional tail goes on each registration: the paper's two experiments plan for

@@ -305,14 +305,12 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     // When a worker runs out of the round's jobs, it starts on the sons of the node
     // most likely to be expanded next: the best son solved so far, unless the open
     // list already holds a better node. Not before a son has finished: a guess from
-    // the open list alone is mostly wrong in a chain-shaped search, and would keep
-    // the worker from the next round's jobs.
-    bool speculated = queue.size() < 2;
+    // the open list alone is mostly wrong in a chain-shaped search. As more sons
+    // finish the guess may change: the old one's waiting jobs are dropped then.
     queue.wait(batch->tickets, [&] {
-      if (speculated) return;
+      if (queue.size() < 2) return;
       if (std::none_of(batch->tickets.begin(), batch->tickets.end(), [&](int t) { return queue.finished(t); }))
         return;
-      speculated = true;
       const TreeNode* next = open.empty() ? nullptr : &tree[open.top().second];
       double best = next ? open.top().first : std::numeric_limits<double>::infinity();
       TreeNode son;
@@ -324,7 +322,12 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
         son = std::move(candidate);
         next = &son;
       }
-      if (next && !reachesGoal(*next)) speculation = startBatch(*next, true);
+      if (!next || (speculation && sameNode(speculation->father, *next)) || reachesGoal(*next)) return;
+      if (speculation) {
+        queue.dropSpeculative();
+        abandoned.push_back(std::move(speculation));
+      }
+      speculation = startBatch(*next, true);
     });
     const std::vector<PostureResult>& results = batch->results;
     const std::vector<PostureRequest>& requests = batch->requests;
@@ -365,6 +368,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   }
   stats.treeSize = static_cast<int>(tree.size());
   stats.speculativeGenerations = queue.speculativeRuns();
+  stats.workerSeconds = queue.busySeconds();
   stats.seconds = elapsed();
   if (goal >= 0) {
     stats.success = true;

@@ -1,6 +1,7 @@
 #include "job_queue.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace stance::planner::detail {
 
@@ -71,14 +72,22 @@ int JobQueue::speculativeRuns() const {
   return speculativeRuns_;
 }
 
+double JobQueue::busySeconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return busySeconds_;
+}
+
 // Called with the lock held; runs the job without it.
 void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob) {
   const auto t = static_cast<std::size_t>(ticket);
   states_[t] = State::Running;
   Job job = std::move(jobs_[t]);
   lock.unlock();
+  const auto start = std::chrono::steady_clock::now();
   job(worker);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lock.lock();
+  busySeconds_ += seconds;
   states_[t] = State::Done;
   speculativeRuns_ += speculative_[t] ? 1 : 0;
   changed_.notify_all();
@@ -131,7 +140,13 @@ void JobQueue::wait(const std::vector<int>& tickets, const std::function<void()>
     }
     callIdle(lock);
     if (!round_.empty() || allDone()) continue;
-    changed_.wait(lock, [&] { return !round_.empty() || allDone(); });
+    if (!speculation_.empty()) {
+      const int ticket = speculation_.front();
+      speculation_.pop_front();
+      run(lock, ticket, 0, false);
+      continue;
+    }
+    changed_.wait(lock, [&] { return !round_.empty() || !speculation_.empty() || allDone(); });
   }
   idle_ = nullptr;  // no call starts after this
   changed_.wait(lock, [&] { return idleCalls_ == 0; });

@@ -1,8 +1,10 @@
 #pragma once
 // Worker threads running posture generations of two priorities: the round's own
 // (the sons of the father being expanded) and speculative ones (the sons of the node
-// that will probably be expanded next). Worker 0 is the calling thread; it runs only
-// round jobs, so a speculation never delays the merge of a round, and a queue of one
+// that will probably be expanded next). Worker 0 is the calling thread; it takes a
+// speculative job only when no round job is waiting (it would otherwise idle until the
+// round's last jobs finish on the other workers: a right guess is most of the next
+// round's work, a wrong one delays the merge by at most one job), and a queue of one
 // thread runs everything inline. A job's result must depend on the job alone (each
 // worker owns its generator), so who runs it, and when, changes nothing.
 #include <condition_variable>
@@ -34,7 +36,8 @@ class JobQueue {
   bool finished(int ticket) const;
   // Finished, or dropped before it started: nothing will touch its data any more.
   bool settled(int ticket) const;
-  // Runs round jobs on the calling thread until every ticket has finished. `idle`
+  // Runs round jobs on the calling thread, and speculative ones when no round job
+  // waits, until every ticket has finished. `idle`
   // (the moment to submit a speculation) is called whenever a worker, this thread
   // included, finishes a round job and finds no other waiting, and whenever this
   // thread finds none to start: on any thread, never two at once, outside the
@@ -42,6 +45,8 @@ class JobQueue {
   void wait(const std::vector<int>& tickets, const std::function<void()>& idle);
   // Speculative jobs that ran to completion since construction.
   int speculativeRuns() const;
+  // Seconds the workers spent running jobs since construction, summed over workers.
+  double busySeconds() const;
 
  private:
   enum class State { Pending, Running, Done, Dropped };
@@ -60,6 +65,7 @@ class JobQueue {
   int idleCalls_ = 0;                            // calls of idle_ under way
   std::mutex idleMutex_;                         // one call of idle_ at a time
   int speculativeRuns_ = 0;
+  double busySeconds_ = 0.0;
   bool stopping_ = false;
 };
 

@@ -108,6 +108,7 @@ void writeStatistics(Json& json, const PlanStatistics& s) {
   json.raw(",\n    ").key("duplicates_skipped").integer(s.duplicatesSkipped);
   json.raw(",\n    ").key("speculation_hits").integer(s.speculationHits);
   json.raw(",\n    ").key("speculative_generations").integer(s.speculativeGenerations);
+  json.raw(",\n    ").key("worker_seconds").number(s.workerSeconds, "statistics.worker_seconds");
   json.raw(",\n    ").key("tree_size").integer(s.treeSize);
   json.raw(",\n    ").key("best_potential").number(s.bestPotential, "statistics.best_potential");
   json.raw(",\n    ").key("seconds").number(s.seconds, "statistics.seconds");

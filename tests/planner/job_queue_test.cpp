@@ -1,8 +1,9 @@
 // The planner's job queue: round jobs before speculative ones, promotion, dropping,
-// the calling thread never running a speculation, every job run exactly once.
+// the calling thread guessing only when no round job waits, every job run exactly once.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -45,23 +46,31 @@ TEST(JobQueue, DroppedSpeculationsNeverRunAndAreSettled) {
   EXPECT_FALSE(ran);
 }
 
-TEST(JobQueue, TwoThreadsRunEveryJobOnceAndSpeculateOnlyOffTheCallingThread) {
+TEST(JobQueue, TwoThreadsRunEveryJobOnceAndTheCallerGuessesOnlyWhenNoRoundJobWaits) {
   JobQueue queue(2);
   constexpr int kJobs = 200;
   std::vector<std::atomic<int>> runs(kJobs);
-  std::atomic<int> speculativeOnCaller{0};
+  std::atomic<int> roundStarted{0}, guessesOnCallerEarly{0}, guessesOnCaller{0};
+  std::atomic<bool> firstWait{true};
   std::vector<int> round, speculative;
   for (int i = 0; i < kJobs; ++i) {
     const bool guess = i % 3 == 0;
     const int t = queue.submit([&, i, guess](int worker) {
       runs[i].fetch_add(1);
-      // Guesses never promoted (every other one, below) must stay off the caller.
-      if (guess && (i / 3) % 2 == 1 && worker == 0) speculativeOnCaller.fetch_add(1);
+      if (!guess) roundStarted.fetch_add(1);
+      if (guess && worker == 0) {
+        guessesOnCaller.fetch_add(1);
+        // During the first wait every round job is submitted: a guess on the caller
+        // means none was still waiting (the other worker may have taken the last one
+        // and not yet counted it).
+        if (firstWait.load() && roundStarted.load() < kJobs - (kJobs + 2) / 3 - 1) guessesOnCallerEarly.fetch_add(1);
+      }
       std::this_thread::sleep_for(std::chrono::microseconds(50));
     }, guess);
     (guess ? speculative : round).push_back(t);
   }
   queue.wait(round, nullptr);
+  firstWait = false;
   // Half of the guesses were right: they become round jobs; the rest are dropped.
   std::vector<int> promoted;
   for (std::size_t k = 0; k < speculative.size(); k += 2) {
@@ -89,7 +98,9 @@ TEST(JobQueue, TwoThreadsRunEveryJobOnceAndSpeculateOnlyOffTheCallingThread) {
     const int i = 3 * static_cast<int>(k);
     EXPECT_EQ(runs[i].load(), queue.finished(speculative[k]) ? 1 : 0) << i;
   }
-  EXPECT_EQ(speculativeOnCaller.load(), 0);
+  EXPECT_EQ(guessesOnCallerEarly.load(), 0);
+  std::printf("guesses run on the calling thread: %d\n", guessesOnCaller.load());
+  EXPECT_GT(queue.busySeconds(), 0.0);
 }
 
 // The idle hook: called by the worker that finishes a round job while none waits

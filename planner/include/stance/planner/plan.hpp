@@ -40,6 +40,9 @@ struct PlanStatistics {
   // (a miss's are wasted). Neither changes the plan.
   int speculationHits = 0;
   int speculativeGenerations = 0;
+  // Seconds the workers spent in posture generations of the search, summed over the
+  // workers (speculations included): over threads x seconds, how busy the cores were.
+  double workerSeconds = 0.0;
   int treeSize = 0;
   double bestPotential = 0.0;
   double seconds = 0.0;
