@@ -1,6 +1,7 @@
 // Planner throughput: nodes and posture generations per second on the shipped
 // scenarios, with 1 and 2 threads (the plan is the same for both).
 #include <benchmark/benchmark.h>
+#include <sched.h>
 
 #include <string>
 
@@ -32,6 +33,25 @@ void planScenario(benchmark::State& state, const std::string& name, int threads)
   // host's cores (here two of unequal speed) do not change.
   state.counters["busy"] = wall > 0 ? busy / wall : 0.0;
 }
+
+// The same one-thread plan pinned to each core in turn. Shared hosts' virtual cores
+// need not be equally fast (seen here: one 37 % slower than the other for an hour),
+// so a 1 -> 2 thread ratio is read against these: with cores of speeds 1/t0 and
+// 1/t1, two threads can at best reach t0 t1 / (t0 + t1).
+void planPinned(benchmark::State& state, int core) {
+  cpu_set_t previous, pinned;
+  if (sched_getaffinity(0, sizeof previous, &previous) != 0 || !CPU_ISSET(core, &previous)) {
+    state.SkipWithError("core not available to this process");
+    return;
+  }
+  CPU_ZERO(&pinned);
+  CPU_SET(core, &pinned);
+  sched_setaffinity(0, sizeof pinned, &pinned);
+  planScenario(state, "stairs", 1);
+  sched_setaffinity(0, sizeof previous, &previous);
+}
+BENCHMARK_CAPTURE(planPinned, core0, 0)->Name("PlanStairsPinned/stance_core0")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(planPinned, core1, 1)->Name("PlanStairsPinned/stance_core1")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The optional tail goes on each registration: the paper's two experiments plan for
 // seconds, so they run once per thread count (`->Iterations(1)`).
