@@ -180,10 +180,7 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     inequalities += task->inequalityCount();
   }
   // Collision rows. A robot body resting on an environment object touches it by
-  // design: those pairs are no constraints while the contact holds. A body with a
-  // fixed contact does not move: its pairs with the environment and with other such
-  // bodies are constants (a row the equalities imply: the QP would find it
-  // dependent on them and, violated by round-off, infeasible). Pairs farther
+  // design: those pairs are no constraints while the contact holds. Pairs farther
   // apart at the start than the reach distance get no row (the
   // re-check still measures every pair; see PostureGenerator::generate). Box-on-plane
   // pairs get one row per box corner instead of one.
@@ -203,17 +200,12 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     }
     return gap;
   };
-  auto fixedBody = [&](Index body) {
-    return std::any_of(contacts_.begin(), contacts_.end(),
-                       [&](const ContactLayout& layout) { return layout.fixed && layout.body == body; });
-  };
   pairRow_.assign(pairs.size(), -1);
   cornerPairs_.clear();
   collisionRow_ = inequalities;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     const collision::CollisionPair& pair = pairs[p];
     const collision::RobotShape& a = robotShapes[pair.shapeA];
-    if (fixedBody(a.body) && (pair.environment || fixedBody(robotShapes[pair.shapeB].body))) continue;
     if (!pair.environment && std::isfinite(reachDistance_)) {
       const collision::RobotShape& b = robotShapes[pair.shapeB];
       if (reachGap(a.shape, a.body, a.bodyFromShape, b.shape, nullptr, b.body, b.bodyFromShape) > reachDistance_)

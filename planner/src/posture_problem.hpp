@@ -61,8 +61,6 @@ class PostureProblem final : public sqp::Problem {
   void setReachPosture(const Eigen::VectorXd& q) { reachPosture_ = q; }
   bool usesSupportPolygon() const { return supportPolygon_; }
   int forceVariableCount() const { return forceCount_; }
-  // The first collision row among the inequalities (corner rows follow them).
-  int firstCollisionRow() const { return collisionRow_; }
   // A necessary condition of equilibrium, exact for the NLP's own pyramids: the
   // weight's opposite lies in the cone of all contact force generators (torques
   // aside). False: no posture with these contacts can stand (feet on a wall).

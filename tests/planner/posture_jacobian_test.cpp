@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <optional>
 #include <random>
 
 #include "../../planner/src/posture_problem.hpp"
@@ -135,48 +134,6 @@ TEST_P(PostureJacobianTest, ReusedStorageMatchesFreshStorage) {
     EXPECT_LE((reused.equalityJacobian - fresh.equalityJacobian).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
   }
   EXPECT_EQ(leftOver, 0);
-}
-
-// Both feet fixed (the parent's hand lifted off the table): no collision row is a
-// combination of the equality rows, as the pairs between the two feet would be: a
-// constant of the feasible set, which the QP found dependent on the equalities and,
-// violated by round-off (1e-11 here), infeasible. Every pair active and with a row.
-// (Other rows can be constants of the feasible set too: a free contact's body
-// against a face parallel to its contact plane, or the legs when both knees are
-// fixed; they are constraints, not excluded.)
-TEST(PostureProblemRows, NoCollisionRowBetweenBodiesThatFixedContactsHold) {
-  static const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
-  const std::vector<CatalogueEntry> catalogue = postureCatalogue();
-  const auto entry = std::find_if(catalogue.begin(), catalogue.end(),
-                                  [](const CatalogueEntry& e) { return e.name == "remove_l_palm_from_table"; });
-  ASSERT_NE(entry, catalogue.end());
-  PostureGenerator generator(scene);
-  const std::optional<PostureRequest> request = entryRequest(generator, scene, *entry, catalogue);
-  ASSERT_TRUE(request.has_value()) << "parent not solved";
-  ASSERT_TRUE(std::all_of(request->contacts.begin(), request->contacts.end(), [](const Contact& c) { return c.fixed; }));
-  PostureSettings settings;
-  settings.activationDistance = 10.0;
-  settings.reachDistance = std::numeric_limits<double>::infinity();
-  PostureProblem problem(scene, settings);
-  std::string message;
-  ASSERT_TRUE(problem.configure(*request, message)) << message;
-  const sqp::Dimensions d = problem.dimensions();
-  Eigen::VectorXd x(d.variables);
-  problem.initialPoint(x);
-  sqp::Evaluation e;
-  e.resize(d);
-  ASSERT_TRUE(problem.evaluate(x, true, e));
-  ASSERT_GT(d.equalities, 0);
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> span(e.equalityJacobian.transpose());
-  int checked = 0;
-  for (int i = problem.firstCollisionRow(); i < d.inequalities; ++i) {
-    const Eigen::VectorXd row = e.inequalityJacobian.row(i).transpose();
-    if (row.norm() <= 1e-6) continue;
-    ++checked;
-    const Eigen::VectorXd residual = e.equalityJacobian.transpose() * span.solve(row) - row;
-    EXPECT_GT(residual.norm(), 1e-8 * row.norm()) << "inequality row " << i << ", value " << e.inequalities[i];
-  }
-  EXPECT_GT(checked, 100);
 }
 
 // The reach posture adds the rows within reach of a second posture to the start's:
