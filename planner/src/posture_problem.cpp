@@ -187,15 +187,14 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
   const auto& pairs = scene_->collision.pairs();
   const auto& robotShapes = scene_->collision.robotShapes();
   const auto& environmentShapes = scene_->collision.environmentShapes();
-  // The distance of a pair at the start, or at the reach posture where that is less.
-  auto reachGap = [&](const collision::Shape& a, Index bodyA, const Transform& shapeA, const collision::Shape& b,
-                      const Transform* worldFromB, Index bodyB, const Transform& shapeB) {
+  // The distance of a pair at the start, or at the reach posture where that is less;
+  // `worldFromB(data)` places the second shape.
+  auto reachGap = [&](const collision::RobotShape& a, const collision::Shape& b, const auto& worldFromB) {
     double gap = sqp::kInfinity;
     for (const kinematics::Data* d : {&data_, reachPosture ? &reachData_ : nullptr}) {
       if (!d) continue;
       collision::DistanceResult distance;
-      collision::computeDistance(a, d->worldFromBody[bodyA] * shapeA, b,
-                                 worldFromB ? *worldFromB : d->worldFromBody[bodyB] * shapeB, distance);
+      collision::computeDistance(a.shape, d->worldFromBody[a.body] * a.bodyFromShape, b, worldFromB(*d), distance);
       gap = std::min(gap, distance.distance);
     }
     return gap;
@@ -208,8 +207,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     const collision::RobotShape& a = robotShapes[pair.shapeA];
     if (!pair.environment && std::isfinite(reachDistance_)) {
       const collision::RobotShape& b = robotShapes[pair.shapeB];
-      if (reachGap(a.shape, a.body, a.bodyFromShape, b.shape, nullptr, b.body, b.bodyFromShape) > reachDistance_)
-        continue;
+      const auto placeB = [&](const kinematics::Data& d) { return d.worldFromBody[b.body] * b.bodyFromShape; };
+      if (reachGap(a, b.shape, placeB) > reachDistance_) continue;
     }
     if (pair.environment) {
       bool resting = false;
@@ -218,9 +217,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       }
       if (resting) continue;
       const collision::EnvironmentShape& b = environmentShapes[pair.shapeB];
-      if (std::isfinite(reachDistance_) &&
-          reachGap(a.shape, a.body, a.bodyFromShape, b.shape, &b.worldFromShape, 0, b.worldFromShape) > reachDistance_)
-        continue;
+      const auto placeB = [&](const kinematics::Data&) { return b.worldFromShape; };
+      if (std::isfinite(reachDistance_) && reachGap(a, b.shape, placeB) > reachDistance_) continue;
       if (a.shape.core == collision::CoreType::Box && b.shape.core == collision::CoreType::HalfSpace) {
         cornerPairs_.push_back({static_cast<int>(p), 0});
         continue;
