@@ -13,6 +13,7 @@ stance_add_module(planner
     src/reach_check.cpp
     src/posture_generator.cpp
     src/potential.cpp
+    src/worker_pool.cpp
     src/job_queue.cpp
     src/contact_planner.cpp
     src/scenario_loader.cpp

@@ -136,11 +136,19 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   generators.reserve(static_cast<std::size_t>(threads));  // never moved: Eigen's LLT inside
   for (int w = 0; w < threads; ++w) generators.emplace_back(scenario.scene, scenario.posture);
   auto generate = [&](const PostureRequest& request, int worker) { return generators[worker].generate(request); };
+  PostureRequest rootRequest;
+  rootRequest.contacts = scenario.startContacts;
+  rootRequest.tasks = scenario.tasks;
+  rootRequest.start = scenario.startPosture;
   // Batches outlive the queue (declared before it): a speculative job still running
   // when the search ends writes into its batch until the queue's destructor joins it.
   std::unique_ptr<Batch> speculation;
   std::vector<std::unique_ptr<Batch>> abandoned;
-  detail::JobQueue queue(threads);
+  // Each worker first generates the root too, result unused, while this thread does:
+  // a new thread's first generation costs several times a warm one (its malloc arena
+  // is faulted in page by page: 3 ms against 0.5), which would otherwise fall on the
+  // first round.
+  detail::JobQueue queue(threads, [&](int worker) { generators[worker].generate(rootRequest); });
 
   Plan plan;
   plan.scenario = scenario.name;
@@ -152,10 +160,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   // The root: the start contacts held where the start posture puts them.
   std::vector<TreeNode> tree;
   {
-    PostureRequest request;
-    request.contacts = scenario.startContacts;
-    request.tasks = scenario.tasks;
-    request.start = scenario.startPosture;
+    const PostureRequest& request = rootRequest;
     const PostureResult root = generate(request, 0);
     ++stats.postureGenerations;
     if (root.status != PostureStatus::Solved) {
@@ -305,12 +310,15 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     // When a worker runs out of the round's jobs, it starts on the sons of the node
     // most likely to be expanded next: the best son solved so far, unless the open
     // list already holds a better node. Not before a son has finished: a guess from
-    // the open list alone is mostly wrong in a chain-shaped search. As more sons
-    // finish the guess may change: the old one's waiting jobs are dropped then.
+    // the open list alone is mostly wrong in a chain-shaped search. Not once every
+    // son has finished either: the merge comes next and the calling thread starts the
+    // next round at once, so a guess would only hand its jobs to another thread. As
+    // more sons finish the guess may change: the old one's waiting jobs are dropped.
     queue.wait(batch->tickets, [&] {
       if (queue.size() < 2) return;
-      if (std::none_of(batch->tickets.begin(), batch->tickets.end(), [&](int t) { return queue.finished(t); }))
-        return;
+      const auto finished = std::count_if(batch->tickets.begin(), batch->tickets.end(),
+                                          [&](int t) { return queue.finished(t); });
+      if (finished == 0 || finished == static_cast<long>(batch->tickets.size())) return;
       const TreeNode* next = open.empty() ? nullptr : &tree[open.top().second];
       double best = next ? open.top().first : std::numeric_limits<double>::infinity();
       TreeNode son;

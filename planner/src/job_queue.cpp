@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <chrono>
 
+#include "worker_pool.hpp"
+
 namespace stance::planner::detail {
 
-JobQueue::JobQueue(int threads) {
-  for (int i = 1; i < threads; ++i) threads_.emplace_back([this, i] { work(i); });
+JobQueue::JobQueue(int threads, Job warmUp) : warmUp_(std::move(warmUp)), threads_(std::max(threads, 1)) {
+  working_ = threads_ - 1;
+  for (int i = 1; i < threads_; ++i) WorkerPool::instance().run([this, i] {
+    if (warmUp_) warmUp_(i);
+    work(i);
+  });
 }
 
 JobQueue::~JobQueue() {
@@ -19,7 +25,8 @@ JobQueue::~JobQueue() {
     speculation_.clear();
   }
   changed_.notify_all();
-  for (std::thread& t : threads_) t.join();
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return working_ == 0; });
 }
 
 int JobQueue::submit(Job job, bool speculative) {
@@ -115,7 +122,11 @@ void JobQueue::work(int worker) {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return stopping_ || !round_.empty() || !speculation_.empty(); });
-    if (stopping_) return;
+    if (stopping_) {
+      --working_;
+      changed_.notify_all();  // the destructor waits for the last one
+      return;
+    }
     const bool roundJob = !round_.empty();
     std::deque<int>& from = roundJob ? round_ : speculation_;
     const int ticket = from.front();

@@ -11,7 +11,6 @@
 #include <deque>
 #include <functional>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 namespace stance::planner::detail {
@@ -20,12 +19,15 @@ class JobQueue {
  public:
   using Job = std::function<void(int worker)>;
 
-  explicit JobQueue(int threads);
-  ~JobQueue();  // pending jobs never run; running ones are waited for
+  // `warmUp`, when given, is what each worker thread (not the calling one) runs first,
+  // before any job; it must not touch what jobs write.
+  // The threads besides the calling one are borrowed from the process's WorkerPool.
+  explicit JobQueue(int threads, Job warmUp = nullptr);
+  ~JobQueue();  // pending jobs never run; running ones are waited for, and the workers return
   JobQueue(const JobQueue&) = delete;
   JobQueue& operator=(const JobQueue&) = delete;
 
-  int size() const { return static_cast<int>(threads_.size()) + 1; }
+  int size() const { return threads_; }
 
   // Returns the job's ticket. Round jobs start before speculative ones.
   int submit(Job job, bool speculative);
@@ -54,7 +56,9 @@ class JobQueue {
   void run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob);
   void callIdle(std::unique_lock<std::mutex>& lock);
 
-  std::vector<std::thread> threads_;
+  Job warmUp_;
+  int threads_ = 1;     // the calling one included
+  int working_ = 0;     // borrowed workers inside work()
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<Job> jobs_;

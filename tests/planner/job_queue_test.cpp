@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../../planner/src/job_queue.hpp"
+#include "../../planner/src/worker_pool.hpp"
 
 namespace stance::planner::detail {
 namespace {
@@ -144,6 +145,41 @@ TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
       std::this_thread::yield();
     EXPECT_TRUE(queue.finished(speculation));
   }
+}
+
+// A queue borrows its workers from the process's pool: one queue after another
+// reuses the same threads (warm ones), two alive at once get a thread each, and each
+// worker runs the warm-up before any job.
+TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
+  auto runOneQueue = [](std::atomic<int>& warmUps) {
+    JobQueue queue(2, [&](int worker) {
+      EXPECT_EQ(worker, 1);
+      warmUps.fetch_add(1);
+    });
+    std::atomic<int> ran{0};
+    std::vector<int> tickets;
+    for (int i = 0; i < 8; ++i) tickets.push_back(queue.submit([&](int) {
+      ran.fetch_add(1);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }, false));
+    queue.wait(tickets, nullptr);
+    EXPECT_EQ(ran.load(), 8);
+  };
+  std::atomic<int> warmUps{0};
+  runOneQueue(warmUps);
+  const int threads = WorkerPool::instance().threadCount();
+  EXPECT_GE(threads, 1);
+  // A worker just released may not be back among the idle when the next queue asks:
+  // the pool then starts one more, and from then on always finds one idle.
+  for (int k = 0; k < 20; ++k) runOneQueue(warmUps);
+  EXPECT_LE(WorkerPool::instance().threadCount(), threads + 1);
+  EXPECT_EQ(warmUps.load(), 21);
+  // Two queues at once, each from its own thread.
+  std::thread other([&] { runOneQueue(warmUps); });
+  runOneQueue(warmUps);
+  other.join();
+  EXPECT_EQ(warmUps.load(), 23);
+  EXPECT_GE(WorkerPool::instance().threadCount(), 2);
 }
 
 }  // namespace
