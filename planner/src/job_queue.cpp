@@ -31,6 +31,7 @@ JobQueue::~JobQueue() {
 
 int JobQueue::submit(Job job, bool speculative) {
   int ticket;
+  bool wake;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ticket = static_cast<int>(jobs_.size());
@@ -38,8 +39,12 @@ int JobQueue::submit(Job job, bool speculative) {
     states_.push_back(State::Pending);
     speculative_.push_back(speculative);
     (speculative ? speculation_ : round_).push_back(ticket);
+    // The first waiting round job is the calling thread's, which runs it in wait():
+    // waking a worker for it would only hand it over (a chain-shaped search has one
+    // job a round, and each hand-over costs two wake-ups).
+    wake = speculative || round_.size() > 1;
   }
-  changed_.notify_all();
+  if (wake) changed_.notify_all();
   return ticket;
 }
 

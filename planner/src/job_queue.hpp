@@ -29,7 +29,8 @@ class JobQueue {
 
   int size() const { return threads_; }
 
-  // Returns the job's ticket. Round jobs start before speculative ones.
+  // Returns the job's ticket. Round jobs start before speculative ones. A lone waiting
+  // round job wakes no worker: the calling thread is expected to wait() for it.
   int submit(Job job, bool speculative);
   // A speculative job still waiting becomes a round job (no-op once it started).
   void promote(int ticket);
