@@ -107,26 +107,29 @@ TEST(JobQueue, TwoThreadsRunEveryJobOnceAndTheCallerGuessesOnlyWhenNoRoundJobWai
 // The idle hook: called by the worker that finishes a round job while none waits
 // (here the other thread, while the calling thread still runs its job), one call at
 // a time, none after wait() returns; a speculation it submits runs on that worker.
+// (A lone round job wakes no worker, hence two.)
 TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
   JobQueue queue(2);
   const auto deadline = [] { return std::chrono::steady_clock::now() + std::chrono::seconds(20); };
   for (int trial = 0; trial < 5; ++trial) {
-    std::atomic<bool> aStarted{false}, bStarted{false}, calledOffCaller{false}, returned{false};
+    std::atomic<bool> callerStarted{false}, calledOffCaller{false}, returned{false};
     std::atomic<int> inside{0}, overlaps{0}, lateCalls{0};
     const std::thread::id caller = std::this_thread::get_id();
-    // A runs on the worker (the queue's only other thread) and ends once the calling
-    // thread has taken B; B ends once the worker has called the hook.
-    const int a = queue.submit([&](int) {
-      aStarted = true;
-      for (const auto end = deadline(); !bStarted && std::chrono::steady_clock::now() < end;) std::this_thread::yield();
-    }, false);
-    for (const auto end = deadline(); !aStarted && std::chrono::steady_clock::now() < end;) std::this_thread::yield();
-    ASSERT_TRUE(aStarted.load());
-    const int b = queue.submit([&](int worker) {
-      EXPECT_EQ(worker, 0);
-      bStarted = true;
-      for (const auto end = deadline(); !calledOffCaller && std::chrono::steady_clock::now() < end;) std::this_thread::yield();
-    }, false);
+    // Two round jobs: the second wakes the worker, so the calling thread (in wait())
+    // and the worker take one each. The worker's ends once the caller's has started;
+    // the caller's ends once the worker has called the hook.
+    auto job = [&](int worker) {
+      if (worker == 0) {
+        callerStarted = true;
+        for (const auto end = deadline(); !calledOffCaller && std::chrono::steady_clock::now() < end;)
+          std::this_thread::yield();
+      } else {
+        for (const auto end = deadline(); !callerStarted && std::chrono::steady_clock::now() < end;)
+          std::this_thread::yield();
+      }
+    };
+    const int a = queue.submit(job, false);
+    const int b = queue.submit(job, false);
     int speculation = -1;
     queue.wait({a, b}, [&] {
       if (returned) lateCalls.fetch_add(1);
