@@ -19,9 +19,9 @@ class JobQueue {
  public:
   using Job = std::function<void(int worker)>;
 
-  // `warmUp`, when given, is what each worker thread (not the calling one) runs first,
-  // before any job; it must not touch what jobs write.
   // The threads besides the calling one are borrowed from the process's WorkerPool.
+  // Each of them first runs `warmUp` (when given), before any job; it must not touch
+  // what jobs write.
   explicit JobQueue(int threads, Job warmUp = nullptr);
   ~JobQueue();  // pending jobs never run; running ones are waited for, and the workers return
   JobQueue(const JobQueue&) = delete;
