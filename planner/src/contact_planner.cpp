@@ -145,9 +145,8 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   std::unique_ptr<Batch> speculation;
   std::vector<std::unique_ptr<Batch>> abandoned;
   // Each worker first generates the root too, result unused, while this thread does:
-  // a new thread's first generation costs several times a warm one (its malloc arena
-  // is faulted in page by page: 3 ms against 0.5), which would otherwise fall on the
-  // first round.
+  // a thread's first generation is slow (see worker_pool.hpp), and this keeps that
+  // off the first round in a process's first plan.
   detail::JobQueue queue(threads, [&](int worker) { generators[worker].generate(rootRequest); });
 
   Plan plan;
