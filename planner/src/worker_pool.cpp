@@ -22,7 +22,11 @@ void WorkerPool::run(std::function<void()> task) {
     tasks_.push_back(std::move(task));
     // Every waiting task gets a thread of its own: a queue's workers run until it is
     // destroyed, so a task must never wait for another to end.
-    if (static_cast<int>(tasks_.size()) > idle_) threads_.emplace_back([this] { loop(); });
+    // A thread just started counts as idle: it will take a task as soon as it runs.
+    if (static_cast<int>(tasks_.size()) > idle_ + starting_) {
+      ++starting_;
+      threads_.emplace_back([this] { loop(); });
+    }
   }
   changed_.notify_one();
 }
@@ -34,6 +38,7 @@ int WorkerPool::threadCount() const {
 
 void WorkerPool::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
+  --starting_;
   for (;;) {
     ++idle_;
     changed_.wait(lock, [&] { return stopping_ || !tasks_.empty(); });

@@ -33,7 +33,8 @@ class WorkerPool {
   std::condition_variable changed_;
   std::deque<std::function<void()>> tasks_;
   std::vector<std::thread> threads_;
-  int idle_ = 0;
+  int idle_ = 0;      // waiting for a task
+  int starting_ = 0;  // started, not yet waiting
   bool stopping_ = false;
 };
 
