@@ -74,6 +74,7 @@ void Solver::setup(const Dimensions& d) {
   exactModel_ = false;
   qp_.setup(n, me, mi, settings_.qp);
   relaxedQp_.setup(n + 1, me, mi, settings_.qp);
+  savedRelaxedActive_.reserve(static_cast<std::size_t>(n + 1));
   qpEqualityValues_.setZero(me);
   qpInequalityLower_.setConstant(mi, -kInfinity);
   qpInequalityUpper_.setZero(mi);
@@ -140,9 +141,28 @@ double Solver::linearizedViolation(const Evaluation& e, const Vector& step) {
 const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
                                         const Evaluation* trial, bool& relaxed,
                                         double& relaxation) {
-  const int n = dims_.variables;
   relaxed = false;
   relaxation = 1.0;
+  // In restoration the linearisation is mostly still inconsistent, and proving a
+  // regular QP infeasible costs about as much as solving the relaxed one (a quarter
+  // of sit_glass's time went there). So the relaxed QP comes first; only when it
+  // keeps (almost) all of the constraints, theta ~ 1, is the regular one tried. An
+  // infeasible regular solve leaves the QP's warm start untouched, so skipping it
+  // changes nothing else.
+  qpLower_ = lower_ - x_;
+  qpUpper_ = upper_ - x_;
+  const QpResult* relaxedFirst = nullptr;
+  const bool relaxedWarm = relaxedWarm_;
+  if (!secondOrder && restoring_) {
+    relaxedQp_.saveWarmStart(savedRelaxedActive_);
+    relaxedFirst = solveRelaxed(e, relaxation);
+    if (relaxedFirst->status != QpStatus::Solved) {
+      relaxedFirst = nullptr;
+    } else if (relaxation < kRegularRelaxation) {
+      relaxed = true;
+      return relaxedFirst;
+    }
+  }
   if (secondOrder) {
     qpEqualityValues_ = -trial->equalities;
     qpEqualityValues_.noalias() += e.equalityJacobian * step_;
@@ -152,8 +172,6 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
     qpEqualityValues_ = -e.equalities;
     qpInequalityUpper_ = -e.inequalities;
   }
-  qpLower_ = lower_ - x_;
-  qpUpper_ = upper_ - x_;
   const QpProblem problem{model(),           e.objectiveGradient, e.equalityJacobian,
                           qpEqualityValues_,  e.inequalityJacobian, qpInequalityLower_,
                           qpInequalityUpper_, qpLower_,             qpUpper_};
@@ -162,11 +180,23 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   result_.qpIterations += regular.iterations;
   if (regular.status == QpStatus::Solved) {
     qpWarm_ = true;
+    relaxation = 1.0;
+    if (relaxedFirst) {  // as if the relaxed QP had not been solved
+      relaxedQp_.restoreWarmStart(savedRelaxedActive_);
+      relaxedWarm_ = relaxedWarm;
+    }
     return &regular;
   }
   if (regular.status != QpStatus::Infeasible || secondOrder) return &regular;
+  relaxed = true;
+  if (relaxedFirst) return relaxedFirst;  // relaxedQp_'s result, still in place
+  return solveRelaxed(e, relaxation);
+}
 
-  // Powell's relaxed subproblem in (d, theta).
+// Powell's relaxed subproblem in (d, theta) at `e`, with the bounds of the last
+// regular set-up (qpLower_, qpUpper_).
+const QpResult* Solver::solveRelaxed(const Evaluation& e, double& relaxation) {
+  const int n = dims_.variables;
   const double rho = 1e6 * std::max(1.0, model().diagonal().maxCoeff());
   relaxedHessian_.topLeftCorner(n, n) = model();
   relaxedHessian_(n, n) = rho;
@@ -195,7 +225,6 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   const QpResult& r = relaxedQp_.solve(relaxedProblem, relaxedWarm_);
   relaxedWarm_ = r.status == QpStatus::Solved;
   result_.qpIterations += r.iterations;
-  relaxed = true;
   relaxation = r.status == QpStatus::Solved ? std::clamp(r.x[n], 0.0, 1.0) : 0.0;
   return &r;
 }
@@ -367,7 +396,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   r.equalityMultipliers.setZero();
   r.inequalityMultipliers.setZero();
   r.boundMultipliers.setZero();
-  qpWarm_ = relaxedWarm_ = false;
+  qpWarm_ = relaxedWarm_ = restoring_ = false;
   shift_.reset();
   exactModel_ = false;
   auto elapsed = [&] {
@@ -459,6 +488,7 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
       break;
     }
     step_ = qp->x.head(d.variables);
+    restoring_ = relaxed;
     const double currentViolation = violation(current_);
     if (!relaxed) {
       measureKkt(current_, *qp);

@@ -244,6 +244,38 @@ TEST(QpSolver, WarmStartGivesTheColdSolution) {
 }
 
 // A second-order correction changes only the right-hand sides and the gradient:
+
+// The solver's restoration shortcut solves a relaxed QP whose outcome it may not
+// use, then puts the warm start back: the next warm solve must be the one it would
+// have been, iteration for iteration.
+TEST(QpSolver, RestoredWarmStartIsTheOneSavedBeforeAnotherSolve) {
+  const OwnedQp first = makeHumanoidLikeQp(36, 30, 100, 7);
+  OwnedQp other = first;
+  other.gradient -= 0.5 * Vector::Ones(36);
+  other.inequalityUpper.array() -= 0.02;
+  OwnedQp next = first;
+  next.gradient += 0.2 * Vector::Ones(36);
+
+  QpSolver reference = solverFor(first);
+  ASSERT_EQ(reference.solve(first.view()).status, QpStatus::Solved);
+  const QpResult expected = reference.solve(next.view(), /*warmStart=*/true);
+  ASSERT_EQ(expected.status, QpStatus::Solved);
+
+  QpSolver solver = solverFor(first);
+  ASSERT_EQ(solver.solve(first.view()).status, QpStatus::Solved);
+  std::vector<int> saved;
+  solver.saveWarmStart(saved);
+  EXPECT_FALSE(saved.empty());
+  ASSERT_EQ(solver.solve(other.view(), true).status, QpStatus::Solved);
+  std::vector<int> changed;
+  solver.saveWarmStart(changed);
+  EXPECT_NE(changed, saved);  // else the test would prove nothing
+  solver.restoreWarmStart(saved);
+  const QpResult& restored = solver.solve(next.view(), true);
+  ASSERT_EQ(restored.status, QpStatus::Solved);
+  EXPECT_EQ(restored.iterations, expected.iterations);
+  EXPECT_EQ(restored.x, expected.x);  // bit for bit
+}
 // resolve() reuses the factors (which the previous solve's active set rotated) and
 // must give what a fresh solver gives; on the range-space path it refactorises.
 TEST(QpSolver, ResolveWithNewRightHandSidesGivesTheFreshSolution) {

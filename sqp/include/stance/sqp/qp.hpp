@@ -113,6 +113,16 @@ class QpSolver {
   const QpResult& resolve(const QpProblem& problem, bool warmStart = false);
   const QpResult& result() const { return result_; }
   const KktFactorization& kkt() const { return kkt_; }
+  // The active set a warm start begins from (the last solved one), to put back
+  // after a solve whose outcome is not used: allocation-free once `out` has held
+  // as many constraints.
+  void saveWarmStart(std::vector<int>& out) const {
+    out.assign(previousActive_.begin(), previousActive_.begin() + previousActiveSize_);
+  }
+  void restoreWarmStart(const std::vector<int>& saved) {
+    std::copy(saved.begin(), saved.end(), previousActive_.begin());
+    previousActiveSize_ = static_cast<int>(saved.size());
+  }
 
  private:
   // Inequality constraints in ">= form" n_j'x >= b_j: index 2i / 2i+1 are the

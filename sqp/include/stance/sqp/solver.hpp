@@ -130,6 +130,7 @@ class Solver {
   double linearizedViolation(const Evaluation& e, const Vector& step);
   const QpResult* solveSubproblem(const Evaluation& e, bool secondOrder, const Evaluation* trial,
                                   bool& relaxed, double& relaxation);
+  const QpResult* solveRelaxed(const Evaluation& e, double& relaxation);
   static void addActiveRows(const RowMatrix& jacobian, const Vector& multipliers, double scale, Vector& v);
   void measureKkt(const Evaluation& e, const QpResult& qp);
   void updateHessian(const Evaluation& from, const Evaluation& to);
@@ -174,6 +175,11 @@ class Solver {
   Vector knownCurvature_;  // Problem::knownCurvature (zeros: none known)
   bool hessianScaled_ = false;
   bool qpWarm_ = false, relaxedWarm_ = false;
+  // The last iteration's step was a relaxed one (see solveSubproblem).
+  bool restoring_ = false;
+  std::vector<int> savedRelaxedActive_;
+  // A relaxed QP that keeps theta at least this is retried as a regular one.
+  static constexpr double kRegularRelaxation = 0.9;
 };
 
 }  // namespace stance::sqp
