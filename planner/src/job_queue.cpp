@@ -7,165 +7,193 @@
 
 namespace stance::planner::detail {
 
-JobQueue::JobQueue(int threads, Job warmUp) : warmUp_(std::move(warmUp)), threads_(std::max(threads, 1)) {
-  working_ = threads_ - 1;
-  for (int i = 1; i < threads_; ++i) WorkerPool::instance().run([this, i] {
-    if (warmUp_) warmUp_(i);
-    work(i);
-  });
+// Two condition variables: workers sleep on `work` (jobs to take, or the end), the
+// calling thread on `progress` (a worker finished a job or its idle call, or left).
+// A chain-shaped search, whose rounds have one job that the calling thread runs,
+// then wakes no worker at all: with one condition variable for both, every job the
+// calling thread finished woke the sleeping worker for nothing, which cost it ~17 us
+// a round (7 % of 0.25 ms jobs, measured on the queue alone).
+struct JobQueue::Core {
+  Job warmUp;
+  mutable std::mutex mutex;
+  std::condition_variable work, progress;
+  std::vector<Job> jobs;
+  std::vector<State> states;
+  std::vector<bool> speculative;
+  std::deque<int> round, speculation;
+  const std::function<void()>* idle = nullptr;  // wait()'s, while it runs
+  int idleCalls = 0;                            // calls of idle under way
+  std::mutex idleMutex;                         // one call of idle at a time
+  int working = 0;  // borrowed workers that have not yet returned to the pool
+  int speculativeRuns = 0;
+  double busySeconds = 0.0;
+  bool stopping = false;
+};
+
+JobQueue::JobQueue(int threads, Job warmUp) : threads_(std::max(threads, 1)), core_(std::make_shared<Core>()) {
+  core_->warmUp = std::move(warmUp);
+  core_->working = threads_ - 1;
+  for (int i = 1; i < threads_; ++i) {
+    WorkerPool::instance().run([this, core = core_, i] {
+      std::unique_lock<std::mutex> lock(core->mutex);
+      if (!core->stopping && core->warmUp) {
+        lock.unlock();
+        core->warmUp(i);
+        lock.lock();
+      }
+      for (;;) {
+        core->work.wait(lock, [&] { return core->stopping || !core->round.empty() || !core->speculation.empty(); });
+        if (core->stopping) break;
+        const bool roundJob = !core->round.empty();
+        std::deque<int>& from = roundJob ? core->round : core->speculation;
+        const int ticket = from.front();
+        from.pop_front();
+        run(lock, ticket, i, roundJob);
+      }
+      --core->working;
+      core->progress.notify_all();  // the destructor waits for the last one
+    });
+  }
 }
 
 JobQueue::~JobQueue() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-    for (int t : round_) states_[static_cast<std::size_t>(t)] = State::Dropped;
-    for (int t : speculation_) states_[static_cast<std::size_t>(t)] = State::Dropped;
-    round_.clear();
-    speculation_.clear();
-  }
-  changed_.notify_all();
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return working_ == 0; });
+  std::unique_lock<std::mutex> lock(core_->mutex);
+  core_->stopping = true;
+  for (int t : core_->round) core_->states[static_cast<std::size_t>(t)] = State::Dropped;
+  for (int t : core_->speculation) core_->states[static_cast<std::size_t>(t)] = State::Dropped;
+  core_->round.clear();
+  core_->speculation.clear();
+  core_->work.notify_all();
+  core_->progress.wait(lock, [&] { return core_->working == 0; });
 }
 
 int JobQueue::submit(Job job, bool speculative) {
+  Core& c = *core_;
   int ticket;
   bool wake;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ticket = static_cast<int>(jobs_.size());
-    jobs_.push_back(std::move(job));
-    states_.push_back(State::Pending);
-    speculative_.push_back(speculative);
-    (speculative ? speculation_ : round_).push_back(ticket);
+    std::lock_guard<std::mutex> lock(c.mutex);
+    ticket = static_cast<int>(c.jobs.size());
+    c.jobs.push_back(std::move(job));
+    c.states.push_back(State::Pending);
+    c.speculative.push_back(speculative);
+    (speculative ? c.speculation : c.round).push_back(ticket);
     // The first waiting round job is the calling thread's, which runs it in wait():
     // waking a worker for it would only hand it over (a chain-shaped search has one
     // job a round, and each hand-over costs two wake-ups).
-    wake = speculative || round_.size() > 1;
+    wake = speculative || c.round.size() > 1;
   }
-  if (wake) changed_.notify_all();
+  if (wake) c.work.notify_all();
+  c.progress.notify_all();  // a worker's idle call may submit while the caller waits
   return ticket;
 }
 
 void JobQueue::promote(int ticket) {
+  Core& c = *core_;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto waiting = std::find(speculation_.begin(), speculation_.end(), ticket);
-    if (waiting == speculation_.end()) return;
-    speculation_.erase(waiting);
-    round_.push_back(ticket);
+    std::lock_guard<std::mutex> lock(c.mutex);
+    const auto waiting = std::find(c.speculation.begin(), c.speculation.end(), ticket);
+    if (waiting == c.speculation.end()) return;
+    c.speculation.erase(waiting);
+    c.round.push_back(ticket);
   }
-  changed_.notify_all();
+  c.work.notify_all();
 }
 
 void JobQueue::dropSpeculative() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  for (int t : speculation_) {
-    states_[static_cast<std::size_t>(t)] = State::Dropped;
-    jobs_[static_cast<std::size_t>(t)] = nullptr;
+  Core& c = *core_;
+  std::lock_guard<std::mutex> lock(c.mutex);
+  for (int t : c.speculation) {
+    c.states[static_cast<std::size_t>(t)] = State::Dropped;
+    c.jobs[static_cast<std::size_t>(t)] = nullptr;
   }
-  speculation_.clear();
+  c.speculation.clear();
 }
 
 bool JobQueue::finished(int ticket) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return states_[static_cast<std::size_t>(ticket)] == State::Done;
+  std::lock_guard<std::mutex> lock(core_->mutex);
+  return core_->states[static_cast<std::size_t>(ticket)] == State::Done;
 }
 
 bool JobQueue::settled(int ticket) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const State state = states_[static_cast<std::size_t>(ticket)];
+  std::lock_guard<std::mutex> lock(core_->mutex);
+  const State state = core_->states[static_cast<std::size_t>(ticket)];
   return state == State::Done || state == State::Dropped;
 }
 
 int JobQueue::speculativeRuns() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return speculativeRuns_;
+  std::lock_guard<std::mutex> lock(core_->mutex);
+  return core_->speculativeRuns;
 }
 
 double JobQueue::busySeconds() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return busySeconds_;
+  std::lock_guard<std::mutex> lock(core_->mutex);
+  return core_->busySeconds;
 }
 
 // Called with the lock held; runs the job without it.
 void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob) {
+  Core& c = *core_;
   const auto t = static_cast<std::size_t>(ticket);
-  states_[t] = State::Running;
-  Job job = std::move(jobs_[t]);
+  c.states[t] = State::Running;
+  Job job = std::move(c.jobs[t]);
   lock.unlock();
   const auto start = std::chrono::steady_clock::now();
   job(worker);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lock.lock();
-  busySeconds_ += seconds;
-  states_[t] = State::Done;
-  speculativeRuns_ += speculative_[t] ? 1 : 0;
-  changed_.notify_all();
+  c.busySeconds += seconds;
+  c.states[t] = State::Done;
+  c.speculativeRuns += c.speculative[t] ? 1 : 0;
+  if (worker != 0) c.progress.notify_all();  // the calling thread may wait for it
   // This worker runs out of round jobs: the moment to speculate, with every result
   // of the round so far.
-  if (roundJob && round_.empty()) callIdle(lock);
+  if (roundJob && c.round.empty()) callIdle(lock, worker);
 }
 
-// Called with the lock held; calls idle_ without it.
-void JobQueue::callIdle(std::unique_lock<std::mutex>& lock) {
-  if (!idle_) return;
-  const std::function<void()>* idle = idle_;
-  ++idleCalls_;
+// Called with the lock held; calls the idle hook without it.
+void JobQueue::callIdle(std::unique_lock<std::mutex>& lock, int worker) {
+  Core& c = *core_;
+  if (!c.idle) return;
+  const std::function<void()>* idle = c.idle;
+  ++c.idleCalls;
   lock.unlock();
   {
-    std::lock_guard<std::mutex> one(idleMutex_);
+    std::lock_guard<std::mutex> one(c.idleMutex);
     (*idle)();
   }
   lock.lock();
-  --idleCalls_;
-  changed_.notify_all();
-}
-
-void JobQueue::work(int worker) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  for (;;) {
-    changed_.wait(lock, [&] { return stopping_ || !round_.empty() || !speculation_.empty(); });
-    if (stopping_) {
-      --working_;
-      changed_.notify_all();  // the destructor waits for the last one
-      return;
-    }
-    const bool roundJob = !round_.empty();
-    std::deque<int>& from = roundJob ? round_ : speculation_;
-    const int ticket = from.front();
-    from.pop_front();
-    run(lock, ticket, worker, roundJob);
-  }
+  --c.idleCalls;
+  if (worker != 0) c.progress.notify_all();  // wait() returns only once none is under way
 }
 
 void JobQueue::wait(const std::vector<int>& tickets, const std::function<void()>& idle) {
-  std::unique_lock<std::mutex> lock(mutex_);
+  Core& c = *core_;
+  std::unique_lock<std::mutex> lock(c.mutex);
   auto allDone = [&] {
     return std::all_of(tickets.begin(), tickets.end(),
-                       [&](int t) { return states_[static_cast<std::size_t>(t)] == State::Done; });
+                       [&](int t) { return c.states[static_cast<std::size_t>(t)] == State::Done; });
   };
-  idle_ = idle ? &idle : nullptr;
+  c.idle = idle ? &idle : nullptr;
   while (!allDone()) {
-    if (!round_.empty()) {
-      const int ticket = round_.front();
-      round_.pop_front();
+    if (!c.round.empty()) {
+      const int ticket = c.round.front();
+      c.round.pop_front();
       run(lock, ticket, 0, true);
       continue;
     }
-    callIdle(lock);
-    if (!round_.empty() || allDone()) continue;
-    if (!speculation_.empty()) {
-      const int ticket = speculation_.front();
-      speculation_.pop_front();
+    callIdle(lock, 0);
+    if (!c.round.empty() || allDone()) continue;
+    if (!c.speculation.empty()) {
+      const int ticket = c.speculation.front();
+      c.speculation.pop_front();
       run(lock, ticket, 0, false);
       continue;
     }
-    changed_.wait(lock, [&] { return !round_.empty() || !speculation_.empty() || allDone(); });
+    c.progress.wait(lock, [&] { return !c.round.empty() || !c.speculation.empty() || allDone(); });
   }
-  idle_ = nullptr;  // no call starts after this
-  changed_.wait(lock, [&] { return idleCalls_ == 0; });
+  c.idle = nullptr;  // no call starts after this
+  c.progress.wait(lock, [&] { return c.idleCalls == 0; });
 }
 
 }  // namespace stance::planner::detail

@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -20,8 +21,8 @@ class JobQueue {
   using Job = std::function<void(int worker)>;
 
   // The threads besides the calling one are borrowed from the process's WorkerPool.
-  // Each of them first runs `warmUp` (when given), before any job; it must not touch
-  // what jobs write.
+  // Each of them first runs `warmUp` (when given), before any job, unless the queue
+  // has ended by the time it starts; it must not touch what jobs write.
   explicit JobQueue(int threads, Job warmUp = nullptr);
   ~JobQueue();  // pending jobs never run; running ones are waited for, and the workers return
   JobQueue(const JobQueue&) = delete;
@@ -53,25 +54,12 @@ class JobQueue {
 
  private:
   enum class State { Pending, Running, Done, Dropped };
-  void work(int worker);
+  struct Core;  // the state, shared with the borrowed workers
   void run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob);
-  void callIdle(std::unique_lock<std::mutex>& lock);
+  void callIdle(std::unique_lock<std::mutex>& lock, int worker);
 
-  Job warmUp_;
-  int threads_ = 1;     // the calling one included
-  int working_ = 0;     // borrowed workers inside work()
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
-  std::vector<Job> jobs_;
-  std::vector<State> states_;
-  std::vector<bool> speculative_;
-  std::deque<int> round_, speculation_;
-  const std::function<void()>* idle_ = nullptr;  // wait()'s, while it runs
-  int idleCalls_ = 0;                            // calls of idle_ under way
-  std::mutex idleMutex_;                         // one call of idle_ at a time
-  int speculativeRuns_ = 0;
-  double busySeconds_ = 0.0;
-  bool stopping_ = false;
+  int threads_ = 1;  // the calling one included
+  std::shared_ptr<Core> core_;
 };
 
 }  // namespace stance::planner::detail

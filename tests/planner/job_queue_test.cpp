@@ -151,38 +151,49 @@ TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
 }
 
 // A queue borrows its workers from the process's pool: one queue after another
-// reuses the same threads (warm ones), two alive at once get a thread each, and each
-// worker runs the warm-up before any job.
+// reuses the same threads (warm ones), two alive at once get a thread each, and a
+// worker runs the warm-up before any job (it skips it when the queue has already
+// ended by the time it starts).
 TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
-  auto runOneQueue = [](std::atomic<int>& warmUps) {
+  std::atomic<int> warmUps{0}, workerJobs{0}, jobsBeforeTheWarmUp{0};
+  auto runOneQueue = [&] {
+    std::atomic<bool> warmed{false};
     JobQueue queue(2, [&](int worker) {
       EXPECT_EQ(worker, 1);
+      std::this_thread::sleep_for(std::chrono::microseconds(300));
+      warmed = true;
       warmUps.fetch_add(1);
     });
     std::atomic<int> ran{0};
     std::vector<int> tickets;
-    for (int i = 0; i < 8; ++i) tickets.push_back(queue.submit([&](int) {
+    for (int i = 0; i < 8; ++i) tickets.push_back(queue.submit([&](int worker) {
       ran.fetch_add(1);
+      if (worker != 0) {
+        workerJobs.fetch_add(1);
+        if (!warmed) jobsBeforeTheWarmUp.fetch_add(1);
+      }
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }, false));
     queue.wait(tickets, nullptr);
     EXPECT_EQ(ran.load(), 8);
   };
-  std::atomic<int> warmUps{0};
-  runOneQueue(warmUps);
+  runOneQueue();
   const int threads = WorkerPool::instance().threadCount();
   EXPECT_GE(threads, 1);
   // A worker just released may not be back among the idle when the next queue asks:
   // the pool then starts one more, and from then on always finds one idle.
-  for (int k = 0; k < 20; ++k) runOneQueue(warmUps);
+  for (int k = 0; k < 20; ++k) runOneQueue();
   EXPECT_LE(WorkerPool::instance().threadCount(), threads + 1);
-  EXPECT_EQ(warmUps.load(), 21);
+  EXPECT_LE(warmUps.load(), 21);
   // Two queues at once, each from its own thread.
-  std::thread other([&] { runOneQueue(warmUps); });
-  runOneQueue(warmUps);
+  std::thread other(runOneQueue);
+  runOneQueue();
   other.join();
-  EXPECT_EQ(warmUps.load(), 23);
+  EXPECT_LE(warmUps.load(), 23);
   EXPECT_GE(WorkerPool::instance().threadCount(), 2);
+  EXPECT_EQ(jobsBeforeTheWarmUp.load(), 0);
+  std::printf("warm-ups %d of 23 queues, jobs on workers %d\n", warmUps.load(), workerJobs.load());
+  EXPECT_GT(warmUps.load(), 0);  // 1.6 ms of jobs a queue: workers do get going
 }
 
 }  // namespace
