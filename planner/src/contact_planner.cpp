@@ -213,11 +213,15 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   auto startBatch = [&](const TreeNode& father, bool speculative) {
     auto batch = std::make_unique<Batch>();
     batch->father = father;
-    auto request = [&](ContactSet contacts) {
+    // `son` numbers every candidate, known duplicates included: which of them are
+    // known depends on when the batch is made (a speculative one sees a smaller
+    // tree), and the jitter of the others' starts must not.
+    std::size_t son = 0;
+    auto request = [&](ContactSet contacts, std::size_t index) {
       PostureRequest r;
       r.contacts = std::move(contacts);
       r.tasks = scenario.tasks;
-      r.start = sonStart(model, father.q, settings, batch->requests.size());
+      r.start = sonStart(model, father.q, settings, index);
       r.reference = father.q;
       r.criterion = &potential;
       batch->requests.push_back(std::move(r));
@@ -229,11 +233,12 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       for (std::size_t i = 0; i < father.contacts.size(); ++i) {
         ContactSet fewer = father.contacts;
         fewer.erase(fewer.begin() + static_cast<long>(i));
+        const std::size_t index = son++;
         if (knownDuplicate(fewer)) {
           ++batch->knownDuplicates;
           continue;
         }
-        request(std::move(fewer));
+        request(std::move(fewer), index);
       }
     }
     kinematics::forwardKinematics(model, data, father.q);
@@ -250,7 +255,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
         added.robotSurface = rs;
         added.environmentSurface = es;
         more.push_back(added);
-        request(std::move(more));
+        request(std::move(more), son++);
       }
     }
     batch->results.assign(batch->requests.size(), PostureResult{});

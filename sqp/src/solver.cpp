@@ -156,9 +156,7 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   if (!secondOrder && restoring_) {
     relaxedQp_.saveWarmStart(savedRelaxedActive_);
     relaxedFirst = solveRelaxed(e, relaxation);
-    if (relaxedFirst->status != QpStatus::Solved) {
-      relaxedFirst = nullptr;
-    } else if (relaxation < kRegularRelaxation) {
+    if (relaxedFirst->status == QpStatus::Solved && relaxation < kRegularRelaxation) {
       relaxed = true;
       return relaxedFirst;
     }
@@ -189,7 +187,9 @@ const QpResult* Solver::solveSubproblem(const Evaluation& e, bool secondOrder,
   }
   if (regular.status != QpStatus::Infeasible || secondOrder) return &regular;
   relaxed = true;
-  if (relaxedFirst) return relaxedFirst;  // relaxedQp_'s result, still in place
+  // The relaxed QP that the plain rule would solve now, from the same warm start:
+  // the one solved first (relaxedQp_'s result, still in place), failed or not.
+  if (relaxedFirst) return relaxedFirst;
   return solveRelaxed(e, relaxation);
 }
 
