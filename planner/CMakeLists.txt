@@ -15,6 +15,7 @@ stance_add_module(planner
     src/potential.cpp
     src/worker_pool.cpp
     src/job_queue.cpp
+    src/son_candidates.cpp
     src/contact_planner.cpp
     src/scenario_loader.cpp
     src/atomic_file.cpp

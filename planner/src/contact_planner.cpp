@@ -15,12 +15,11 @@
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/potential.hpp"
 #include "job_queue.hpp"
+#include "son_candidates.hpp"
 
 namespace stance::planner {
 namespace {
 
-// Robot surfaces farther than this from an environment surface are not tried on it.
-constexpr double kReach = 1.2;
 // Two nodes with the same contact surfaces whose placements all lie within the
 // node distance (metres, and radians of yaw) are the same node for the search.
 struct TreeNode {
@@ -122,9 +121,7 @@ struct Batch {
 Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
-  const Robot& robot = *scenario.robot;
-  const kinematics::Model& model = robot.model;
-  const Environment& environment = scenario.scene.environment;
+  const kinematics::Model& model = scenario.robot->model;
   const PlannerSettings& settings = scenario.planner;
   const GuidePotential potential(model, scenario.guide, scenario.potential);
 
@@ -208,55 +205,23 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     kinematics::forwardKinematics(model, data, node.q);
     return reachedGoal(scenario, node, data);
   };
-  // Sons: remove one contact, or add one free contact (reachable surfaces only); one
-  // job per son.
+  // One job per son (son_candidates.hpp). A son that removes a contact keeps the
+  // others where they are: when that set is a node already (typically the
+  // grandfather, after the contact just added is taken away again), it is not
+  // generated.
   auto startBatch = [&](const TreeNode& father, bool speculative) {
     auto batch = std::make_unique<Batch>();
     batch->father = father;
-    // `son` numbers every candidate, known duplicates included: which of them are
-    // known depends on when the batch is made (a speculative one sees a smaller
-    // tree), and the jitter of the others' starts must not.
-    std::size_t son = 0;
-    auto request = [&](ContactSet contacts, std::size_t index) {
+    kinematics::forwardKinematics(model, data, father.q);
+    for (detail::SonCandidate& son :
+         detail::sonCandidates(scenario, father.contacts, data, knownDuplicate, batch->knownDuplicates)) {
       PostureRequest r;
-      r.contacts = std::move(contacts);
+      r.contacts = std::move(son.contacts);
       r.tasks = scenario.tasks;
-      r.start = sonStart(model, father.q, settings, index);
+      r.start = sonStart(model, father.q, settings, son.index);
       r.reference = father.q;
       r.criterion = &potential;
       batch->requests.push_back(std::move(r));
-    };
-    // A son that removes a contact keeps the others where they are: when that set is
-    // a node already (typically the grandfather, after the contact just added is taken
-    // away again), it is not generated.
-    if (father.contacts.size() > 1) {
-      for (std::size_t i = 0; i < father.contacts.size(); ++i) {
-        ContactSet fewer = father.contacts;
-        fewer.erase(fewer.begin() + static_cast<long>(i));
-        const std::size_t index = son++;
-        if (knownDuplicate(fewer)) {
-          ++batch->knownDuplicates;
-          continue;
-        }
-        request(std::move(fewer), index);
-      }
-    }
-    kinematics::forwardKinematics(model, data, father.q);
-    for (int rs : scenario.candidateRobotSurfaces) {
-      if (std::any_of(father.contacts.begin(), father.contacts.end(),
-                      [&](const Contact& c) { return c.robotSurface == rs; })) {
-        continue;
-      }
-      const Vector3 at = kinematics::frameTransform(model, data, robot.surfaces[rs].frame).translation;
-      for (int es : scenario.candidateEnvironmentSurfaces) {
-        if (environment.surfaces()[es].distanceTo(at) > kReach) continue;
-        ContactSet more = father.contacts;
-        Contact added;
-        added.robotSurface = rs;
-        added.environmentSurface = es;
-        more.push_back(added);
-        request(std::move(more), son++);
-      }
     }
     batch->results.assign(batch->requests.size(), PostureResult{});
     Batch* b = batch.get();

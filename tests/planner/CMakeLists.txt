@@ -19,4 +19,5 @@ stance_add_test(planner_tests LABEL planner
     planner_test.cpp
     potential_test.cpp
     job_queue_test.cpp
+    son_candidates_test.cpp
   DEPS stance::planner)

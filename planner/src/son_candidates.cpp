@@ -1,0 +1,49 @@
+#include "son_candidates.hpp"
+
+#include <algorithm>
+
+#include "stance/kinematics/kinematics.hpp"
+
+namespace stance::planner::detail {
+namespace {
+// Robot surfaces farther than this from an environment surface are not tried on it.
+constexpr double kReach = 1.2;
+}  // namespace
+
+std::vector<SonCandidate> sonCandidates(const Scenario& scenario, const ContactSet& father,
+                                        const kinematics::Data& data,
+                                        const std::function<bool(const ContactSet&)>& leaveOut, int& leftOut) {
+  std::vector<SonCandidate> sons;
+  std::size_t index = 0;
+  leftOut = 0;
+  if (father.size() > 1) {
+    for (std::size_t i = 0; i < father.size(); ++i) {
+      ContactSet fewer = father;
+      fewer.erase(fewer.begin() + static_cast<long>(i));
+      const std::size_t son = index++;
+      if (leaveOut && leaveOut(fewer)) {
+        ++leftOut;
+        continue;
+      }
+      sons.push_back({std::move(fewer), son});
+    }
+  }
+  const Robot& robot = *scenario.robot;
+  const auto& surfaces = scenario.scene.environment.surfaces();
+  for (int rs : scenario.candidateRobotSurfaces) {
+    if (std::any_of(father.begin(), father.end(), [&](const Contact& c) { return c.robotSurface == rs; })) continue;
+    const Vector3 at = kinematics::frameTransform(robot.model, data, robot.surfaces[rs].frame).translation;
+    for (int es : scenario.candidateEnvironmentSurfaces) {
+      if (surfaces[es].distanceTo(at) > kReach) continue;
+      ContactSet more = father;
+      Contact added;
+      added.robotSurface = rs;
+      added.environmentSurface = es;
+      more.push_back(added);
+      sons.push_back({std::move(more), index++});
+    }
+  }
+  return sons;
+}
+
+}  // namespace stance::planner::detail
