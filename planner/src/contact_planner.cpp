@@ -20,8 +20,6 @@
 namespace stance::planner {
 namespace {
 
-// Two nodes with the same contact surfaces whose placements all lie within the
-// node distance (metres, and radians of yaw) are the same node for the search.
 struct TreeNode {
   ContactSet contacts;  // every contact fixed at its placement
   Eigen::VectorXd q;
@@ -37,6 +35,8 @@ bool sameSurfaceSet(const ContactSet& a, const ContactSet& b) {
   });
 }
 
+// Two nodes with the same contact surfaces whose placements all lie within the
+// node distance (metres, and radians of yaw) are the same node for the search.
 // `slack` tightens both bounds: a son whose fixed contacts may still move by up to
 // the re-check's tolerance is too close whatever its witness, once tooClose with
 // that slack holds.
