@@ -54,7 +54,9 @@ class JobQueue {
 
  private:
   enum class State { Pending, Running, Done, Dropped };
-  struct Core;  // the state, shared with the borrowed workers
+  // The state, shared with the borrowed workers: a worker's last unlock may come
+  // after the destructor has seen it leave, and must not touch a destroyed mutex.
+  struct Core;
   void run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob);
   void callIdle(std::unique_lock<std::mutex>& lock, int worker);
 
