@@ -25,6 +25,14 @@ struct JobQueue::Core {
   int idleCalls = 0;                            // calls of idle under way
   std::mutex idleMutex;                         // one call of idle at a time
   int working = 0;  // borrowed workers that have not yet returned to the pool
+  bool callerRunning = false;  // the calling thread runs a job inside wait()
+  // The first waiting round job is the calling thread's, which runs it in wait(),
+  // unless that thread is running one already. A worker that took it would only hand
+  // it over: in a chain-shaped search (one job a round) the calling thread would then
+  // wait for a generation run on another core, in another thread's cold workspace.
+  // (A worker borrowed from the pool checks for work as it starts, without a wake-up:
+  // on the walks it used to take the second round's job in 99 plans of 100.)
+  bool roundJobForWorkers() const { return round.size() > (callerRunning ? 0u : 1u); }
   int speculativeRuns = 0;
   double busySeconds = 0.0;
   bool stopping = false;
@@ -42,9 +50,9 @@ JobQueue::JobQueue(int threads, Job warmUp) : threads_(std::max(threads, 1)), co
         lock.lock();
       }
       for (;;) {
-        core->work.wait(lock, [&] { return core->stopping || !core->round.empty() || !core->speculation.empty(); });
+        core->work.wait(lock, [&] { return core->stopping || core->roundJobForWorkers() || !core->speculation.empty(); });
         if (core->stopping) break;
-        const bool roundJob = !core->round.empty();
+        const bool roundJob = core->roundJobForWorkers();
         std::deque<int>& from = roundJob ? core->round : core->speculation;
         const int ticket = from.front();
         from.pop_front();
@@ -78,10 +86,7 @@ int JobQueue::submit(Job job, bool speculative) {
     c.states.push_back(State::Pending);
     c.speculative.push_back(speculative);
     (speculative ? c.speculation : c.round).push_back(ticket);
-    // The first waiting round job is the calling thread's, which runs it in wait():
-    // waking a worker for it would only hand it over (a chain-shaped search has one
-    // job a round, and each hand-over costs two wake-ups).
-    wake = speculative || c.round.size() > 1;
+    wake = speculative || c.roundJobForWorkers();
   }
   if (wake) c.work.notify_all();
   c.progress.notify_all();  // a worker's idle call may submit while the caller waits
@@ -96,6 +101,7 @@ void JobQueue::promote(int ticket) {
     if (waiting == c.speculation.end()) return;
     c.speculation.erase(waiting);
     c.round.push_back(ticket);
+    if (!c.roundJobForWorkers()) return;
   }
   c.work.notify_all();
 }
@@ -137,11 +143,15 @@ void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker, b
   const auto t = static_cast<std::size_t>(ticket);
   c.states[t] = State::Running;
   Job job = std::move(c.jobs[t]);
+  const bool wakeWorkers = worker == 0 && !c.round.empty();  // they are theirs now
+  if (worker == 0) c.callerRunning = true;
   lock.unlock();
+  if (wakeWorkers) c.work.notify_all();
   const auto start = std::chrono::steady_clock::now();
   job(worker);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lock.lock();
+  if (worker == 0) c.callerRunning = false;
   c.busySeconds += seconds;
   c.states[t] = State::Done;
   c.speculativeRuns += c.speculative[t] ? 1 : 0;

@@ -30,8 +30,9 @@ class JobQueue {
 
   int size() const { return threads_; }
 
-  // Returns the job's ticket. Round jobs start before speculative ones. A lone waiting
-  // round job wakes no worker: the calling thread is expected to wait() for it.
+  // Returns the job's ticket. Round jobs start before speculative ones. Workers never
+  // take the first waiting round job while the calling thread is not running one: it
+  // is expected to wait() for it and run it itself.
   int submit(Job job, bool speculative);
   // A speculative job still waiting becomes a round job (no-op once it started).
   void promote(int ticket);

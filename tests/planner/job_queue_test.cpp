@@ -108,6 +108,35 @@ TEST(JobQueue, TwoThreadsRunEveryJobOnceAndTheCallerGuessesOnlyWhenNoRoundJobWai
 // (here the other thread, while the calling thread still runs its job), one call at
 // a time, none after wait() returns; a speculation it submits runs on that worker.
 // (A lone round job wakes no worker, hence two.)
+// A chain-shaped search has one job a round; handing it to a worker would make the
+// calling thread wait for it. A borrowed worker checks for work as it starts, without
+// a wake-up, so the job waits long enough here for a worker to see it.
+TEST(JobQueue, ALoneRoundJobIsTheCallingThreadsAndASecondOneAWorkers) {
+  JobQueue queue(2);
+  for (int round = 0; round < 3; ++round) {
+    std::atomic<int> ranOn{-1};
+    const int t = queue.submit([&](int worker) { ranOn = worker; }, false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_FALSE(queue.finished(t));
+    queue.wait({t}, nullptr);
+    EXPECT_EQ(ranOn.load(), 0);
+  }
+  // Two jobs: the calling thread runs one and waits for the other, so the worker,
+  // which is the only one able to run it, must be given it.
+  std::atomic<int> onWorker{0};
+  std::vector<int> tickets;
+  for (int i = 0; i < 2; ++i) {
+    tickets.push_back(queue.submit([&](int worker) {
+      if (worker != 0) ++onWorker;
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
+      while (std::chrono::steady_clock::now() < until) {
+      }
+    }, false));
+  }
+  queue.wait(tickets, nullptr);
+  EXPECT_EQ(onWorker.load(), 1);
+}
+
 TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
   JobQueue queue(2);
   const auto deadline = [] { return std::chrono::steady_clock::now() + std::chrono::seconds(20); };
