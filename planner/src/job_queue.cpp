@@ -24,7 +24,8 @@ struct JobQueue::Core {
   const std::function<void()>* idle = nullptr;  // wait()'s, while it runs
   int idleCalls = 0;                            // calls of idle under way
   std::mutex idleMutex;                         // one call of idle at a time
-  int working = 0;  // borrowed workers that have not yet returned to the pool
+  int working = 0;      // borrowed workers that have not yet left the queue
+  int busyWorkers = 0;  // of them, those inside a job or the warm-up (which use the caller's data)
   bool callerRunning = false;  // the calling thread runs a job inside wait()
   // The first waiting round job is the calling thread's, which runs it in wait(),
   // unless that thread is running one already. A worker that took it would only hand
@@ -42,12 +43,15 @@ JobQueue::JobQueue(int threads, Job warmUp) : threads_(std::max(threads, 1)), co
   core_->warmUp = std::move(warmUp);
   core_->working = threads_ - 1;
   for (int i = 1; i < threads_; ++i) {
-    WorkerPool::instance().run([this, core = core_, i] {
+    WorkerPool::instance().run([core = core_, i] {
       std::unique_lock<std::mutex> lock(core->mutex);
       if (!core->stopping && core->warmUp) {
+        ++core->busyWorkers;
         lock.unlock();
         core->warmUp(i);
         lock.lock();
+        --core->busyWorkers;
+        if (core->stopping) core->progress.notify_all();
       }
       for (;;) {
         core->work.wait(lock, [&] { return core->stopping || core->roundJobForWorkers() || !core->speculation.empty(); });
@@ -56,10 +60,9 @@ JobQueue::JobQueue(int threads, Job warmUp) : threads_(std::max(threads, 1)), co
         std::deque<int>& from = roundJob ? core->round : core->speculation;
         const int ticket = from.front();
         from.pop_front();
-        run(lock, ticket, i, roundJob);
+        run(*core, lock, ticket, i, roundJob);
       }
       --core->working;
-      core->progress.notify_all();  // the destructor waits for the last one
     });
   }
 }
@@ -72,7 +75,13 @@ JobQueue::~JobQueue() {
   core_->round.clear();
   core_->speculation.clear();
   core_->work.notify_all();
-  core_->progress.wait(lock, [&] { return core_->working == 0; });
+  // Only the workers inside a job or the warm-up are waited for: an idle one needs a
+  // wake-up to leave, which on this host's virtual cores took about 0.35 ms at the end
+  // of every two-thread plan (measured: 0.5 ms between a plan's end and the return of
+  // planContacts, 0.14 ms with one thread), 2-3 % of a walk. It leaves on its own; the
+  // state it still touches is shared, and the pool counts it as idle already.
+  core_->progress.wait(lock, [&] { return core_->busyWorkers == 0; });
+  WorkerPool::instance().expectReturns(core_->working);
 }
 
 int JobQueue::submit(Job job, bool speculative) {
@@ -138,13 +147,13 @@ double JobQueue::busySeconds() const {
 }
 
 // Called with the lock held; runs the job without it.
-void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob) {
-  Core& c = *core_;
+void JobQueue::run(Core& c, std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob) {
   const auto t = static_cast<std::size_t>(ticket);
   c.states[t] = State::Running;
   Job job = std::move(c.jobs[t]);
   const bool wakeWorkers = worker == 0 && !c.round.empty();  // they are theirs now
   if (worker == 0) c.callerRunning = true;
+  if (worker != 0) ++c.busyWorkers;
   lock.unlock();
   if (wakeWorkers) c.work.notify_all();
   const auto start = std::chrono::steady_clock::now();
@@ -152,18 +161,18 @@ void JobQueue::run(std::unique_lock<std::mutex>& lock, int ticket, int worker, b
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lock.lock();
   if (worker == 0) c.callerRunning = false;
+  if (worker != 0) --c.busyWorkers;
   c.busySeconds += seconds;
   c.states[t] = State::Done;
   c.speculativeRuns += c.speculative[t] ? 1 : 0;
   if (worker != 0) c.progress.notify_all();  // the calling thread may wait for it
   // This worker runs out of round jobs: the moment to speculate, with every result
   // of the round so far.
-  if (roundJob && c.round.empty()) callIdle(lock, worker);
+  if (roundJob && c.round.empty()) callIdle(c, lock, worker);
 }
 
 // Called with the lock held; calls the idle hook without it.
-void JobQueue::callIdle(std::unique_lock<std::mutex>& lock, int worker) {
-  Core& c = *core_;
+void JobQueue::callIdle(Core& c, std::unique_lock<std::mutex>& lock, int worker) {
   if (!c.idle) return;
   const std::function<void()>* idle = c.idle;
   ++c.idleCalls;
@@ -189,15 +198,15 @@ void JobQueue::wait(const std::vector<int>& tickets, const std::function<void()>
     if (!c.round.empty()) {
       const int ticket = c.round.front();
       c.round.pop_front();
-      run(lock, ticket, 0, true);
+      run(c, lock, ticket, 0, true);
       continue;
     }
-    callIdle(lock, 0);
+    callIdle(c, lock, 0);
     if (!c.round.empty() || allDone()) continue;
     if (!c.speculation.empty()) {
       const int ticket = c.speculation.front();
       c.speculation.pop_front();
-      run(lock, ticket, 0, false);
+      run(c, lock, ticket, 0, false);
       continue;
     }
     c.progress.wait(lock, [&] { return !c.round.empty() || !c.speculation.empty() || allDone(); });

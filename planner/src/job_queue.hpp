@@ -24,7 +24,9 @@ class JobQueue {
   // Each of them first runs `warmUp` (when given), before any job, unless the queue
   // has ended by the time it starts; it must not touch what jobs write.
   explicit JobQueue(int threads, Job warmUp = nullptr);
-  ~JobQueue();  // pending jobs never run; running ones are waited for, and the workers return
+  // Pending jobs never run; running ones (and warm-ups) are waited for. Idle workers
+  // return to the pool on their own, after it.
+  ~JobQueue();
   JobQueue(const JobQueue&) = delete;
   JobQueue& operator=(const JobQueue&) = delete;
 
@@ -58,8 +60,9 @@ class JobQueue {
   // The state, shared with the borrowed workers: a worker's last unlock may come
   // after the destructor has seen it leave, and must not touch a destroyed mutex.
   struct Core;
-  void run(std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob);
-  void callIdle(std::unique_lock<std::mutex>& lock, int worker);
+  // Static: the workers reach the state through their own reference, not the queue's.
+  static void run(Core& c, std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob);
+  static void callIdle(Core& c, std::unique_lock<std::mutex>& lock, int worker);
 
   int threads_ = 1;  // the calling one included
   std::shared_ptr<Core> core_;

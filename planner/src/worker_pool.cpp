@@ -23,12 +23,17 @@ void WorkerPool::run(std::function<void()> task) {
     // Every waiting task gets a thread of its own: a queue's workers run until it is
     // destroyed, so a task must never wait for another to end.
     // A thread just started counts as idle: it will take a task as soon as it runs.
-    if (static_cast<int>(tasks_.size()) > idle_ + starting_) {
+    if (static_cast<int>(tasks_.size()) > idle_ + starting_ + returning_) {
       ++starting_;
       threads_.emplace_back([this] { loop(); });
     }
   }
   changed_.notify_one();
+}
+
+void WorkerPool::expectReturns(int n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  returning_ += n;
 }
 
 int WorkerPool::threadCount() const {
@@ -49,6 +54,9 @@ void WorkerPool::loop() {
     lock.unlock();
     task();
     lock.lock();
+    // Any task's end counts against the announced returns: a thread that ended before
+    // its return was announced makes the count run low, which at worst starts a thread.
+    if (returning_ > 0) --returning_;
   }
 }
 

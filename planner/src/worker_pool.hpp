@@ -25,6 +25,9 @@ class WorkerPool {
   // Runs `task` on a pooled thread, a new one when none is idle; returns at once.
   void run(std::function<void()> task);
   int threadCount() const;
+  // `n` threads are finishing their tasks and will be idle soon: run() hands them new
+  // tasks instead of starting threads (a new thread's first generation is slow).
+  void expectReturns(int n);
 
  private:
   void loop();
@@ -35,6 +38,7 @@ class WorkerPool {
   std::vector<std::thread> threads_;
   int idle_ = 0;      // waiting for a task
   int starting_ = 0;  // started, not yet waiting
+  int returning_ = 0;  // announced by expectReturns, not yet back (a lower bound)
   bool stopping_ = false;
 };
 

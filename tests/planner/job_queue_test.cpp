@@ -209,19 +209,23 @@ TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
   runOneQueue();
   const int threads = WorkerPool::instance().threadCount();
   EXPECT_GE(threads, 1);
-  // A worker just released may not be back among the idle when the next queue asks:
-  // the pool then starts one more, and from then on always finds one idle.
+  // A queue's end does not wait for its idle worker to leave, so that worker may not
+  // be back among the idle when the next queue asks: the pool counts it as returning
+  // and starts no thread.
   for (int k = 0; k < 20; ++k) runOneQueue();
-  EXPECT_LE(WorkerPool::instance().threadCount(), threads + 1);
+  EXPECT_EQ(WorkerPool::instance().threadCount(), threads);
   EXPECT_LE(warmUps.load(), 21);
+  // Queues that end at once, before their worker has started or warmed up.
+  for (int k = 0; k < 50; ++k) JobQueue queue(2, [&](int) { warmUps.fetch_add(1); });
+  EXPECT_EQ(WorkerPool::instance().threadCount(), threads);
   // Two queues at once, each from its own thread.
   std::thread other(runOneQueue);
   runOneQueue();
   other.join();
-  EXPECT_LE(warmUps.load(), 23);
+  EXPECT_LE(warmUps.load(), 73);
   EXPECT_GE(WorkerPool::instance().threadCount(), 2);
   EXPECT_EQ(jobsBeforeTheWarmUp.load(), 0);
-  std::printf("warm-ups %d of 23 queues, jobs on workers %d\n", warmUps.load(), workerJobs.load());
+  std::printf("warm-ups %d of 73 queues, jobs on workers %d\n", warmUps.load(), workerJobs.load());
   EXPECT_GT(warmUps.load(), 0);  // 1.6 ms of jobs a queue: workers do get going
 }
 
