@@ -379,15 +379,35 @@ class ScenarioReader {
     return tasks;
   }
 
+  // Either `pairs` ([[robot_surface, environment_surface], ...]) or the two lists,
+  // whose product is taken; a list left out means every surface.
   void readCandidates(const YAML::Node& node, Scenario& s) const {
-    s.candidateRobotSurfaces.clear();
-    s.candidateEnvironmentSurfaces.clear();
-    if (node) requireKeys(node, "candidates", {"robot_surfaces", "environment_surfaces"});
-    auto readList = [&](const char* key, std::vector<int>& out, int count, auto&& lookup) {
+    s.candidates.clear();
+    if (node) requireKeys(node, "candidates", {"robot_surfaces", "environment_surfaces", "pairs"});
+    if (node && node["pairs"]) {
+      const YAML::Node pairs = node["pairs"];
+      if (node["robot_surfaces"] || node["environment_surfaces"])
+        in_.fail(pairs, "candidates.pairs", "either pairs or robot_surfaces / environment_surfaces, not both");
+      requireList(pairs, "candidates.pairs", "[robot_surface, environment_surface] pairs");
+      if (pairs.size() == 0) in_.fail(pairs, "candidates.pairs", "at least one pair (leave the key out for all)");
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const YAML::Node pair = pairs[i];
+        const std::string name = item("candidates.pairs", i);
+        if (!pair.IsSequence() || pair.size() != 2) in_.fail(pair, name, "a pair [robot_surface, environment_surface]");
+        const CandidateContact c{robotSurface(pair[0], name + "[0]"), environmentSurface(pair[1], name + "[1]")};
+        for (const CandidateContact& other : s.candidates)
+          if (other.robotSurface == c.robotSurface && other.environmentSurface == c.environmentSurface)
+            in_.fail(pair, name, "each pair once");
+        s.candidates.push_back(c);
+      }
+      return;
+    }
+    auto readList = [&](const char* key, int count, auto&& lookup) {
+      std::vector<int> out;
       const std::string element = std::string("candidates.") + key;
       if (!node || !node[key]) {
         for (int i = 0; i < count; ++i) out.push_back(i);
-        return;
+        return out;
       }
       const YAML::Node list = node[key];
       requireList(list, element, "surface names");
@@ -397,11 +417,16 @@ class ScenarioReader {
         if (std::find(out.begin(), out.end(), index) != out.end()) in_.fail(list[i], item(element, i), "each surface once");
         out.push_back(index);
       }
+      return out;
     };
-    readList("robot_surfaces", s.candidateRobotSurfaces, static_cast<int>(robot_->surfaces.size()),
-             [&](const YAML::Node& n, const std::string& e) { return robotSurface(n, e); });
-    readList("environment_surfaces", s.candidateEnvironmentSurfaces, static_cast<int>(environment_->surfaces().size()),
-             [&](const YAML::Node& n, const std::string& e) { return environmentSurface(n, e); });
+    const std::vector<int> robotSurfaces =
+        readList("robot_surfaces", static_cast<int>(robot_->surfaces.size()),
+                 [&](const YAML::Node& n, const std::string& e) { return robotSurface(n, e); });
+    const std::vector<int> environmentSurfaces =
+        readList("environment_surfaces", static_cast<int>(environment_->surfaces().size()),
+                 [&](const YAML::Node& n, const std::string& e) { return environmentSurface(n, e); });
+    for (int rs : robotSurfaces)
+      for (int es : environmentSurfaces) s.candidates.push_back({rs, es});
   }
 
   PotentialSettings readPotential(const YAML::Node& node) const {

@@ -30,18 +30,17 @@ std::vector<SonCandidate> sonCandidates(const Scenario& scenario, const ContactS
   }
   const Robot& robot = *scenario.robot;
   const auto& surfaces = scenario.scene.environment.surfaces();
-  for (int rs : scenario.candidateRobotSurfaces) {
+  for (const CandidateContact& candidate : scenario.candidates) {
+    const int rs = candidate.robotSurface;
     if (std::any_of(father.begin(), father.end(), [&](const Contact& c) { return c.robotSurface == rs; })) continue;
     const Vector3 at = kinematics::frameTransform(robot.model, data, robot.surfaces[rs].frame).translation;
-    for (int es : scenario.candidateEnvironmentSurfaces) {
-      if (surfaces[es].distanceTo(at) > kReach) continue;
-      ContactSet more = father;
-      Contact added;
-      added.robotSurface = rs;
-      added.environmentSurface = es;
-      more.push_back(added);
-      sons.push_back({std::move(more), index++});
-    }
+    if (surfaces[candidate.environmentSurface].distanceTo(at) > kReach) continue;
+    ContactSet more = father;
+    Contact added;
+    added.robotSurface = rs;
+    added.environmentSurface = candidate.environmentSurface;
+    more.push_back(added);
+    sons.push_back({std::move(more), index++});
   }
   return sons;
 }

@@ -33,8 +33,7 @@ TEST(ScenarioLoader, EveryShippedScenarioLoads) {
       EXPECT_TRUE(kinematics::isWithinLimits(s.robot->model, q, 1e-6));
     }
     EXPECT_TRUE(s.guide.front().isApprox(s.startPosture));
-    EXPECT_FALSE(s.candidateRobotSurfaces.empty());
-    EXPECT_FALSE(s.candidateEnvironmentSurfaces.empty());
+    EXPECT_FALSE(s.candidates.empty());
     EXPECT_TRUE(!s.end.goalContacts.empty() || s.end.frameIndex != kinematics::kNoIndex);
     // Start contacts are fixed where the start posture's kinematics puts them.
     kinematics::Data data(s.robot->model);
@@ -69,7 +68,7 @@ TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
   EXPECT_DOUBLE_EQ(under.end.regionMin.x(), 2.6);
 
   const Scenario stairs = loadScenario(kRoot + "/scenarios/stairs.yaml");
-  EXPECT_EQ(stairs.candidateEnvironmentSurfaces.size(), 4u);
+  EXPECT_EQ(stairs.candidates.size(), 2u * 4u);  // two soles x four surfaces
 }
 
 TEST(ScenarioLoader, MinimalScenarioValuesAndDefaults) {
@@ -86,8 +85,9 @@ TEST(ScenarioLoader, MinimalScenarioValuesAndDefaults) {
   EXPECT_NEAR(top.polygon[1].x(), 0.19, 1e-12);  // half of 0.4 minus the 0.01 inset
   EXPECT_NEAR(top.polygon[1].y(), 0.29, 1e-12);
   // Defaults: all surfaces are candidates; planner and posture settings untouched...
-  EXPECT_EQ(s.candidateRobotSurfaces.size(), s.robot->surfaces.size());
-  EXPECT_EQ(s.candidateEnvironmentSurfaces.size(), 2u);
+  ASSERT_EQ(s.candidates.size(), s.robot->surfaces.size() * 2u);
+  EXPECT_EQ(s.candidates[1].robotSurface, 0);  // robot surface major
+  EXPECT_EQ(s.candidates[1].environmentSurface, 1);
   EXPECT_EQ(s.planner.maxNodes, PlannerSettings{}.maxNodes);
   EXPECT_EQ(s.posture.environmentMargin, PostureSettings{}.environmentMargin);
   // ...except the solver's effort per son: the planner's defaults.
@@ -142,10 +142,24 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_start_not_touching.yaml", 14, "start_contacts[0]: expected robot surface 'r_sole'"},
                       BadFile{"bad_face.yaml", 10, "surfaces[0].face: expected one of +x"},
                       BadFile{"bad_robot_path.yaml", 3, "robot: expected the path of a robot sidecar"},
-                      BadFile{"bad_start_jitter.yaml", 22, "limits.start_jitter"}),
+                      BadFile{"bad_start_jitter.yaml", 22, "limits.start_jitter"},
+                      BadFile{"bad_candidates_both.yaml", 22, "candidates.pairs: expected either pairs or"},
+                      BadFile{"bad_candidate_pair.yaml", 23, "candidates.pairs[1]: expected a pair"}),
     [](const ::testing::TestParamInfo<BadFile>& param) {
       return std::filesystem::path(param.param.file).stem().string();
     });
+
+// Explicit pairs: exactly those, in the file's order (the order sons are made in).
+TEST(ScenarioLoader, CandidatePairsAreTakenAsGiven) {
+  const Scenario s = loadScenario(kData + "pairs.yaml");
+  const Environment& env = s.scene.environment;
+  ASSERT_EQ(s.candidates.size(), 3u);
+  const char* expected[3][2] = {{"r_sole", "step_top"}, {"l_sole", "step_top"}, {"r_palm", "floor"}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.robot->surfaces[s.candidates[i].robotSurface].name, expected[i][0]);
+    EXPECT_EQ(env.surfaces()[s.candidates[i].environmentSurface].name, expected[i][1]);
+  }
+}
 
 TEST(ScenarioLoader, MissingFileNamesThePath) {
   try {

@@ -53,6 +53,12 @@ struct PlannerSettings {
   bool recordExploration = false;  // keep every generated waist position (Fig. 6)
 };
 
+// A contact the planner may add: this robot surface on this environment surface.
+struct CandidateContact {
+  int robotSurface = -1;
+  int environmentSurface = -1;
+};
+
 struct Scenario {
   std::string name;
   std::string path;
@@ -63,9 +69,9 @@ struct Scenario {
   ContactSet startContacts;
   std::vector<Eigen::VectorXd> guide;  // key postures of T (the first is usually the start)
   std::vector<std::shared_ptr<const Task>> tasks;
-  // Contacts the planner may create: robot surfaces x environment surfaces.
-  std::vector<int> candidateRobotSurfaces;
-  std::vector<int> candidateEnvironmentSurfaces;
+  // Contacts the planner may create, in the order a node's sons are made: the file's
+  // pairs, or its robot surfaces x environment surfaces (robot surface major).
+  std::vector<CandidateContact> candidates;
   PotentialSettings potential;
   EndCondition end;
   PlannerSettings planner;
