@@ -79,7 +79,7 @@ JobQueue::~JobQueue() {
   // wake-up to leave, which on this host's virtual cores took about 0.35 ms at the end
   // of every two-thread plan (measured: 0.5 ms between a plan's end and the return of
   // planContacts, 0.14 ms with one thread), 2-3 % of a walk. It leaves on its own; the
-  // state it still touches is shared, and the pool counts it as idle already.
+  // state it still touches is shared, and the pool counts it as returning.
   core_->progress.wait(lock, [&] { return core_->busyWorkers == 0; });
   WorkerPool::instance().expectReturns(core_->working);
 }
