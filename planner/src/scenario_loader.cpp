@@ -134,24 +134,33 @@ class ScenarioReader {
     return frame;
   }
 
-  // [[robot_surface, environment_surface], ...]; a robot surface appears at most once.
-  ContactSet readContactPairs(const YAML::Node& node, const std::string& element) const {
+  // [[robot_surface, environment_surface], ...]: `each(pair node, its element name,
+  // the pair's surfaces)` for every entry, in order.
+  template <typename Each>
+  void forEachSurfacePair(const YAML::Node& node, const std::string& element, Each&& each) const {
     requireList(node, element, "[robot_surface, environment_surface] pairs");
-    ContactSet contacts;
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node pair = node[i];
       const std::string name = item(element, i);
       if (!pair.IsSequence() || pair.size() != 2) in_.fail(pair, name, "a pair [robot_surface, environment_surface]");
+      each(pair, name, CandidateContact{robotSurface(pair[0], name + "[0]"), environmentSurface(pair[1], name + "[1]")});
+    }
+  }
+
+  // A contact set: a robot surface appears at most once.
+  ContactSet readContactPairs(const YAML::Node& node, const std::string& element) const {
+    ContactSet contacts;
+    forEachSurfacePair(node, element, [&](const YAML::Node& pair, const std::string& name, CandidateContact surfaces) {
       Contact c;
-      c.robotSurface = robotSurface(pair[0], name + "[0]");
-      c.environmentSurface = environmentSurface(pair[1], name + "[1]");
+      c.robotSurface = surfaces.robotSurface;
+      c.environmentSurface = surfaces.environmentSurface;
       for (const Contact& other : contacts) {
         if (other.robotSurface == c.robotSurface) {
           in_.fail(pair[0], name + "[0]", "each robot surface at most once in a contact set");
         }
       }
       contacts.push_back(c);
-    }
+    });
     return contacts;
   }
 
@@ -388,18 +397,13 @@ class ScenarioReader {
       const YAML::Node pairs = node["pairs"];
       if (node["robot_surfaces"] || node["environment_surfaces"])
         in_.fail(pairs, "candidates.pairs", "either pairs or robot_surfaces / environment_surfaces, not both");
-      requireList(pairs, "candidates.pairs", "[robot_surface, environment_surface] pairs");
-      if (pairs.size() == 0) in_.fail(pairs, "candidates.pairs", "at least one pair (leave the key out for all)");
-      for (std::size_t i = 0; i < pairs.size(); ++i) {
-        const YAML::Node pair = pairs[i];
-        const std::string name = item("candidates.pairs", i);
-        if (!pair.IsSequence() || pair.size() != 2) in_.fail(pair, name, "a pair [robot_surface, environment_surface]");
-        const CandidateContact c{robotSurface(pair[0], name + "[0]"), environmentSurface(pair[1], name + "[1]")};
+      forEachSurfacePair(pairs, "candidates.pairs", [&](const YAML::Node& pair, const std::string& name, CandidateContact c) {
         for (const CandidateContact& other : s.candidates)
           if (other.robotSurface == c.robotSurface && other.environmentSurface == c.environmentSurface)
             in_.fail(pair, name, "each pair once");
         s.candidates.push_back(c);
-      }
+      });
+      if (s.candidates.empty()) in_.fail(pairs, "candidates.pairs", "at least one pair (leave the key out for all)");
       return;
     }
     auto readList = [&](const char* key, int count, auto&& lookup) {
