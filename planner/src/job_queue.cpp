@@ -152,16 +152,22 @@ void JobQueue::run(Core& c, std::unique_lock<std::mutex>& lock, int ticket, int 
   c.states[t] = State::Running;
   Job job = std::move(c.jobs[t]);
   const bool wakeWorkers = worker == 0 && !c.round.empty();  // they are theirs now
-  if (worker == 0) c.callerRunning = true;
-  if (worker != 0) ++c.busyWorkers;
+  if (worker == 0) {
+    c.callerRunning = true;
+  } else {
+    ++c.busyWorkers;
+  }
   lock.unlock();
   if (wakeWorkers) c.work.notify_all();
   const auto start = std::chrono::steady_clock::now();
   job(worker);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   lock.lock();
-  if (worker == 0) c.callerRunning = false;
-  if (worker != 0) --c.busyWorkers;
+  if (worker == 0) {
+    c.callerRunning = false;
+  } else {
+    --c.busyWorkers;
+  }
   c.busySeconds += seconds;
   c.states[t] = State::Done;
   c.speculativeRuns += c.speculative[t] ? 1 : 0;

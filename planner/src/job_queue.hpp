@@ -57,8 +57,8 @@ class JobQueue {
 
  private:
   enum class State { Pending, Running, Done, Dropped };
-  // The state, shared with the borrowed workers: a worker's last unlock may come
-  // after the destructor has seen it leave, and must not touch a destroyed mutex.
+  // The state, shared with the borrowed workers: an idle worker leaves after the
+  // destructor has returned, and must not touch a destroyed mutex.
   struct Core;
   // Static: the workers reach the state through their own reference, not the queue's.
   static void run(Core& c, std::unique_lock<std::mutex>& lock, int ticket, int worker, bool roundJob);

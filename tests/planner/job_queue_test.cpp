@@ -104,10 +104,6 @@ TEST(JobQueue, TwoThreadsRunEveryJobOnceAndTheCallerGuessesOnlyWhenNoRoundJobWai
   EXPECT_GT(queue.busySeconds(), 0.0);
 }
 
-// The idle hook: called by the worker that finishes a round job while none waits
-// (here the other thread, while the calling thread still runs its job), one call at
-// a time, none after wait() returns; a speculation it submits runs on that worker.
-// (A lone round job wakes no worker, hence two.)
 // A chain-shaped search has one job a round; handing it to a worker would make the
 // calling thread wait for it. A borrowed worker checks for work as it starts, without
 // a wake-up, so the job waits long enough here for a worker to see it.
@@ -137,6 +133,10 @@ TEST(JobQueue, ALoneRoundJobIsTheCallingThreadsAndASecondOneAWorkers) {
   EXPECT_EQ(onWorker.load(), 1);
 }
 
+// The idle hook: called by the worker that finishes a round job while none waits
+// (here the other thread, while the calling thread still runs its job), one call at
+// a time, none after wait() returns; a speculation it submits runs on that worker.
+// (A lone round job wakes no worker, hence two.)
 TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
   JobQueue queue(2);
   const auto deadline = [] { return std::chrono::steady_clock::now() + std::chrono::seconds(20); };
