@@ -70,11 +70,12 @@ candidates:   # the right hand holds the glass; the left hand, thighs and buttoc
 potential:
   k: 1.0
   alpha: 1.0
-  body_fields:   # feet and hands (paper IV)
+  body_fields:   # feet and hands (paper IV), and the buttocks, which the goal puts on the seat
     - {frame: r_sole, lambda: 1.0, k: 1.0}
     - {frame: l_sole, lambda: 1.0, k: 1.0}
     - {frame: r_palm, lambda: 1.0, k: 1.0}
     - {frame: l_palm, lambda: 1.0, k: 1.0}
+    - {frame: buttocks, lambda: 1.0, k: 1.0}
 
 goal:
   contacts: [[buttocks, seat], [r_sole, floor], [l_sole, floor]]

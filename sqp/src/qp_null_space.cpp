@@ -10,10 +10,6 @@ namespace stance::sqp {
 
 namespace {
 
-// Rank decision of the pivoted QR: a remaining column norm below this fraction of
-// the largest equality row norm counts as zero (redundant, consistent rows).
-constexpr double kRankTolerance = 1e-10;
-
 // Columns (a, b) of `m` become (c a + s b, -s a + c b); Eigen's plane rotation
 // is vectorised (a scalar loop here was a fifth of a 60-variable QP's time).
 void rotateColumns(Eigen::MatrixXd& m, int a, int b, double c, double s) {
@@ -40,6 +36,7 @@ void QpNullSpace::reserve(int variables, int equalities) {
   symmetricHessian_.setZero(n_, n_);
   reduced_.setZero(n_, n_);
   d_.setZero(n_);
+  shareWork_.setZero(n_);
   scratch_.setZero(n_);
   small_.setZero(std::max(n_, me_));
   reflectWork_.setZero(std::max(n_, me_));
@@ -126,7 +123,7 @@ bool QpNullSpace::factorEqualityRows(const Eigen::Ref<const RowMatrix>& equality
       finite = false;
       break;
     }
-    if (bestNorm <= kRankTolerance * kRankTolerance * largest || bestNorm == 0.0) break;
+    if (bestNorm <= rankTolerance * rankTolerance * largest || bestNorm == 0.0) break;
     if (best != k) {
       qr_.col(k).swap(qr_.col(best));
       std::swap(pivot_[static_cast<std::size_t>(k)], pivot_[static_cast<std::size_t>(best)]);
@@ -269,6 +266,14 @@ double QpNullSpace::direction(const Eigen::Ref<const Vector>& normal, Vector& pr
   dual.head(q) = d_.head(q);
   upper_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(dual.head(q));
   return d_.segment(q, r - q).squaredNorm();
+}
+
+double QpNullSpace::nullSpaceShare(const Eigen::Ref<const Vector>& normal) {
+  const double total = normal.squaredNorm();
+  if (!(total > 0.0)) return 0.0;
+  shareWork_ = normal;
+  applyReflectors(shareWork_, /*transpose=*/true);
+  return shareWork_.tail(n_ - rank_).squaredNorm() / total;
 }
 
 bool QpNullSpace::append() {

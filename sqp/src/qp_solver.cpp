@@ -109,8 +109,14 @@ bool QpSolver::computeStep(int constraint, bool reuseBase) {
     fillNormal(constraint, normal_);
     stepCurvature_ = nullSpaceFactor_.direction(normal_, stepX_, stepDual_, unprojected);
     // n_p in the span of the equality rows: J'n_p is round-off, and its square
-    // is no curvature (a step of slack / 1e-31 would follow).
-    if (unprojected <= settings_.dependenceTolerance * normal_.squaredNorm() * nullSpaceFactor_.curvatureScale())
+    // is no curvature (a step of slack / 1e-31 would follow). A small n'Mn may also
+    // be a stiff direction (Powell's relaxation puts 1e6 x the largest curvature on
+    // theta), so it is confirmed by the geometry: n_p's share outside the span is
+    // below the QR's rank tolerance, as for a redundant equality row. Taking such a bound for dependent made relaxed
+    // QPs, feasible by construction, report infeasible (18 % of sit_glass's solves).
+    if (unprojected <= settings_.dependenceTolerance * normal_.squaredNorm() * nullSpaceFactor_.curvatureScale() &&
+        nullSpaceFactor_.nullSpaceShare(normal_) <=
+            QpNullSpace::rankTolerance * QpNullSpace::rankTolerance)
       return false;
   } else {
     // K [z0; w0] = [n_p; 0] depends on p only: after a drop the same p reuses it.

@@ -387,6 +387,33 @@ TEST(QpSolver, InequalityInTheSpanOfTheEqualitiesIsDependentNotAHugeStep) {
   }
 }
 
+// A bound whose direction is almost, not exactly, in the span of the equalities,
+// among variables of very different curvature (as in Powell's relaxed QP, whose
+// theta carries 1e6 x the largest curvature): n'Mn is small next to the mean, yet
+// the bound is independent and the QP feasible.
+TEST(QpSolver, BoundNearlyInTheSpanOfTheEqualitiesIsNotTakenForDependent) {
+  OwnedQp qp;
+  qp.hessian = Eigen::Vector3d(1.0, 1.0, 1e-6).asDiagonal();
+  qp.gradient.setZero(3);
+  qp.equalityRows.resize(1, 3);
+  qp.equalityRows << 1.0, 0.01, 0.0;  // x0 + 0.01 x1 = 1
+  qp.equalityValues.setConstant(1, 1.0);
+  qp.inequalityRows.resize(0, 3);
+  qp.inequalityLower.resize(0);
+  qp.inequalityUpper.resize(0);
+  qp.lowerBounds.setConstant(3, -kInfinity);
+  qp.upperBounds.setConstant(3, kInfinity);
+  qp.upperBounds[0] = 0.5;  // forces x1 = 50
+  for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+    QpSolver solver = solverFor(qp, backend);
+    const QpResult& r = solver.solve(qp.view());
+    ASSERT_EQ(r.status, QpStatus::Solved) << (backend == KktBackend::Dense ? "dense" : "sparse");
+    EXPECT_NEAR(r.x[0], 0.5, 1e-9);
+    EXPECT_NEAR(r.x[1], 50.0, 1e-6);
+    EXPECT_LT(kktErrors(qp, r).worst(), 1e-8);
+  }
+}
+
 TEST(QpSolver, FarRowsSkippedByTheSlackBoundGiveTheSameSolution) {
   // Many rows far from active (wide bounds) around a few tight ones: the skipping
   // scan must pick exactly the violated rows a full scan would.

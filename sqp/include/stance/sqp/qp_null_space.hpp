@@ -21,6 +21,9 @@ namespace stance::sqp {
 class QpNullSpace {
  public:
   enum class Outcome { Ok, Infeasible, NonConvex, NumericalFailure };
+  // Rank decision of the pivoted QR: a remaining column norm below this fraction of
+  // the largest equality row norm counts as zero (redundant, consistent rows).
+  static constexpr double rankTolerance = 1e-10;
 
   void reserve(int variables, int equalities);
 
@@ -47,6 +50,10 @@ class QpNullSpace {
   // For the normal n_p: fills primal step z (n), dual step (first q entries),
   // returns the curvature n_p'z; `unprojected` = n_p'M n_p.
   double direction(const Eigen::Ref<const Vector>& normal, Vector& primal, Vector& dual, double& unprojected);
+  // |Z'n|^2 / |n|^2: the share of n outside the span of the equality rows, from the
+  // orthonormal basis alone. n'Mn weighs it by the curvature, so a direction the
+  // Hessian makes stiff can look dependent there without being so.
+  double nullSpaceShare(const Eigen::Ref<const Vector>& normal);
   // Appends the normal of the last direction() call as active position q.
   bool append();
   // Removes active position `position`.
@@ -68,6 +75,7 @@ class QpNullSpace {
   void applyReflectors(Eigen::Ref<Vector> v, bool transpose) const;
   void reflect(int k, Eigen::Ref<Eigen::MatrixXd> block);
 
+  Vector shareWork_;
   int n_ = 0, me_ = 0, rank_ = 0, r_ = 0, q_ = 0;
   bool reusable_ = false;   // initialJ_ and the QR belong to the last factorize()
   double curvatureScale_ = 1.0;
