@@ -16,6 +16,7 @@ stance_add_module(planner
     src/worker_pool.cpp
     src/job_queue.cpp
     src/son_candidates.cpp
+    src/nodes_by_surfaces.cpp
     src/contact_planner.cpp
     src/scenario_loader.cpp
     src/atomic_file.cpp

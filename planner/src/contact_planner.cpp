@@ -15,6 +15,7 @@
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/potential.hpp"
 #include "job_queue.hpp"
+#include "nodes_by_surfaces.hpp"
 #include "son_candidates.hpp"
 
 namespace stance::planner {
@@ -155,6 +156,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
 
   // The root: the start contacts held where the start posture puts them.
   std::vector<TreeNode> tree;
+  detail::NodesBySurfaces nodesBySurfaces;  // the tree's ids by contact surfaces; this thread's only
   {
     const PostureRequest& request = rootRequest;
     const PostureResult root = generate(request, 0);
@@ -165,6 +167,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
     ++stats.postureSuccesses;
     tree.push_back({request.contacts, root.q, root.vertexForces, potential.value(root.q), -1});
+    nodesBySurfaces.add(tree[0].contacts, 0);
   }
   using Entry = std::pair<double, int>;  // (potential, node id): smallest first, ties by id
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
@@ -191,8 +194,9 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     return son;
   };
   auto isDuplicate = [&](const ContactSet& contacts, double slack) {
-    return std::any_of(tree.begin(), tree.end(), [&](const TreeNode& node) {
-      return tooClose(node.contacts, contacts, settings.minNodeDistance, slack);
+    const std::vector<int>& sameSurfaces = nodesBySurfaces.find(contacts);
+    return std::any_of(sameSurfaces.begin(), sameSurfaces.end(), [&](int id) {
+      return tooClose(tree[id].contacts, contacts, settings.minNodeDistance, slack);
     });
   };
   // A son whose contacts are all fixed (one removed from its father) and whose set
@@ -334,6 +338,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       tree.push_back(std::move(son));
       ++stats.nodesGenerated;
       const int id = static_cast<int>(tree.size() - 1);
+      nodesBySurfaces.add(tree[id].contacts, id);
       stats.bestPotential = std::min(stats.bestPotential, tree[id].potential);
       open.push({tree[id].potential, id});
       if (reachesGoal(tree[id])) goal = id;

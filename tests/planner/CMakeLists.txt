@@ -20,4 +20,5 @@ stance_add_test(planner_tests LABEL planner
     potential_test.cpp
     job_queue_test.cpp
     son_candidates_test.cpp
+    nodes_by_surfaces_test.cpp
   DEPS stance::planner)
