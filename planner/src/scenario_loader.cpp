@@ -388,11 +388,29 @@ class ScenarioReader {
     return tasks;
   }
 
+  // A list of distinct surface names, at least one, as indices.
+  template <typename Lookup>
+  std::vector<int> surfaceList(const YAML::Node& list, const std::string& element, Lookup&& lookup) const {
+    requireList(list, element, "surface names");
+    if (list.size() == 0) in_.fail(list, element, "at least one surface (leave the key out for all)");
+    std::vector<int> out;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const int index = lookup(list[i], item(element, i));
+      if (std::find(out.begin(), out.end(), index) != out.end()) in_.fail(list[i], item(element, i), "each surface once");
+      out.push_back(index);
+    }
+    return out;
+  }
+
   // Either `pairs` ([[robot_surface, environment_surface], ...]) or the two lists,
-  // whose product is taken; a list left out means every surface.
+  // whose product is taken; a list left out means every surface. `not_alone`: robot
+  // surfaces that never make up a contact set by themselves.
   void readCandidates(const YAML::Node& node, Scenario& s) const {
     s.candidates.clear();
-    if (node) requireKeys(node, "candidates", {"robot_surfaces", "environment_surfaces", "pairs"});
+    s.notAlone.clear();
+    if (node) requireKeys(node, "candidates", {"robot_surfaces", "environment_surfaces", "pairs", "not_alone"});
+    auto robotSurfaceAt = [&](const YAML::Node& n, const std::string& e) { return robotSurface(n, e); };
+    if (node && node["not_alone"]) s.notAlone = surfaceList(node["not_alone"], "candidates.not_alone", robotSurfaceAt);
     if (node && node["pairs"]) {
       const YAML::Node pairs = node["pairs"];
       if (node["robot_surfaces"] || node["environment_surfaces"])
@@ -407,25 +425,13 @@ class ScenarioReader {
       return;
     }
     auto readList = [&](const char* key, int count, auto&& lookup) {
+      if (node && node[key]) return surfaceList(node[key], std::string("candidates.") + key, lookup);
       std::vector<int> out;
-      const std::string element = std::string("candidates.") + key;
-      if (!node || !node[key]) {
-        for (int i = 0; i < count; ++i) out.push_back(i);
-        return out;
-      }
-      const YAML::Node list = node[key];
-      requireList(list, element, "surface names");
-      if (list.size() == 0) in_.fail(list, element, "at least one surface (leave the key out for all)");
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const int index = lookup(list[i], item(element, i));
-        if (std::find(out.begin(), out.end(), index) != out.end()) in_.fail(list[i], item(element, i), "each surface once");
-        out.push_back(index);
-      }
+      for (int i = 0; i < count; ++i) out.push_back(i);
       return out;
     };
     const std::vector<int> robotSurfaces =
-        readList("robot_surfaces", static_cast<int>(robot_->surfaces.size()),
-                 [&](const YAML::Node& n, const std::string& e) { return robotSurface(n, e); });
+        readList("robot_surfaces", static_cast<int>(robot_->surfaces.size()), robotSurfaceAt);
     const std::vector<int> environmentSurfaces =
         readList("environment_surfaces", static_cast<int>(environment_->surfaces().size()),
                  [&](const YAML::Node& n, const std::string& e) { return environmentSurface(n, e); });

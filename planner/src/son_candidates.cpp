@@ -16,11 +16,17 @@ std::vector<SonCandidate> sonCandidates(const Scenario& scenario, const ContactS
   std::vector<SonCandidate> sons;
   std::size_t index = 0;
   leftOut = 0;
+  auto alone = [&](const ContactSet& contacts) {
+    return std::all_of(contacts.begin(), contacts.end(), [&](const Contact& c) {
+      return std::find(scenario.notAlone.begin(), scenario.notAlone.end(), c.robotSurface) != scenario.notAlone.end();
+    });
+  };
   if (father.size() > 1) {
     for (std::size_t i = 0; i < father.size(); ++i) {
       ContactSet fewer = father;
       fewer.erase(fewer.begin() + static_cast<long>(i));
       const std::size_t son = index++;
+      if (alone(fewer)) continue;
       if (leaveOut && leaveOut(fewer)) {
         ++leftOut;
         continue;
@@ -40,7 +46,9 @@ std::vector<SonCandidate> sonCandidates(const Scenario& scenario, const ContactS
     added.robotSurface = rs;
     added.environmentSurface = candidate.environmentSurface;
     more.push_back(added);
-    sons.push_back({std::move(more), index++});
+    const std::size_t son = index++;
+    if (alone(more)) continue;
+    sons.push_back({std::move(more), son});
   }
   return sons;
 }

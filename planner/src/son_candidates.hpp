@@ -1,7 +1,8 @@
 #pragma once
 // The sons a node of the contact-set tree may have: each of its contacts removed
 // (when it has more than one), then each candidate robot surface not in contact added
-// on each candidate environment surface within reach. Each son has an index among all
+// on each candidate environment surface within reach, except sets made of the
+// scenario's not-alone surfaces only. Each son has an index among all
 // of them that does not depend on which are left out, so that what is drawn from it
 // (the seed's jitter) is the same whenever the list is made.
 #include <cstddef>

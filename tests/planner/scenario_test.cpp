@@ -144,13 +144,15 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_robot_path.yaml", 3, "robot: expected the path of a robot sidecar"},
                       BadFile{"bad_start_jitter.yaml", 22, "limits.start_jitter"},
                       BadFile{"bad_candidates_both.yaml", 22, "candidates.pairs: expected either pairs or"},
-                      BadFile{"bad_candidate_pair.yaml", 23, "candidates.pairs[1]: expected a pair"}),
+                      BadFile{"bad_candidate_pair.yaml", 23, "candidates.pairs[1]: expected a pair"},
+                      BadFile{"bad_not_alone.yaml", 22, "candidates.not_alone[1]: expected a contact surface"}),
     [](const ::testing::TestParamInfo<BadFile>& param) {
       return std::filesystem::path(param.param.file).stem().string();
     });
 
-// Explicit pairs: exactly those, in the file's order (the order sons are made in).
-TEST(ScenarioLoader, CandidatePairsAreTakenAsGiven) {
+// Explicit pairs: exactly those, in the file's order (the order sons are made in); and
+// the surfaces that never hold the robot alone.
+TEST(ScenarioLoader, CandidatePairsAndNotAloneSurfacesAreTakenAsGiven) {
   const Scenario s = loadScenario(kData + "pairs.yaml");
   const Environment& env = s.scene.environment;
   ASSERT_EQ(s.candidates.size(), 3u);
@@ -159,6 +161,10 @@ TEST(ScenarioLoader, CandidatePairsAreTakenAsGiven) {
     EXPECT_EQ(s.robot->surfaces[s.candidates[i].robotSurface].name, expected[i][0]);
     EXPECT_EQ(env.surfaces()[s.candidates[i].environmentSurface].name, expected[i][1]);
   }
+  ASSERT_EQ(s.notAlone.size(), 2u);
+  EXPECT_EQ(s.robot->surfaces[s.notAlone[0]].name, "r_palm");
+  EXPECT_EQ(s.robot->surfaces[s.notAlone[1]].name, "l_palm");
+  EXPECT_TRUE(loadScenario(kData + "minimal.yaml").notAlone.empty());
 }
 
 TEST(ScenarioLoader, MissingFileNamesThePath) {

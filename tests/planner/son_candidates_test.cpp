@@ -58,5 +58,28 @@ TEST(SonCandidates, AFootInTheAirMayBeAddedWhereItReaches) {
   EXPECT_EQ(sons[0].index, 0u);
 }
 
+// With the soles as not-alone surfaces, the set left when one foot is lifted (the
+// other sole alone) is not a son; the sons after it keep their indices.
+TEST(SonCandidates, SetsOfNotAloneSurfacesOnlyAreNotSons) {
+  Scenario s = scenario("default");
+  kinematics::Data data(s.robot->model);
+  kinematics::forwardKinematics(s.robot->model, data, s.startPosture);
+  int leftOut = -1;
+  const std::vector<SonCandidate> all = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
+  s.notAlone = {s.startContacts[0].robotSurface};
+  const std::vector<SonCandidate> some = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
+  // Lifting the second foot leaves the first alone: that son (index 1) is gone.
+  ASSERT_EQ(some.size(), all.size() - 1);
+  EXPECT_EQ(some[0].index, 0u);
+  ASSERT_EQ(some[0].contacts.size(), 1u);
+  EXPECT_EQ(some[0].contacts[0].robotSurface, s.startContacts[1].robotSurface);
+  for (std::size_t k = 1; k < some.size(); ++k) EXPECT_EQ(some[k].index, all[k + 1].index);
+  // Both soles not alone: no removal son at all (the additions are not affected).
+  s.notAlone = {s.startContacts[0].robotSurface, s.startContacts[1].robotSurface};
+  const std::vector<SonCandidate> none = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
+  ASSERT_EQ(none.size(), all.size() - 2);
+  for (const SonCandidate& son : none) EXPECT_EQ(son.contacts.size(), 3u);
+}
+
 }  // namespace
 }  // namespace stance::planner::detail

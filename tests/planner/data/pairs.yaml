@@ -1,4 +1,4 @@
-# minimal.yaml with explicit candidate pairs.
+# minimal.yaml with explicit candidate pairs, and the palms never the only contacts.
 name: minimal
 robot: ../../../robots/hrp2c/hrp2c.stance.yaml
 environment:
@@ -19,3 +19,4 @@ goal:
   contacts: [[r_sole, step_top], [l_sole, step_top]]
 candidates:
   pairs: [[r_sole, step_top], [l_sole, step_top], [r_palm, floor]]
+  not_alone: [r_palm, l_palm]

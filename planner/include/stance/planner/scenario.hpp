@@ -72,6 +72,10 @@ struct Scenario {
   // Contacts the planner may create, in the order a node's sons are made: the file's
   // pairs, or its robot surfaces x environment surfaces (robot surface major).
   std::vector<CandidateContact> candidates;
+  // Robot surfaces (indices) that never hold the robot by themselves: a son whose
+  // contacts are all among them is not tried (a humanoid on one palm is statically
+  // balanced in the model, which has no joint torques, but not on a real robot).
+  std::vector<int> notAlone;
   PotentialSettings potential;
   EndCondition end;
   PlannerSettings planner;
