@@ -388,11 +388,13 @@ class ScenarioReader {
     return tasks;
   }
 
-  // A list of distinct surface names, at least one, as indices.
+  // A list of distinct surface names, at least one, as indices; `absent` says what
+  // leaving the key out means.
   template <typename Lookup>
-  std::vector<int> surfaceList(const YAML::Node& list, const std::string& element, Lookup&& lookup) const {
+  std::vector<int> surfaceList(const YAML::Node& list, const std::string& element, const char* absent,
+                               Lookup&& lookup) const {
     requireList(list, element, "surface names");
-    if (list.size() == 0) in_.fail(list, element, "at least one surface (leave the key out for all)");
+    if (list.size() == 0) in_.fail(list, element, std::string("at least one surface (leave the key out for ") + absent + ")");
     std::vector<int> out;
     for (std::size_t i = 0; i < list.size(); ++i) {
       const int index = lookup(list[i], item(element, i));
@@ -410,7 +412,8 @@ class ScenarioReader {
     s.notAlone.clear();
     if (node) requireKeys(node, "candidates", {"robot_surfaces", "environment_surfaces", "pairs", "not_alone"});
     auto robotSurfaceAt = [&](const YAML::Node& n, const std::string& e) { return robotSurface(n, e); };
-    if (node && node["not_alone"]) s.notAlone = surfaceList(node["not_alone"], "candidates.not_alone", robotSurfaceAt);
+    if (node && node["not_alone"])
+      s.notAlone = surfaceList(node["not_alone"], "candidates.not_alone", "none", robotSurfaceAt);
     if (node && node["pairs"]) {
       const YAML::Node pairs = node["pairs"];
       if (node["robot_surfaces"] || node["environment_surfaces"])
@@ -425,7 +428,7 @@ class ScenarioReader {
       return;
     }
     auto readList = [&](const char* key, int count, auto&& lookup) {
-      if (node && node[key]) return surfaceList(node[key], std::string("candidates.") + key, lookup);
+      if (node && node[key]) return surfaceList(node[key], std::string("candidates.") + key, "all", lookup);
       std::vector<int> out;
       for (int i = 0; i < count; ++i) out.push_back(i);
       return out;

@@ -145,7 +145,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_start_jitter.yaml", 22, "limits.start_jitter"},
                       BadFile{"bad_candidates_both.yaml", 22, "candidates.pairs: expected either pairs or"},
                       BadFile{"bad_candidate_pair.yaml", 23, "candidates.pairs[1]: expected a pair"},
-                      BadFile{"bad_not_alone.yaml", 22, "candidates.not_alone[1]: expected a contact surface"}),
+                      BadFile{"bad_not_alone.yaml", 22, "candidates.not_alone[1]: expected a contact surface"},
+                      BadFile{"bad_not_alone_empty.yaml", 22, "leave the key out for none"}),
     [](const ::testing::TestParamInfo<BadFile>& param) {
       return std::filesystem::path(param.param.file).stem().string();
     });
