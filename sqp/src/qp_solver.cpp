@@ -112,8 +112,9 @@ bool QpSolver::computeStep(int constraint, bool reuseBase) {
     // is no curvature (a step of slack / 1e-31 would follow). A small n'Mn may also
     // be a stiff direction (Powell's relaxation puts 1e6 x the largest curvature on
     // theta), so it is confirmed by the geometry: n_p's share outside the span is
-    // below the QR's rank tolerance, as for a redundant equality row. Taking such a bound for dependent made relaxed
-    // QPs, feasible by construction, report infeasible (18 % of sit_glass's solves).
+    // below the QR's rank tolerance, as for a redundant equality row. Taking such a
+    // bound for dependent made relaxed QPs, feasible by construction, report
+    // infeasible (18 % of sit_glass's solves).
     if (unprojected <= settings_.dependenceTolerance * normal_.squaredNorm() * nullSpaceFactor_.curvatureScale() &&
         nullSpaceFactor_.nullSpaceShare(normal_) <=
             QpNullSpace::rankTolerance * QpNullSpace::rankTolerance)
