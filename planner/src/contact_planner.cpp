@@ -86,8 +86,9 @@ bool sameNode(const TreeNode& a, const TreeNode& b) {
 
 // Where a son's generation starts (PlannerSettings::seed): the father's witness, or
 // under a seed that witness with its joints jittered. The stream is drawn from the
-// seed, the witness's bits and the son's index alone, so whichever thread builds the
-// request (speculation included) gets the same start.
+// seed, the witness's bits and the son's key alone (son_candidates.hpp), so whichever
+// thread builds the request (speculation included), and whatever other sons the
+// scenario lists, the son gets the same start.
 Eigen::VectorXd sonStart(const kinematics::Model& model, const Eigen::VectorXd& father, const PlannerSettings& settings,
                          std::size_t son) {
   if (settings.seed == 0 || settings.startJitter <= 0.0) return father;
@@ -222,7 +223,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       PostureRequest r;
       r.contacts = std::move(son.contacts);
       r.tasks = scenario.tasks;
-      r.start = sonStart(model, father.q, settings, son.index);
+      r.start = sonStart(model, father.q, settings, son.key);
       r.reference = father.q;
       r.criterion = &potential;
       batch->requests.push_back(std::move(r));

@@ -10,11 +10,14 @@ namespace {
 constexpr double kReach = 1.2;
 }  // namespace
 
+std::size_t sonKey(int robotSurface, int addedOnEnvironmentSurface) {
+  return static_cast<std::size_t>(robotSurface) << 32 | static_cast<std::size_t>(addedOnEnvironmentSurface + 1);
+}
+
 std::vector<SonCandidate> sonCandidates(const Scenario& scenario, const ContactSet& father,
                                         const kinematics::Data& data,
                                         const std::function<bool(const ContactSet&)>& leaveOut, int& leftOut) {
   std::vector<SonCandidate> sons;
-  std::size_t index = 0;
   leftOut = 0;
   auto alone = [&](const ContactSet& contacts) {
     return std::all_of(contacts.begin(), contacts.end(), [&](const Contact& c) {
@@ -25,13 +28,12 @@ std::vector<SonCandidate> sonCandidates(const Scenario& scenario, const ContactS
     for (std::size_t i = 0; i < father.size(); ++i) {
       ContactSet fewer = father;
       fewer.erase(fewer.begin() + static_cast<long>(i));
-      const std::size_t son = index++;
       if (alone(fewer)) continue;
       if (leaveOut && leaveOut(fewer)) {
         ++leftOut;
         continue;
       }
-      sons.push_back({std::move(fewer), son});
+      sons.push_back({std::move(fewer), sonKey(father[i].robotSurface)});
     }
   }
   const Robot& robot = *scenario.robot;
@@ -46,9 +48,8 @@ std::vector<SonCandidate> sonCandidates(const Scenario& scenario, const ContactS
     added.robotSurface = rs;
     added.environmentSurface = candidate.environmentSurface;
     more.push_back(added);
-    const std::size_t son = index++;
     if (alone(more)) continue;
-    sons.push_back({std::move(more), son});
+    sons.push_back({std::move(more), sonKey(rs, candidate.environmentSurface)});
   }
   return sons;
 }

@@ -58,6 +58,13 @@ TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
   EXPECT_GE(sit.scene.environment.surfaceIndex("table_top"), 0);
   ASSERT_EQ(sit.end.goalContacts.size(), 3u);
   EXPECT_EQ(sit.robot->surfaces[sit.end.goalContacts[0].robotSurface].name, "buttocks");
+  // Soles and the left palm anywhere, thighs and buttocks on the seat alone.
+  ASSERT_EQ(sit.candidates.size(), 12u);
+  const int seat = sit.scene.environment.surfaceIndex("seat");
+  for (const CandidateContact& c : sit.candidates) {
+    const std::string& name = sit.robot->surfaces[c.robotSurface].name;
+    if (name == "r_thigh" || name == "l_thigh" || name == "buttocks") EXPECT_EQ(c.environmentSurface, seat) << name;
+  }
 
   const Scenario under = loadScenario(kRoot + "/scenarios/under_table.yaml");
   EXPECT_EQ(under.potential.bodyFields.size(), 6u);

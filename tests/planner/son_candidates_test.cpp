@@ -1,7 +1,10 @@
-// The sons of a node: removals then additions within reach, each with an index that
-// does not depend on which removal sons are left out (the seed's jitter is drawn from
-// it, and a speculative batch, made with a smaller tree, leaves out fewer).
+// The sons of a node: removals then additions within reach, each with a key made of
+// what it changes, so that it does not depend on which other sons are listed or left
+// out (the seed's jitter is drawn from it, and a speculative batch, made with a
+// smaller tree, leaves out fewer).
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "../../planner/src/son_candidates.hpp"
 #include "stance/kinematics/kinematics.hpp"
@@ -13,7 +16,7 @@ Scenario scenario(const std::string& name) {
   return loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
 
-TEST(SonCandidates, LeftOutRemovalsKeepTheOtherSonsIndices) {
+TEST(SonCandidates, LeftOutRemovalsKeepTheOtherSonsKeys) {
   const Scenario s = scenario("default");
   ASSERT_EQ(s.startContacts.size(), 2u);  // both feet
   kinematics::Data data(s.robot->model);
@@ -24,18 +27,22 @@ TEST(SonCandidates, LeftOutRemovalsKeepTheOtherSonsIndices) {
   EXPECT_EQ(leftOut, 0);
   // Two removals (one foot each) come first, then whatever may be added.
   ASSERT_GE(all.size(), 2u);
-  for (std::size_t k = 0; k < all.size(); ++k) EXPECT_EQ(all[k].index, k);
   EXPECT_EQ(all[0].contacts.size(), 1u);
   EXPECT_EQ(all[1].contacts.size(), 1u);
+  // Removing foot 0 leaves foot 1: the key names the contact removed.
+  EXPECT_EQ(all[0].key, sonKey(s.startContacts[0].robotSurface));
+  EXPECT_EQ(all[1].key, sonKey(s.startContacts[1].robotSurface));
+  for (std::size_t k = 0; k < all.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j) EXPECT_NE(all[k].key, all[j].key);
 
-  // Leave out the first removal: the second keeps index 1, and so does every later son.
+  // Leave out the first removal: every other son keeps its key.
   const int firstKept = all[1].contacts[0].robotSurface;
   const std::vector<SonCandidate> some = sonCandidates(
       s, s.startContacts, data, [&](const ContactSet& c) { return c[0].robotSurface != firstKept; }, leftOut);
   EXPECT_EQ(leftOut, 1);
   ASSERT_EQ(some.size(), all.size() - 1);
   for (std::size_t k = 0; k < some.size(); ++k) {
-    EXPECT_EQ(some[k].index, all[k + 1].index);
+    EXPECT_EQ(some[k].key, all[k + 1].key);
     EXPECT_EQ(some[k].contacts.size(), all[k + 1].contacts.size());
   }
 }
@@ -54,8 +61,29 @@ TEST(SonCandidates, AFootInTheAirMayBeAddedWhereItReaches) {
     EXPECT_EQ(son.contacts[0].robotSurface, oneFoot[0].robotSurface);
     EXPECT_NE(son.contacts[1].robotSurface, oneFoot[0].robotSurface);
     EXPECT_FALSE(son.contacts[1].fixed);  // placed by the posture generator
+    EXPECT_EQ(son.key, sonKey(son.contacts[1].robotSurface, son.contacts[1].environmentSurface));
   }
-  EXPECT_EQ(sons[0].index, 0u);
+}
+
+// A scenario that lists fewer candidate contacts lists fewer sons; the others keep
+// their keys, so under a seed they start where they would have with the longer list.
+TEST(SonCandidates, CandidatesLeftOutOfTheScenarioChangeNoOtherSonsKey) {
+  Scenario s = scenario("under_table");
+  kinematics::Data data(s.robot->model);
+  kinematics::forwardKinematics(s.robot->model, data, s.startPosture);
+  int leftOut = -1;
+  const std::vector<SonCandidate> all = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
+  ASSERT_GE(all.size(), 4u);
+  const Contact& firstAdded = all[2].contacts.back();  // after the two removals
+  s.candidates.erase(std::remove_if(s.candidates.begin(), s.candidates.end(),
+                                    [&](const CandidateContact& c) {
+                                      return c.robotSurface == firstAdded.robotSurface &&
+                                             c.environmentSurface == firstAdded.environmentSurface;
+                                    }),
+                     s.candidates.end());
+  const std::vector<SonCandidate> some = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
+  ASSERT_EQ(some.size(), all.size() - 1);
+  for (std::size_t k = 0; k < some.size(); ++k) EXPECT_EQ(some[k].key, all[k < 2 ? k : k + 1].key);
 }
 
 // With the soles as not-alone surfaces, the set left when one foot is lifted (the
@@ -68,12 +96,12 @@ TEST(SonCandidates, SetsOfNotAloneSurfacesOnlyAreNotSons) {
   const std::vector<SonCandidate> all = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
   s.notAlone = {s.startContacts[0].robotSurface};
   const std::vector<SonCandidate> some = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
-  // Lifting the second foot leaves the first alone: that son (index 1) is gone.
+  // Lifting the second foot leaves the first alone: that son (the second) is gone.
   ASSERT_EQ(some.size(), all.size() - 1);
-  EXPECT_EQ(some[0].index, 0u);
+  EXPECT_EQ(some[0].key, all[0].key);
   ASSERT_EQ(some[0].contacts.size(), 1u);
   EXPECT_EQ(some[0].contacts[0].robotSurface, s.startContacts[1].robotSurface);
-  for (std::size_t k = 1; k < some.size(); ++k) EXPECT_EQ(some[k].index, all[k + 1].index);
+  for (std::size_t k = 1; k < some.size(); ++k) EXPECT_EQ(some[k].key, all[k + 1].key);
   // Both soles not alone: no removal son at all (the additions are not affected).
   s.notAlone = {s.startContacts[0].robotSurface, s.startContacts[1].robotSurface};
   const std::vector<SonCandidate> none = sonCandidates(s, s.startContacts, data, nullptr, leftOut);
