@@ -73,7 +73,11 @@ candidates:
           [r_thigh, seat], [l_thigh, seat], [buttocks, seat]]
 
 potential:
-  k: 1.0
+  # Progress along T weighs a quarter of the distance to it: with k = 1 the search was
+  # drawn to postures far along T but far from it (standing on the table, on one palm),
+  # and 6 of 14 seeds took 1000-6000 nodes; with 0.25 every seed plans in 195-316 nodes
+  # and stays on the floor. (Under the table, k = 1 is the faster.)
+  k: 0.25
   alpha: 1.0
   body_fields:   # feet and hands (paper IV), and the buttocks, which the goal puts on the seat
     - {frame: r_sole, lambda: 1.0, k: 1.0}
