@@ -63,20 +63,22 @@ guide:
 tasks:
   - keep_vertical: {tool: glass, min_up: 0.5}
 
-# The right hand holds the glass; the left hand may help anywhere, the thighs and the
+# The right hand holds the glass; the left hand may help anywhere, but never holds the
+# robot alone (the model has no joint torques to forbid it); the thighs and the
 # buttocks only on the seat (as in the paper's plan). On the floor or the table top they
-# were tried 3942 times in the seed-0 search and never held: half its time.
+# were tried 3942 times in a 1234-node search and never held: half its time.
 candidates:
   pairs: [[r_sole, floor], [r_sole, seat], [r_sole, table_top],
           [l_sole, floor], [l_sole, seat], [l_sole, table_top],
           [l_palm, floor], [l_palm, seat], [l_palm, table_top],
           [r_thigh, seat], [l_thigh, seat], [buttocks, seat]]
+  not_alone: [l_palm]
 
 potential:
   # Progress along T weighs a quarter of the distance to it: with k = 1 the search was
   # drawn to postures far along T but far from it (standing on the table, on one palm),
-  # and 6 of 14 seeds took 1000-6000 nodes; with 0.25 every seed plans in 195-316 nodes
-  # and stays on the floor. (Under the table, k = 1 is the faster.)
+  # and 6 of 14 seeds took 1000-6000 nodes; with 0.25 seeds 0-13 plan in 195-316 nodes.
+  # (Under the table, k = 1 is the faster.)
   k: 0.25
   alpha: 1.0
   body_fields:   # feet and hands (paper IV), and the buttocks, which the goal puts on the seat

@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
+#include <latch>
 #include <thread>
 #include <vector>
 
@@ -185,7 +186,9 @@ TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
 // ended by the time it starts).
 TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
   std::atomic<int> warmUps{0}, workerJobs{0}, jobsBeforeTheWarmUp{0};
-  auto runOneQueue = [&] {
+  // `together`: both queues exist at once before either submits (on a loaded host a
+  // thread may otherwise start only after the other's queue has ended).
+  auto runOneQueue = [&](std::latch* together) {
     std::atomic<bool> warmed{false};
     JobQueue queue(2, [&](int worker) {
       EXPECT_EQ(worker, 1);
@@ -193,6 +196,7 @@ TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
       warmed = true;
       warmUps.fetch_add(1);
     });
+    if (together) together->arrive_and_wait();
     std::atomic<int> ran{0};
     std::vector<int> tickets;
     for (int i = 0; i < 8; ++i) tickets.push_back(queue.submit([&](int worker) {
@@ -206,21 +210,22 @@ TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
     queue.wait(tickets, nullptr);
     EXPECT_EQ(ran.load(), 8);
   };
-  runOneQueue();
+  runOneQueue(nullptr);
   const int threads = WorkerPool::instance().threadCount();
   EXPECT_GE(threads, 1);
   // A queue's end does not wait for its idle worker to leave, so that worker may not
   // be back among the idle when the next queue asks: the pool counts it as returning
   // and starts no thread.
-  for (int k = 0; k < 20; ++k) runOneQueue();
+  for (int k = 0; k < 20; ++k) runOneQueue(nullptr);
   EXPECT_EQ(WorkerPool::instance().threadCount(), threads);
   EXPECT_LE(warmUps.load(), 21);
   // Queues that end at once, before their worker has started or warmed up.
   for (int k = 0; k < 50; ++k) JobQueue queue(2, [&](int) { warmUps.fetch_add(1); });
   EXPECT_EQ(WorkerPool::instance().threadCount(), threads);
   // Two queues at once, each from its own thread.
-  std::thread other(runOneQueue);
-  runOneQueue();
+  std::latch together(2);
+  std::thread other(runOneQueue, &together);
+  runOneQueue(&together);
   other.join();
   EXPECT_LE(warmUps.load(), 73);
   EXPECT_GE(WorkerPool::instance().threadCount(), 2);

@@ -65,6 +65,8 @@ TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
     const std::string& name = sit.robot->surfaces[c.robotSurface].name;
     if (name == "r_thigh" || name == "l_thigh" || name == "buttocks") EXPECT_EQ(c.environmentSurface, seat) << name;
   }
+  ASSERT_EQ(sit.notAlone.size(), 1u);  // never on the left palm alone
+  EXPECT_EQ(sit.robot->surfaces[sit.notAlone[0]].name, "l_palm");
 
   const Scenario under = loadScenario(kRoot + "/scenarios/under_table.yaml");
   EXPECT_EQ(under.potential.bodyFields.size(), 6u);
