@@ -44,7 +44,7 @@ struct PlannerSettings {
   // 0: every son's generation starts from its father's witness. S > 0: from that
   // witness with each joint moved by a pseudo-random offset within +-startJitter
   // (radians, or metres for a prismatic joint), drawn from S, the father's posture
-  // and the son's index: another search of the same scenario, still the same for
+  // and what the son changes: another search of the same scenario, still the same for
   // any thread count. (The search itself makes no random choice.)
   unsigned seed = 0;
   double startJitter = 0.02;
