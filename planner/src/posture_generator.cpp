@@ -105,8 +105,9 @@ bool PostureGenerator::solve(const PostureRequest& request, int unlessRows) {
   const int rows = problem_->dimensions().inequalities;
   if (rows == unlessRows) return false;
   solvedRows_ = rows;
-  // Metres of slack over the exact reach bound: the re-check's contact tolerance.
-  const std::string conflict = detail::reachConflict(*scene_, request.contacts, 1e-3);
+  // Slack over the exact reach bounds, far above the re-check's contact tolerance:
+  // 1 mm, and 1 mrad between normals.
+  const std::string conflict = detail::reachConflict(*scene_, request.contacts, 1e-3, 1e-3);
   if (!conflict.empty()) {
     result_.status = PostureStatus::Infeasible;
     result_.message = "out of reach: " + conflict;

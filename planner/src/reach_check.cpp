@@ -1,6 +1,7 @@
 #include "reach_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "stance/kinematics/reach.hpp"
@@ -46,7 +47,7 @@ double separation(const Region& a, const Region& b) {
 
 }  // namespace
 
-std::string reachConflict(const Scene& scene, const ContactSet& contacts, double slack) {
+std::string reachConflict(const Scene& scene, const ContactSet& contacts, double slack, double angleSlack) {
   const Robot& robot = *scene.robot;
   const kinematics::Model& model = robot.model;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -59,10 +60,27 @@ std::string reachConflict(const Scene& scene, const ContactSet& contacts, double
           model, fi.body, fi.bodyFromFrame.act(Vector3(si.centre.x(), si.centre.y(), 0.0)), fj.body,
           fj.bodyFromFrame.act(Vector3(sj.centre.x(), sj.centre.y(), 0.0)));
       const double apart = separation(regionOf(scene, contacts[i]), regionOf(scene, contacts[j]));
-      if (apart <= span + slack) continue;
       char text[256];
-      std::snprintf(text, sizeof text, "'%s' and '%s' are at least %.3f m apart; the robot spans at most %.3f m",
-                    si.name.c_str(), sj.name.c_str(), apart, span);
+      if (apart > span + slack) {
+        std::snprintf(text, sizeof text, "'%s' and '%s' are at least %.3f m apart; the robot spans at most %.3f m",
+                      si.name.c_str(), sj.name.c_str(), apart, span);
+        return text;
+      }
+      // On their surfaces the two normals make the surfaces' angle; the joints between
+      // them may not be able to turn them that far apart, or that close.
+      if (robot.normalAngles.empty()) continue;
+      const kinematics::AngleRange& range =
+          robot.normalAngles[static_cast<std::size_t>(contacts[i].robotSurface) * robot.surfaces.size() +
+                             static_cast<std::size_t>(contacts[j].robotSurface)];
+      const auto& environment = scene.environment.surfaces();
+      const Vector3 ni = environment[contacts[i].environmentSurface].normal();
+      const Vector3 nj = environment[contacts[j].environmentSurface].normal();
+      const double angle = std::atan2(ni.cross(nj).norm(), ni.dot(nj));
+      if (angle >= range.lower - angleSlack && angle <= range.upper + angleSlack) continue;
+      std::snprintf(text, sizeof text,
+                    "the normals of '%s' and '%s' must be %.3f rad apart; the joints between them keep them "
+                    "%.3f to %.3f rad apart",
+                    si.name.c_str(), sj.name.c_str(), angle, range.lower, range.upper);
       return text;
     }
   }

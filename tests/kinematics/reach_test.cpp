@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <random>
 
 #include "stance/kinematics/kinematics.hpp"
@@ -75,6 +77,79 @@ TEST(Reach, BoundIsAttainedByAStretchedChain) {
   EXPECT_NEAR(data.worldFromBody[wrist].act(tip).norm(), bound, 1e-12);
   // Symmetric in its ends.
   EXPECT_NEAR(maximumPointDistance(model, wrist, tip, 0, Vector3::Zero()), bound, 1e-12);
+}
+
+// Two directions on a third of the pairs of bodies: no sampled configuration leaves
+// the bounds. (How close they are is checked on the chain below, where it is known:
+// random samples miss the extremes, which lie at the joint limits.)
+TEST_P(ReachTest, NoConfigurationLeavesTheDirectionAngleRange) {
+  const Model model = loadUrdfFile(GetParam());
+  Data data(model);
+  std::mt19937_64 random(7);
+  std::normal_distribution<double> gauss;
+  struct Pair {
+    Index a, b;
+    Vector3 ua, ub;
+    AngleRange range;
+    double low = 10.0, high = -10.0;
+  };
+  std::vector<Pair> pairs;
+  for (Index a = 0; a < model.bodyCount(); ++a) {
+    for (Index b = a; b < model.bodyCount(); b += 3) {  // a third of the pairs: the test's time
+      const Vector3 ua = Vector3(gauss(random), gauss(random), gauss(random)).normalized();
+      const Vector3 ub = Vector3(gauss(random), gauss(random), gauss(random)).normalized();
+      pairs.push_back({a, b, ua, ub, directionAngleRange(model, a, ua, b, ub, 0.05, 3)});
+    }
+  }
+  Eigen::VectorXd q(model.nq);
+  for (int trial = 0; trial < 2000; ++trial) {
+    randomConfiguration(model, random, q);
+    forwardKinematics(model, data, q);
+    for (Pair& p : pairs) {
+      const Vector3 wa = data.worldFromBody[p.a].rotation * p.ua, wb = data.worldFromBody[p.b].rotation * p.ub;
+      const double angle = std::atan2(wa.cross(wb).norm(), wa.dot(wb));
+      p.low = std::min(p.low, angle);
+      p.high = std::max(p.high, angle);
+    }
+  }
+  int bounded = 0;
+  for (const Pair& p : pairs) {
+    const std::string name = model.bodyNames[p.a] + " / " + model.bodyNames[p.b];
+    ASSERT_GE(p.low, p.range.lower - 1e-12) << name;
+    ASSERT_LE(p.high, p.range.upper + 1e-12) << name;
+    if (p.range.lower > 0.0 || p.range.upper < std::numbers::pi) ++bounded;
+  }
+  EXPECT_GT(bounded, 0);  // some pairs are bounded: the test tests something
+}
+
+// Two joints about the same axis, each within [0, 0.5] rad: a direction across the
+// axis on the last body turns 0 to 1 rad from the base's, one along it not at all;
+// with three joints allowed but one asked for, nothing is known.
+TEST(Reach, DirectionAngleRangeOfTwoJointsAboutOneAxis) {
+  ModelBuilder builder(RootJoint::Fixed, "base");
+  JointLimits half{0.0, 0.5, 1.0, 1.0};
+  Inertia inertia;
+  inertia.mass = 1.0;
+  inertia.rotational = Matrix3::Identity() * 0.01;
+  const Transform up(Matrix3::Identity(), Vector3(0.0, 0.0, 0.3));
+  const Index first = builder.addBody(0, "first", "j1", JointType::Revolute, Vector3::UnitZ(), up, half, inertia);
+  const Index second = builder.addBody(first, "second", "j2", JointType::Revolute, Vector3::UnitZ(), up, half, inertia);
+  const Model model = builder.build();
+  const AngleRange across = directionAngleRange(model, 0, Vector3::UnitX(), second, Vector3::UnitX(), 1e-3, 3);
+  EXPECT_LE(across.lower, 0.0 + 1e-12);
+  EXPECT_GE(across.lower, -1e-12);
+  EXPECT_GE(across.upper, 1.0 - 1e-12);
+  EXPECT_LE(across.upper, 1.0 + 1e-3);
+  // A constant angle is the costly case of the bound (no box is ever ruled out by the
+  // others): at a coarser accuracy.
+  const AngleRange along = directionAngleRange(model, second, Vector3::UnitZ(), 0, Vector3::UnitX(), 0.05, 3);
+  EXPECT_LE(along.lower, std::numbers::pi / 2);
+  EXPECT_GE(along.lower, std::numbers::pi / 2 - 0.05);
+  EXPECT_GE(along.upper, std::numbers::pi / 2);
+  EXPECT_LE(along.upper, std::numbers::pi / 2 + 0.05);
+  const AngleRange unknown = directionAngleRange(model, 0, Vector3::UnitX(), second, Vector3::UnitX(), 1e-3, 1);
+  EXPECT_EQ(unknown.lower, 0.0);
+  EXPECT_EQ(unknown.upper, std::numbers::pi);
 }
 
 }  // namespace

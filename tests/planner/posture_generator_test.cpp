@@ -60,6 +60,27 @@ TEST(PostureGenerator, RefusesContactsOutOfReachWithoutSolving) {
   EXPECT_EQ(generator.generate(request).message.find("out of reach"), std::string::npos);
 }
 
+// A sole and the knee of the same leg never both lie flat on the floor (the ankle
+// cannot turn the foot a right angle to the shin): refused before the solver runs. The
+// knee of the other leg may: the solver runs.
+TEST(PostureGenerator, RefusesNormalsTheJointsCannotAlignWithoutSolving) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  const int sole = scene.robot->surfaceIndex("r_sole"), knee = scene.robot->surfaceIndex("r_knee");
+  const kinematics::AngleRange& range = scene.robot->normalAngles[sole * scene.robot->surfaces.size() + knee];
+  EXPECT_GT(range.lower, 0.1);  // both on the floor would need 0
+  PostureGenerator generator(scene);
+  PostureRequest request;
+  request.start = halfSittingAt(0, 0, 0.6487);
+  request.contacts = {contact(scene, "r_sole", "floor"), contact(scene, "r_knee", "floor")};
+  const PostureResult& result = generator.generate(request);
+  EXPECT_EQ(result.status, PostureStatus::Infeasible);
+  EXPECT_NE(result.message.find("out of reach: the normals of 'r_sole' and 'r_knee'"), std::string::npos)
+      << result.message;
+  EXPECT_EQ(result.solves, 0);
+  request.contacts[1] = contact(scene, "l_knee", "floor");
+  EXPECT_EQ(generator.generate(request).message.find("out of reach"), std::string::npos);
+}
+
 // A generation costs at most its budget, over the direct solve and every retry.
 TEST(PostureGenerator, SpendsAtMostTheIterationBudget) {
   const Scene scene = makeScene(hrp2c(), catalogueEnvironment());

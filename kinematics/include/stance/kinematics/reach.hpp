@@ -8,6 +8,10 @@
 // The triangle inequality along the path gives the bound, which is reached when the
 // chain can be stretched straight. The planner uses it to reject contact sets whose
 // surfaces are farther apart than the robot can span, before any solve.
+//
+// directionAngleRange bounds the other half of reach, orientation: the angle between
+// two directions fixed on two bodies (a knee's and a sole's contact normals, say) over
+// the joint box of the joints between them.
 #include "stance/kinematics/model.hpp"
 
 namespace stance::kinematics {
@@ -17,5 +21,19 @@ namespace stance::kinematics {
 // Infinity when a prismatic joint on the path is unbounded.
 double maximumPointDistance(const Model& model, Index bodyA, const Vector3& pointInA, Index bodyB,
                             const Vector3& pointInB);
+
+// Every angle (radians) the two directions can make lies in [lower, upper].
+struct AngleRange {
+  double lower = 0.0;
+  double upper = 3.14159265358979323846;  // pi (the header stays C++17)
+};
+
+// Bounds on the angle between directionInA (fixed in bodyA's frame) and directionInB
+// (in bodyB's) over every configuration within the joint limits. Each bound is sound
+// and within `accuracy` of the attained extreme (branch and bound: a joint turned by d
+// turns either direction by at most d). [0, pi] when more than `maxJoints` rotating
+// joints lie between the bodies (the search would cost too much).
+AngleRange directionAngleRange(const Model& model, Index bodyA, const Vector3& directionInA, Index bodyB,
+                               const Vector3& directionInB, double accuracy, int maxJoints);
 
 }  // namespace stance::kinematics

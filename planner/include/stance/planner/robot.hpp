@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stance/kinematics/model.hpp"
+#include "stance/kinematics/reach.hpp"
 
 namespace stance::planner {
 
@@ -44,10 +45,17 @@ struct Robot {
   // Named postures as full configurations (root at the origin, upright, at the
   // sidecar's root_height when given).
   std::map<std::string, Eigen::VectorXd> postures;
+  // For surfaces i and j, entry i * surfaces.size() + j: the angles their normals can
+  // make over the joint limits (kinematics::directionAngleRange). Filled by
+  // loadRobot; left empty, nothing is known.
+  std::vector<kinematics::AngleRange> normalAngles;
 
   int surfaceIndex(const std::string& name) const;  // -1 when absent
   int toolIndex(const std::string& name) const;     // -1 when absent
 };
+
+// Fills robot.normalAngles for its surfaces.
+void computeNormalAngles(Robot& robot);
 
 // Reads the sidecar and the URDF it names. Throws std::runtime_error naming the
 // file, line, element and what was expected.
