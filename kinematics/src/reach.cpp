@@ -132,7 +132,7 @@ AngleRange directionAngleRange(const Model& model, Index bodyA, const Vector3& d
     evaluate(all);
     double best = sign * all.centre;  // of sign * angle, attained
     open.push(std::move(all));
-    for (int evaluations = 1; evaluations < 200000; evaluations += 2) {
+    for (int evaluations = 1; evaluations < 20000; evaluations += 2) {
       const Box top = open.top();
       if (bound(top) >= best - accuracy) break;
       open.pop();

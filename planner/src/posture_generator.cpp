@@ -105,9 +105,10 @@ bool PostureGenerator::solve(const PostureRequest& request, int unlessRows) {
   const int rows = problem_->dimensions().inequalities;
   if (rows == unlessRows) return false;
   solvedRows_ = rows;
-  // Slack over the exact reach bounds, far above the re-check's contact tolerance:
-  // 1 mm, and 1 mrad between normals.
-  const std::string conflict = detail::reachConflict(*scene_, request.contacts, 1e-3, 1e-3);
+  // Slack over the exact reach bounds: 1 mm (1 mrad between normals) over what the
+  // re-check lets through, two contacts and up to three joint limits at its tolerance.
+  const double slack = 1e-3 + 5.0 * settings_.checkTolerance;
+  const std::string conflict = detail::reachConflict(*scene_, request.contacts, slack, slack);
   if (!conflict.empty()) {
     result_.status = PostureStatus::Infeasible;
     result_.message = "out of reach: " + conflict;

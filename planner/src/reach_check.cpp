@@ -68,7 +68,7 @@ std::string reachConflict(const Scene& scene, const ContactSet& contacts, double
       }
       // On their surfaces the two normals make the surfaces' angle; the joints between
       // them may not be able to turn them that far apart, or that close.
-      if (robot.normalAngles.empty()) continue;
+      if (robot.normalAngles.size() != robot.surfaces.size() * robot.surfaces.size()) continue;  // not computed
       const kinematics::AngleRange& range =
           robot.normalAngles[static_cast<std::size_t>(contacts[i].robotSurface) * robot.surfaces.size() +
                              static_cast<std::size_t>(contacts[j].robotSurface)];

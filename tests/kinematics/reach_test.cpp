@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "stance/kinematics/kinematics.hpp"
 #include "test_models.hpp"
@@ -120,6 +121,63 @@ TEST_P(ReachTest, NoConfigurationLeavesTheDirectionAngleRange) {
     if (p.range.lower > 0.0 || p.range.upper < std::numbers::pi) ++bounded;
   }
   EXPECT_GT(bounded, 0);  // some pairs are bounded: the test tests something
+}
+
+// Pairs with one or two rotating joints between them, their extremes found on a dense
+// grid through forward kinematics (the model's own composition of placements and
+// joint rotations): each bound holds and lies within the accuracy (plus the grid's
+// own error) of the grid's extreme. The models' rotated placements and skewed axes
+// make a wrong product order show.
+TEST_P(ReachTest, DirectionAngleRangeMatchesADenseGrid) {
+  const Model model = loadUrdfFile(GetParam());
+  Data data(model);
+  std::mt19937_64 random(3);
+  std::normal_distribution<double> gauss;
+  int checked = 0;
+  for (Index a = 0; a < model.bodyCount(); ++a) {
+    for (Index b = a + 1; b < model.bodyCount(); ++b) {
+      std::vector<Index> joints;  // coordinates of the rotating joints on the path
+      for (Index x = a, y = b; x != y;) {
+        Index& body = x > y ? x : y;
+        if (model.jointType[body] != JointType::Prismatic) joints.push_back(model.qIndex[body]);
+        body = model.parent[body];
+      }
+      if (joints.empty() || joints.size() > 2 || checked >= 40) continue;
+      const Vector3 ua = Vector3(gauss(random), gauss(random), gauss(random)).normalized();
+      const Vector3 ub = Vector3(gauss(random), gauss(random), gauss(random)).normalized();
+      const double accuracy = 0.02;
+      const AngleRange range = directionAngleRange(model, a, ua, b, ub, accuracy, 2);
+      constexpr int kSteps = 120;
+      double low = 10.0, high = -10.0, gridError = 0.0;
+      std::vector<double> from, step;
+      for (Index q : joints) {
+        const bool bounded = std::isfinite(model.lowerLimit[q]) && std::isfinite(model.upperLimit[q]);
+        from.push_back(bounded ? model.lowerLimit[q] : -std::numbers::pi);
+        step.push_back(((bounded ? model.upperLimit[q] : std::numbers::pi) - from.back()) / kSteps);
+        gridError += 0.5 * step.back();
+      }
+      Eigen::VectorXd q = neutralConfiguration(model);
+      const int inner = joints.size() == 2 ? kSteps : 0;
+      for (int i = 0; i <= kSteps; ++i) {
+        for (int j = 0; j <= inner; ++j) {
+          q[joints[0]] = from[0] + i * step[0];
+          if (joints.size() == 2) q[joints[1]] = from[1] + j * step[1];
+          forwardKinematics(model, data, q);
+          const Vector3 wa = data.worldFromBody[a].rotation * ua, wb = data.worldFromBody[b].rotation * ub;
+          const double angle = std::atan2(wa.cross(wb).norm(), wa.dot(wb));
+          low = std::min(low, angle);
+          high = std::max(high, angle);
+        }
+      }
+      const std::string name = model.bodyNames[a] + " / " + model.bodyNames[b];
+      EXPECT_LE(range.lower, low + 1e-12) << name;
+      EXPECT_GE(range.lower, low - gridError - accuracy) << name;
+      EXPECT_GE(range.upper, high - 1e-12) << name;
+      EXPECT_LE(range.upper, high + gridError + accuracy) << name;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 // Two joints about the same axis, each within [0, 0.5] rad: a direction across the

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <numbers>
+#include <random>
 
 #include "posture_fixture.hpp"
 
@@ -62,7 +65,8 @@ TEST(PostureGenerator, RefusesContactsOutOfReachWithoutSolving) {
 
 // A sole and the knee of the same leg never both lie flat on the floor (the ankle
 // cannot turn the foot a right angle to the shin): refused before the solver runs. The
-// knee of the other leg may: the solver runs.
+// same knee against a wall (a right angle) is within the pair's range, and the knee of
+// the other leg on the floor is not bounded at all: neither is refused for its normals.
 TEST(PostureGenerator, RefusesNormalsTheJointsCannotAlignWithoutSolving) {
   const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
   const int sole = scene.robot->surfaceIndex("r_sole"), knee = scene.robot->surfaceIndex("r_knee");
@@ -77,8 +81,48 @@ TEST(PostureGenerator, RefusesNormalsTheJointsCannotAlignWithoutSolving) {
   EXPECT_NE(result.message.find("out of reach: the normals of 'r_sole' and 'r_knee'"), std::string::npos)
       << result.message;
   EXPECT_EQ(result.solves, 0);
+  request.contacts[1] = contact(scene, "r_knee", "wall_face");
+  EXPECT_EQ(generator.generate(request).message.find("the normals of"), std::string::npos);
   request.contacts[1] = contact(scene, "l_knee", "floor");
   EXPECT_EQ(generator.generate(request).message.find("out of reach"), std::string::npos);
+}
+
+// The table the pre-check reads, on both shipped robots: in sampled configurations
+// (and at the joint limits' corners, where the extremes of such angles lie, of the
+// joints between the two surfaces) every pair's normals stay within their range.
+TEST(PostureGenerator, NormalAnglesHoldInSampledConfigurations) {
+  for (const std::string name : {"hrp2c", "wide3"}) {
+    const Robot robot = loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/" + name + "/" + name + ".stance.yaml");
+    const kinematics::Model& model = robot.model;
+    const std::size_t n = robot.surfaces.size();
+    ASSERT_EQ(robot.normalAngles.size(), n * n);
+    kinematics::Data data(model);
+    std::mt19937_64 random(11);
+    Eigen::VectorXd q(model.nq);
+    int bounded = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+      kinematics::randomConfiguration(model, random, q);
+      if (trial % 2 == 0) {  // every other sample pushed to a corner of the joint box
+        for (int i = model.hasFreeFlyer() ? 7 : 0; i < model.nq; ++i) {
+          const double corner = (random() & 1) ? model.lowerLimit[i] : model.upperLimit[i];
+          if (std::isfinite(corner)) q[i] = corner;  // a continuous joint keeps its sample
+        }
+      }
+      kinematics::forwardKinematics(model, data, q);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vector3 ni = kinematics::frameTransform(model, data, robot.surfaces[i].frame).rotation.col(2);
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vector3 nj = kinematics::frameTransform(model, data, robot.surfaces[j].frame).rotation.col(2);
+          const double angle = std::atan2(ni.cross(nj).norm(), ni.dot(nj));
+          const kinematics::AngleRange& range = robot.normalAngles[i * n + j];
+          ASSERT_GE(angle, range.lower - 1e-12) << name << ": " << robot.surfaces[i].name << " / " << robot.surfaces[j].name;
+          ASSERT_LE(angle, range.upper + 1e-12) << name << ": " << robot.surfaces[i].name << " / " << robot.surfaces[j].name;
+          if (trial == 0 && (range.lower > 0.0 || range.upper < std::numbers::pi)) ++bounded;
+        }
+      }
+    }
+    EXPECT_GT(bounded, 0) << name;
+  }
 }
 
 // A generation costs at most its budget, over the direct solve and every retry.

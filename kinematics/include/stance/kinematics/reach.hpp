@@ -30,9 +30,11 @@ struct AngleRange {
 
 // Bounds on the angle between directionInA (fixed in bodyA's frame) and directionInB
 // (in bodyB's) over every configuration within the joint limits. Each bound is sound
-// and within `accuracy` of the attained extreme (branch and bound: a joint turned by d
-// turns either direction by at most d). [0, pi] when more than `maxJoints` rotating
-// joints lie between the bodies (the search would cost too much).
+// (branch and bound: a joint turned by d turns either direction by at most d) and
+// within `accuracy` of the attained extreme, unless 20000 evaluations per bound do not
+// get it there (an angle that a joint's motion leaves constant is the slow case); then
+// it is looser, still sound. [0, pi] when more than `maxJoints` rotating joints lie
+// between the bodies.
 AngleRange directionAngleRange(const Model& model, Index bodyA, const Vector3& directionInA, Index bodyB,
                                const Vector3& directionInB, double accuracy, int maxJoints);
 

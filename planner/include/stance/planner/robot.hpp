@@ -47,7 +47,8 @@ struct Robot {
   std::map<std::string, Eigen::VectorXd> postures;
   // For surfaces i and j, entry i * surfaces.size() + j: the angles their normals can
   // make over the joint limits (kinematics::directionAngleRange). Filled by
-  // loadRobot; left empty, nothing is known.
+  // loadRobot (computeNormalAngles); of any other size than surfaces² (left empty),
+  // nothing is known.
   std::vector<kinematics::AngleRange> normalAngles;
 
   int surfaceIndex(const std::string& name) const;  // -1 when absent
