@@ -63,7 +63,9 @@ TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
   const int seat = sit.scene.environment.surfaceIndex("seat");
   for (const CandidateContact& c : sit.candidates) {
     const std::string& name = sit.robot->surfaces[c.robotSurface].name;
-    if (name == "r_thigh" || name == "l_thigh" || name == "buttocks") EXPECT_EQ(c.environmentSurface, seat) << name;
+    if (name == "r_thigh" || name == "l_thigh" || name == "buttocks") {
+      EXPECT_EQ(c.environmentSurface, seat) << name;
+    }
   }
   ASSERT_EQ(sit.notAlone.size(), 1u);  // never on the left palm alone
   EXPECT_EQ(sit.robot->surfaces[sit.notAlone[0]].name, "l_palm");
