@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <random>
 #include <stdexcept>
@@ -65,6 +66,11 @@ bool reachedGoal(const Scenario& scenario, const TreeNode& node, const kinematic
   return !end.goalContacts.empty() || end.frameIndex != kinematics::kNoIndex;
 }
 
+// How many fathers ahead of the round a guess may go.
+constexpr std::size_t kGuessDepth = 16;
+// How many speculative batches are kept, finished ones included.
+constexpr std::size_t kKeptGuesses = 64;
+
 int threadCount(int requested) {
   if (requested > 0) return requested;
   return std::max(1u, std::thread::hardware_concurrency());
@@ -108,15 +114,34 @@ Eigen::VectorXd sonStart(const kinematics::Model& model, const Eigen::VectorXd& 
   return start;
 }
 
-// One expansion's posture generations: the father's sons, each request's result,
-// and the job tickets that fill them.
+// The tree node a solved request becomes: its contacts fixed where the witness puts
+// them. Its parent is set when it joins the tree.
+TreeNode nodeFrom(const PostureRequest& request, const PostureResult& result, const GuidePotential& potential) {
+  TreeNode son;
+  son.contacts = request.contacts;
+  for (std::size_t c = 0; c < son.contacts.size(); ++c) {
+    son.contacts[c].fixed = true;
+    son.contacts[c].worldFromRobotSurface = result.placements[c];
+  }
+  son.q = result.q;
+  son.forces = result.vertexForces;
+  son.potential = potential.value(son.q);
+  return son;
+}
+
+// One expansion's posture generations: the father's sons, each request's result and
+// node (made by the job that solved it), and the job tickets that fill them.
 struct Batch {
   TreeNode father;
   std::vector<PostureRequest> requests;
   std::vector<PostureResult> results;
+  std::vector<std::optional<TreeNode>> sons;
   std::vector<int> tickets;
   int knownDuplicates = 0;  // sons not generated: their contact set is a node already
 };
+
+using OpenList = std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
+                                     std::greater<std::pair<double, int>>>;  // (potential, id): smallest first
 
 }  // namespace
 
@@ -141,8 +166,10 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   rootRequest.start = scenario.startPosture;
   // Batches outlive the queue (declared before it): a speculative job still running
   // when the search ends writes into its batch until the queue's destructor joins it.
-  std::unique_ptr<Batch> speculation;
-  std::vector<std::unique_ptr<Batch>> abandoned;
+  // Speculative batches: those of the guessed path, and finished ones kept in case
+  // their father is expanded later. A batch with a dropped job is abandoned instead,
+  // kept until none of its jobs can run.
+  std::vector<std::unique_ptr<Batch>> ahead, abandoned;
   // Each worker first generates the root too, result unused, while this thread does:
   // a thread's first generation is slow (see worker_pool.hpp), and this keeps that
   // off the first round in a process's first plan.
@@ -170,8 +197,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     tree.push_back({request.contacts, root.q, root.vertexForces, potential.value(root.q), -1});
     nodesBySurfaces.add(tree[0].contacts, 0);
   }
-  using Entry = std::pair<double, int>;  // (potential, node id): smallest first, ties by id
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  OpenList open;  // ties by id
   open.push({tree[0].potential, 0});
   stats.bestPotential = tree[0].potential;
   int goal = -1;
@@ -180,20 +206,6 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   if (reachedGoal(scenario, tree[0], data)) goal = 0;
 
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
-  // The tree node a solved request becomes: its contacts fixed where the witness puts them.
-  auto makeSon = [&](const PostureRequest& request, const PostureResult& result, int parent) {
-    TreeNode son;
-    son.contacts = request.contacts;
-    for (std::size_t c = 0; c < son.contacts.size(); ++c) {
-      son.contacts[c].fixed = true;
-      son.contacts[c].worldFromRobotSurface = result.placements[c];
-    }
-    son.q = result.q;
-    son.forces = result.vertexForces;
-    son.potential = potential.value(son.q);
-    son.parent = parent;
-    return son;
-  };
   auto isDuplicate = [&](const ContactSet& contacts, double slack) {
     const std::vector<int>& sameSurfaces = nodesBySurfaces.find(contacts);
     return std::any_of(sameSurfaces.begin(), sameSurfaces.end(), [&](int id) {
@@ -229,12 +241,15 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       batch->requests.push_back(std::move(r));
     }
     batch->results.assign(batch->requests.size(), PostureResult{});
+    batch->sons.resize(batch->requests.size());
     Batch* b = batch.get();
     for (std::size_t k = 0; k < b->requests.size(); ++k) {
       b->tickets.push_back(queue.submit(
-          [b, k, &generate](int worker) {
+          [b, k, &generate, &potential](int worker) {
             try {
               b->results[k] = generate(b->requests[k], worker);
+              if (b->results[k].status == PostureStatus::Solved)
+                b->sons[k] = nodeFrom(b->requests[k], b->results[k], potential);
             } catch (const std::exception& e) {
               b->results[k].status = PostureStatus::Failed;
               b->results[k].message = e.what();
@@ -243,6 +258,70 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
           speculative));
     }
     return batch;
+  };
+
+  // The search played on from a round whose jobs still running are taken to fail:
+  // the finished sons merged by the merge's own rules (in the open list, not
+  // duplicates of the tree or of each other), then the best open node expanded,
+  // through the speculative batches already finished. Returns the batches on that
+  // path; it ends at the first one with jobs not yet started, which it starts when
+  // its father has none, or at the goal.
+  auto guessPath = [&](const Batch& round, OpenList guessOpen) {
+    std::vector<const TreeNode*> guessed;  // nodes beyond the tree: ids tree.size() + i
+    auto duplicate = [&](const ContactSet& contacts, double slack) {
+      return isDuplicate(contacts, slack) || std::any_of(guessed.begin(), guessed.end(), [&](const TreeNode* n) {
+               return tooClose(n->contacts, contacts, settings.minNodeDistance, slack);
+             });
+    };
+    auto merge = [&](const Batch& b) {  // true at the goal
+      for (std::size_t k = 0; k < b.requests.size(); ++k) {
+        if (!queue.finished(b.tickets[k]) || !b.sons[k]) continue;
+        const ContactSet& contacts = b.requests[k].contacts;
+        const bool allFixed = std::all_of(contacts.begin(), contacts.end(), [](const Contact& c) { return c.fixed; });
+        if (allFixed && duplicate(contacts, scenario.posture.checkTolerance)) continue;  // skipped
+        const TreeNode& son = *b.sons[k];
+        if (duplicate(son.contacts, 0.0)) continue;
+        guessed.push_back(&son);
+        guessOpen.push({son.potential, static_cast<int>(tree.size() + guessed.size() - 1)});
+        if (reachesGoal(son)) return true;
+      }
+      return false;
+    };
+    std::vector<const Batch*> path;
+    if (merge(round)) return path;
+    while (!guessOpen.empty() && path.size() < kGuessDepth) {
+      const auto id = static_cast<std::size_t>(guessOpen.top().second);
+      guessOpen.pop();
+      const TreeNode& father = id < tree.size() ? tree[id] : *guessed[id - tree.size()];
+      const auto known = std::find_if(ahead.begin(), ahead.end(),
+                                      [&](const std::unique_ptr<Batch>& b) { return sameNode(b->father, father); });
+      if (known == ahead.end()) {
+        ahead.push_back(startBatch(father, true));
+        path.push_back(ahead.back().get());
+        break;
+      }
+      const Batch& b = **known;
+      path.push_back(&b);
+      if (std::any_of(b.tickets.begin(), b.tickets.end(), [&](int t) { return queue.waiting(t); })) break;
+      if (merge(b)) break;
+    }
+    return path;
+  };
+  // Drops the jobs not yet started of the speculative batches `which` selects; those
+  // that had one become abandoned.
+  auto abandonWaiting = [&](const auto& which) {
+    for (auto it = ahead.begin(); it != ahead.end();) {
+      bool dropped = false;
+      if (which(it->get())) {
+        for (int t : (*it)->tickets) dropped = queue.drop(t) || dropped;
+      }
+      if (dropped) {
+        abandoned.push_back(std::move(*it));
+        it = ahead.erase(it);
+      } else {
+        ++it;
+      }
+    }
   };
 
   while (goal < 0) {
@@ -263,55 +342,47 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     const TreeNode father = tree[fatherId];
 
     std::unique_ptr<Batch> batch;
-    if (speculation && sameNode(speculation->father, father)) {
-      batch = std::move(speculation);  // started while the previous round finished
+    const auto hit = std::find_if(ahead.begin(), ahead.end(),
+                                  [&](const std::unique_ptr<Batch>& b) { return sameNode(b->father, father); });
+    if (hit != ahead.end()) {
+      batch = std::move(*hit);  // started while an earlier round finished
+      ahead.erase(hit);
       for (int ticket : batch->tickets) queue.promote(ticket);
       ++stats.speculationHits;
     } else {
-      if (speculation) {
-        queue.dropSpeculative();
-        abandoned.push_back(std::move(speculation));
-      }
-      // A missed speculation's storage goes once no job of it can still run.
-      abandoned.erase(std::remove_if(abandoned.begin(), abandoned.end(),
-                                     [&](const std::unique_ptr<Batch>& b) {
-                                       return std::all_of(b->tickets.begin(), b->tickets.end(),
-                                                          [&](int t) { return queue.settled(t); });
-                                     }),
-                      abandoned.end());
+      // A miss: the guessed path was wrong from its start. Its jobs not yet started
+      // go; batches already finished stay, in case their father comes up later.
+      abandonWaiting([](const Batch*) { return true; });
       batch = startBatch(father, false);
     }
-    // When a worker runs out of the round's jobs, it starts on the sons of the node
-    // most likely to be expanded next: the best son solved so far, unless the open
-    // list already holds a better node. Not before a son has finished: a guess from
-    // the open list alone is mostly wrong in a chain-shaped search. Not once every
-    // son has finished either: the merge comes next and the calling thread starts the
-    // next round at once, so a guess would only hand its jobs to another thread. As
-    // more sons finish the guess may change: the old one's waiting jobs are dropped.
+    if (ahead.size() > kKeptGuesses) {  // the oldest guess goes
+      for (int t : ahead.front()->tickets) queue.drop(t);
+      abandoned.push_back(std::move(ahead.front()));
+      ahead.erase(ahead.begin());
+    }
+    // A missed speculation's storage goes once no job of it can still run.
+    abandoned.erase(std::remove_if(abandoned.begin(), abandoned.end(),
+                                   [&](const std::unique_ptr<Batch>& b) {
+                                     return std::all_of(b->tickets.begin(), b->tickets.end(),
+                                                        [&](int t) { return queue.settled(t); });
+                                   }),
+                    abandoned.end());
+    // When a worker runs out of jobs, it starts on the sons of the node most likely to
+    // be expanded next: the search is played on as if every job still running failed
+    // (guessNext), through the batches already finished, up to the first father whose
+    // sons have jobs not yet started, or none yet. Not before a son of the round has
+    // finished: a guess from the open list alone is mostly wrong in a chain-shaped
+    // search. Not once every son has finished either: the merge comes next and the
+    // calling thread starts the next round at once. As jobs finish the guess may
+    // change: the waiting jobs of batches off the new path are dropped.
     queue.wait(batch->tickets, [&] {
       if (queue.size() < 2) return;
       const auto finished = std::count_if(batch->tickets.begin(), batch->tickets.end(),
                                           [&](int t) { return queue.finished(t); });
       if (finished == 0 || finished == static_cast<long>(batch->tickets.size())) return;
-      const TreeNode* next = open.empty() ? nullptr : &tree[open.top().second];
-      double best = next ? open.top().first : std::numeric_limits<double>::infinity();
-      TreeNode son;
-      for (std::size_t k = 0; k < batch->requests.size(); ++k) {
-        if (!queue.finished(batch->tickets[k]) || batch->results[k].status != PostureStatus::Solved) continue;
-        TreeNode candidate = makeSon(batch->requests[k], batch->results[k], fatherId);
-        if (candidate.potential >= best || isDuplicate(candidate.contacts, 0.0)) continue;
-        best = candidate.potential;
-        son = std::move(candidate);
-        next = &son;
-      }
-      if (!next || (speculation && sameNode(speculation->father, *next)) || reachesGoal(*next)) return;
-      if (speculation) {
-        queue.dropSpeculative();
-        abandoned.push_back(std::move(speculation));
-      }
-      speculation = startBatch(*next, true);
+      const std::vector<const Batch*> path = guessPath(*batch, open);
+      abandonWaiting([&](const Batch* b) { return std::find(path.begin(), path.end(), b) == path.end(); });
     });
-    const std::vector<PostureResult>& results = batch->results;
     const std::vector<PostureRequest>& requests = batch->requests;
     // A speculative batch was made with fewer nodes in the tree: its sons that are
     // known duplicates by now are skipped as if never generated, so the statistics do
@@ -326,10 +397,10 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     // Merge in request order: identical for any number of threads.
     for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
       if (skipped[k]) continue;
-      const PostureResult& result = results[k];
-      if (result.status != PostureStatus::Solved) continue;
+      if (!batch->sons[k]) continue;  // not solved
       ++stats.postureSuccesses;
-      TreeNode son = makeSon(requests[k], result, fatherId);
+      TreeNode son = std::move(*batch->sons[k]);
+      son.parent = fatherId;
       const bool duplicate = isDuplicate(son.contacts, 0.0);
       if (settings.recordExploration) plan.exploration.push_back({son.q.head<3>(), !duplicate});
       if (duplicate) {

@@ -125,6 +125,22 @@ void JobQueue::dropSpeculative() {
   c.speculation.clear();
 }
 
+bool JobQueue::drop(int ticket) {
+  Core& c = *core_;
+  std::lock_guard<std::mutex> lock(c.mutex);
+  const auto waiting = std::find(c.speculation.begin(), c.speculation.end(), ticket);
+  if (waiting == c.speculation.end()) return false;
+  c.speculation.erase(waiting);
+  c.states[static_cast<std::size_t>(ticket)] = State::Dropped;
+  c.jobs[static_cast<std::size_t>(ticket)] = nullptr;
+  return true;
+}
+
+bool JobQueue::waiting(int ticket) const {
+  std::lock_guard<std::mutex> lock(core_->mutex);
+  return core_->states[static_cast<std::size_t>(ticket)] == State::Pending;
+}
+
 bool JobQueue::finished(int ticket) const {
   std::lock_guard<std::mutex> lock(core_->mutex);
   return core_->states[static_cast<std::size_t>(ticket)] == State::Done;
@@ -172,9 +188,10 @@ void JobQueue::run(Core& c, std::unique_lock<std::mutex>& lock, int ticket, int 
   c.states[t] = State::Done;
   c.speculativeRuns += c.speculative[t] ? 1 : 0;
   if (worker != 0) c.progress.notify_all();  // the calling thread may wait for it
-  // This worker runs out of round jobs: the moment to speculate, with every result
-  // of the round so far.
-  if (roundJob && c.round.empty()) callIdle(c, lock, worker);
+  // This worker runs out of round jobs (or, away from the calling thread, which
+  // calls it in wait() anyway, of any job): the moment to speculate, with every
+  // result so far.
+  if (c.round.empty() && (roundJob || (worker != 0 && c.speculation.empty()))) callIdle(c, lock, worker);
 }
 
 // Called with the lock held; calls the idle hook without it.

@@ -38,15 +38,20 @@ class JobQueue {
   int submit(Job job, bool speculative);
   // A speculative job still waiting becomes a round job (no-op once it started).
   void promote(int ticket);
+  // A speculative job still waiting never runs: true if it was waiting.
+  bool drop(int ticket);
   // Speculative jobs still waiting never run.
   void dropSpeculative();
+  // Not started yet, and not dropped.
+  bool waiting(int ticket) const;
   bool finished(int ticket) const;
   // Finished, or dropped before it started: nothing will touch its data any more.
   bool settled(int ticket) const;
   // Runs round jobs on the calling thread, and speculative ones when no round job
   // waits, until every ticket has finished. `idle`
   // (the moment to submit a speculation) is called whenever a worker, this thread
-  // included, finishes a round job and finds no other waiting, and whenever this
+  // included, finishes a round job and finds no other waiting, or another worker
+  // finishes a speculative one and finds no job at all waiting, and whenever this
   // thread finds none to start: on any thread, never two at once, outside the
   // queue's lock, and never after wait() has returned.
   void wait(const std::vector<int>& tickets, const std::function<void()>& idle);

@@ -48,6 +48,53 @@ TEST(JobQueue, DroppedSpeculationsNeverRunAndAreSettled) {
   EXPECT_FALSE(ran);
 }
 
+// The planner drops the guesses off its guessed path one batch at a time.
+TEST(JobQueue, DroppingOneSpeculationLeavesTheOthers) {
+  JobQueue queue(1);
+  std::vector<int> ran;
+  const int a = queue.submit([&](int) { ran.push_back(0); }, true);
+  const int b = queue.submit([&](int) { ran.push_back(1); }, true);
+  EXPECT_TRUE(queue.waiting(a));
+  EXPECT_TRUE(queue.drop(a));
+  EXPECT_FALSE(queue.drop(a));  // dropped already
+  EXPECT_FALSE(queue.waiting(a));
+  EXPECT_TRUE(queue.settled(a));
+  EXPECT_TRUE(queue.waiting(b));
+  queue.promote(b);
+  EXPECT_TRUE(queue.waiting(b));  // a round job now, not started
+  queue.wait({b}, nullptr);
+  EXPECT_FALSE(queue.waiting(b));
+  EXPECT_FALSE(queue.drop(b));  // finished: nothing to drop
+  EXPECT_TRUE(queue.finished(b));
+  EXPECT_EQ(ran, (std::vector<int>{1}));
+}
+
+// A worker that finishes a speculative job and finds nothing waiting calls the hook
+// (the planner then guesses a step further), while the calling thread is busy.
+TEST(JobQueue, AWorkerOutOfSpeculationsCallsIdle) {
+  JobQueue queue(2);
+  const auto deadline = [] { return std::chrono::steady_clock::now() + std::chrono::seconds(20); };
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> roundStarted{false}, calledOffCaller{false};
+  // The round job is the calling thread's; it ends once a worker has called the hook.
+  const int round = queue.submit([&](int) {
+    roundStarted = true;
+    for (const auto end = deadline(); !calledOffCaller && std::chrono::steady_clock::now() < end;)
+      std::this_thread::yield();
+  }, false);
+  // The speculation is the worker's, and ends once the hook is in place (inside wait()).
+  const int guess = queue.submit([&](int worker) {
+    EXPECT_NE(worker, 0);
+    for (const auto end = deadline(); !roundStarted && std::chrono::steady_clock::now() < end;)
+      std::this_thread::yield();
+  }, true);
+  queue.wait({round}, [&] {
+    if (std::this_thread::get_id() != caller) calledOffCaller = true;
+  });
+  EXPECT_TRUE(calledOffCaller.load());
+  EXPECT_TRUE(queue.finished(guess));
+}
+
 TEST(JobQueue, TwoThreadsRunEveryJobOnceAndTheCallerGuessesOnlyWhenNoRoundJobWaits) {
   JobQueue queue(2);
   constexpr int kJobs = 200;
