@@ -68,10 +68,6 @@ bool reachedGoal(const Scenario& scenario, const TreeNode& node, const kinematic
 
 // How many fathers ahead of the round a guess may go.
 constexpr std::size_t kGuessDepth = 16;
-// A round's jobs running longer than this, none finished, are guessed to fail: twice
-// the mean solved generation so far (failures take longer: on the stairs 0.3-0.8 ms
-// solved, 3-15 ms failed), this before the first.
-constexpr std::chrono::microseconds kFirstPatience{1000};
 // How many speculative batches are kept, finished ones included.
 constexpr std::size_t kKeptGuesses = 64;
 
@@ -177,7 +173,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   // Each worker first generates the root too, result unused, while this thread does:
   // a thread's first generation is slow (see worker_pool.hpp), and this keeps that
   // off the first round in a process's first plan.
-  detail::JobQueue queue(threads, [&](int worker) { generators[worker].generate(rootRequest); }, kFirstPatience);
+  detail::JobQueue queue(threads, [&](int worker) { generators[worker].generate(rootRequest); });
 
   Plan plan;
   plan.scenario = scenario.name;
@@ -328,8 +324,6 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
   };
 
-  Clock::duration patience = kFirstPatience;
-  double solvedSeconds = 0.0;  // of the solved generations merged
   while (goal < 0) {
     if (open.empty()) {
       stats.stopReason = "tree exhausted";
@@ -377,18 +371,15 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     // be expanded next: the search is played on as if every job still running failed
     // (guessNext), through the batches already finished, up to the first father whose
     // sons have jobs not yet started, or none yet. Not before a son of the round has
-    // finished, unless the round has run for `patience` (the job queue calls then):
-    // a guess from the open list alone is mostly wrong in a chain-shaped search,
-    // whose sons mostly hold, but its jobs that run long mostly fail. Not once every son has finished either: the merge comes next and the
+    // finished: a guess from the open list alone is mostly wrong in a chain-shaped
+    // search. Not once every son has finished either: the merge comes next and the
     // calling thread starts the next round at once. As jobs finish the guess may
     // change: the waiting jobs of batches off the new path are dropped.
-    const auto roundStart = Clock::now();
     queue.wait(batch->tickets, [&] {
       if (queue.size() < 2) return;
       const auto finished = std::count_if(batch->tickets.begin(), batch->tickets.end(),
                                           [&](int t) { return queue.finished(t); });
-      if (finished == static_cast<long>(batch->tickets.size())) return;
-      if (finished == 0 && Clock::now() - roundStart < patience) return;
+      if (finished == 0 || finished == static_cast<long>(batch->tickets.size())) return;
       const std::vector<const Batch*> path = guessPath(*batch, open);
       abandonWaiting([&](const Batch* b) { return std::find(path.begin(), path.end(), b) == path.end(); });
     });
@@ -408,7 +399,6 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       if (skipped[k]) continue;
       if (!batch->sons[k]) continue;  // not solved
       ++stats.postureSuccesses;
-      solvedSeconds += batch->results[k].solve.seconds;
       TreeNode son = std::move(*batch->sons[k]);
       son.parent = fatherId;
       const bool duplicate = isDuplicate(son.contacts, 0.0);
@@ -424,11 +414,6 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       stats.bestPotential = std::min(stats.bestPotential, tree[id].potential);
       open.push({tree[id].potential, id});
       if (reachesGoal(tree[id])) goal = id;
-    }
-    if (stats.postureSuccesses > 1) {
-      patience = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-          2.0 * solvedSeconds / (stats.postureSuccesses - 1)));  // the root's not summed
-      queue.setPatience(patience);
     }
     if (progress) {
       progress({stats.nodesGenerated, static_cast<int>(tree.size()), stats.postureGenerations, stats.bestPotential,

@@ -37,22 +37,10 @@ struct JobQueue::Core {
   int speculativeRuns = 0;
   double busySeconds = 0.0;
   bool stopping = false;
-  // A quiet spell: jobs running, none waiting, none finished for `patience` (since
-  // wait() started or the last one finished). An idle worker then calls the hook,
-  // once a spell: the search may guess that the jobs running will fail.
-  Clock::duration patience;
-  Clock::time_point quietSince;
-  bool quietCalled = false;
-  bool quiet(Clock::time_point now) const {
-    return idle && !quietCalled && !roundJobForWorkers() && speculation.empty() && (callerRunning || busyWorkers > 0) &&
-           now - quietSince >= patience;
-  }
 };
 
-JobQueue::JobQueue(int threads, Job warmUp, Clock::duration patience)
-    : threads_(std::max(threads, 1)), core_(std::make_shared<Core>()) {
+JobQueue::JobQueue(int threads, Job warmUp) : threads_(std::max(threads, 1)), core_(std::make_shared<Core>()) {
   core_->warmUp = std::move(warmUp);
-  core_->patience = patience;
   core_->working = threads_ - 1;
   for (int i = 1; i < threads_; ++i) {
     WorkerPool::instance().run([core = core_, i] {
@@ -65,21 +53,8 @@ JobQueue::JobQueue(int threads, Job warmUp, Clock::duration patience)
         --core->busyWorkers;
         if (core->stopping) core->progress.notify_all();
       }
-      auto ready = [&] { return core->stopping || core->roundJobForWorkers() || !core->speculation.empty(); };
       for (;;) {
-        // Woken by work, or by the clock to look for a quiet spell (no wake-up from
-        // the calling thread: that cost it ~17 us a round, see above).
-        const auto now = Clock::now();
-        auto until = now + core->patience;
-        if (core->idle && !core->quietCalled && core->quietSince + core->patience > now)
-          until = core->quietSince + core->patience;
-        if (!core->work.wait_until(lock, until, ready)) {
-          if (core->quiet(Clock::now())) {
-            core->quietCalled = true;
-            callIdle(*core, lock, i);
-          }
-          continue;
-        }
+        core->work.wait(lock, [&] { return core->stopping || core->roundJobForWorkers() || !core->speculation.empty(); });
         if (core->stopping) break;
         const bool roundJob = core->roundJobForWorkers();
         std::deque<int>& from = roundJob ? core->round : core->speculation;
@@ -177,11 +152,6 @@ bool JobQueue::settled(int ticket) const {
   return state == State::Done || state == State::Dropped;
 }
 
-void JobQueue::setPatience(Clock::duration patience) {
-  std::lock_guard<std::mutex> lock(core_->mutex);
-  core_->patience = patience;
-}
-
 int JobQueue::speculativeRuns() const {
   std::lock_guard<std::mutex> lock(core_->mutex);
   return core_->speculativeRuns;
@@ -216,8 +186,6 @@ void JobQueue::run(Core& c, std::unique_lock<std::mutex>& lock, int ticket, int 
   }
   c.busySeconds += seconds;
   c.states[t] = State::Done;
-  c.quietSince = Clock::now();
-  c.quietCalled = false;
   c.speculativeRuns += c.speculative[t] ? 1 : 0;
   if (worker != 0) c.progress.notify_all();  // the calling thread may wait for it
   // This worker runs out of round jobs (or, away from the calling thread, which
@@ -249,8 +217,6 @@ void JobQueue::wait(const std::vector<int>& tickets, const std::function<void()>
                        [&](int t) { return c.states[static_cast<std::size_t>(t)] == State::Done; });
   };
   c.idle = idle ? &idle : nullptr;
-  c.quietSince = Clock::now();
-  c.quietCalled = false;
   while (!allDone()) {
     if (!c.round.empty()) {
       const int ticket = c.round.front();
@@ -266,15 +232,7 @@ void JobQueue::wait(const std::vector<int>& tickets, const std::function<void()>
       run(c, lock, ticket, 0, false);
       continue;
     }
-    // Asleep while workers run the jobs: this thread too looks for a quiet spell.
-    const auto now = Clock::now();
-    const auto until = c.idle && !c.quietCalled && c.quietSince + c.patience > now ? c.quietSince + c.patience
-                                                                                   : now + c.patience;
-    if (!c.progress.wait_until(lock, until, [&] { return !c.round.empty() || !c.speculation.empty() || allDone(); }) &&
-        c.quiet(Clock::now())) {
-      c.quietCalled = true;
-      callIdle(c, lock, 0);
-    }
+    c.progress.wait(lock, [&] { return !c.round.empty() || !c.speculation.empty() || allDone(); });
   }
   c.idle = nullptr;  // no call starts after this
   c.progress.wait(lock, [&] { return c.idleCalls == 0; });

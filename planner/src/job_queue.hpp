@@ -7,7 +7,6 @@
 // round's work, a wrong one delays the merge by at most one job), and a queue of one
 // thread runs everything inline. A job's result must depend on the job alone (each
 // worker owns its generator), so who runs it, and when, changes nothing.
-#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -20,13 +19,11 @@ namespace stance::planner::detail {
 class JobQueue {
  public:
   using Job = std::function<void(int worker)>;
-  using Clock = std::chrono::steady_clock;
 
   // The threads besides the calling one are borrowed from the process's WorkerPool.
   // Each of them first runs `warmUp` (when given), before any job, unless the queue
   // has ended by the time it starts; it must not touch what jobs write.
-  // `patience`: see wait().
-  explicit JobQueue(int threads, Job warmUp = nullptr, Clock::duration patience = std::chrono::hours(1));
+  explicit JobQueue(int threads, Job warmUp = nullptr);
   // Pending jobs never run; running ones (and warm-ups) are waited for. Idle workers
   // return to the pool on their own, after it.
   ~JobQueue();
@@ -55,12 +52,9 @@ class JobQueue {
   // (the moment to submit a speculation) is called whenever a worker, this thread
   // included, finishes a round job and finds no other waiting, or another worker
   // finishes a speculative one and finds no job at all waiting, and whenever this
-  // thread finds none to start; and by an idle worker once jobs have been running
-  // for `patience` with none finished or waiting (since wait() started or the last
-  // one finished), once such a spell: on any thread, never two at once, outside the
+  // thread finds none to start: on any thread, never two at once, outside the
   // queue's lock, and never after wait() has returned.
   void wait(const std::vector<int>& tickets, const std::function<void()>& idle);
-  void setPatience(Clock::duration patience);
   // Speculative jobs that ran to completion since construction.
   int speculativeRuns() const;
   // Seconds the workers spent running jobs since construction, summed over workers.

@@ -95,65 +95,6 @@ TEST(JobQueue, AWorkerOutOfSpeculationsCallsIdle) {
   EXPECT_TRUE(queue.finished(guess));
 }
 
-// Jobs that run for the queue's patience with none finished: an idle thread calls the
-// hook once that spell (the planner then guesses they fail). A worker while the calling
-// thread runs the job,
-TEST(JobQueue, AWorkerCallsIdleOnceAQuietSpellOutlastsThePatience) {
-  JobQueue queue(2, nullptr, std::chrono::milliseconds(1));
-  const auto deadline = [] { return std::chrono::steady_clock::now() + std::chrono::seconds(20); };
-  const std::thread::id caller = std::this_thread::get_id();
-  std::atomic<int> offCaller{0};
-  const int round = queue.submit([&](int) {
-    for (const auto end = deadline(); offCaller == 0 && std::chrono::steady_clock::now() < end;)
-      std::this_thread::yield();
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the same spell: no second call
-  }, false);
-  queue.wait({round}, [&] {
-    if (std::this_thread::get_id() != caller) offCaller.fetch_add(1);
-  });
-  EXPECT_EQ(offCaller.load(), 1);
-}
-
-// and the calling thread while a worker runs it.
-TEST(JobQueue, TheCallingThreadCallsIdleWhenAWorkersJobOutlastsThePatience) {
-  JobQueue queue(2, nullptr, std::chrono::milliseconds(1));
-  using Clock = std::chrono::steady_clock;
-  const auto deadline = [] { return Clock::now() + std::chrono::seconds(20); };
-  const std::thread::id caller = std::this_thread::get_id();
-  int trials = 0;
-  for (bool longOnWorker = false; !longOnWorker && trials < 20; ++trials) {
-    // Two round jobs, one each (a worker polling for quiet spells may take the first
-    // before wait() starts: then the trial is not the case looked for). The short one
-    // ends soon; the long one runs until the other thread calls the hook at least
-    // the patience after that.
-    std::atomic<bool> patientCall{false};
-    std::atomic<Clock::rep> shortDone{0};
-    std::atomic<std::thread::id> longThread{};
-    auto shortJob = [&](int) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));  // the other thread takes the long one
-      shortDone = Clock::now().time_since_epoch().count();
-    };
-    auto longJob = [&](int worker) {
-      longThread = std::this_thread::get_id();
-      if (worker == 0) return;
-      for (const auto end = deadline(); !patientCall && Clock::now() < end;) std::this_thread::yield();
-    };
-    const int a = queue.submit(shortJob, false);
-    const int b = queue.submit(longJob, false);
-    queue.wait({a, b}, [&] {
-      const Clock::rep done = shortDone;
-      if (std::this_thread::get_id() == caller && done != 0 &&
-          Clock::now().time_since_epoch().count() - done >= Clock::duration(std::chrono::milliseconds(1)).count())
-        patientCall = true;
-    });
-    longOnWorker = longThread.load() != caller;
-    if (longOnWorker) {
-      EXPECT_TRUE(patientCall.load());
-    }
-  }
-  EXPECT_LT(trials, 20);
-}
-
 TEST(JobQueue, TwoThreadsRunEveryJobOnceAndTheCallerGuessesOnlyWhenNoRoundJobWaits) {
   JobQueue queue(2);
   constexpr int kJobs = 200;
