@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <queue>
@@ -324,6 +325,27 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
   };
 
+  // Starts the guessed path's next batch; drops the waiting jobs of those off it.
+  auto guessAhead = [&](const Batch& round) {
+    const std::vector<const Batch*> path = guessPath(round, open);
+    abandonWaiting([&](const Batch* b) { return std::find(path.begin(), path.end(), b) == path.end(); });
+  };
+  // How the generations of each surface set ended so far (speculation only): on the
+  // stairs one sole alone on a tread fails from father after father, each a round of
+  // one 3 ms job.
+  std::map<std::vector<std::uint64_t>, std::pair<int, int>> outcomes;  // (solved, failed)
+  std::vector<std::uint64_t> surfaceKey;
+  auto recordOutcome = [&](const ContactSet& contacts, bool solved) {
+    detail::surfaceSetKey(contacts, surfaceKey);
+    std::pair<int, int>& o = outcomes[surfaceKey];
+    ++(solved ? o.first : o.second);
+  };
+  auto onlyFailed = [&](const ContactSet& contacts) {
+    detail::surfaceSetKey(contacts, surfaceKey);
+    const auto it = outcomes.find(surfaceKey);
+    return it != outcomes.end() && it->second.first == 0;
+  };
+
   while (goal < 0) {
     if (open.empty()) {
       stats.stopReason = "tree exhausted";
@@ -369,19 +391,24 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
                     abandoned.end());
     // When a worker runs out of jobs, it starts on the sons of the node most likely to
     // be expanded next: the search is played on as if every job still running failed
-    // (guessNext), through the batches already finished, up to the first father whose
+    // (guessPath), through the batches already finished, up to the first father whose
     // sons have jobs not yet started, or none yet. Not before a son of the round has
     // finished: a guess from the open list alone is mostly wrong in a chain-shaped
-    // search. Not once every son has finished either: the merge comes next and the
-    // calling thread starts the next round at once. As jobs finish the guess may
-    // change: the waiting jobs of batches off the new path are dropped.
+    // search, whose sons mostly hold; unless every son's surface set has only ever
+    // failed (then at once). Not once every son has finished either: the merge comes
+    // next and the calling thread starts the next round at once. As jobs finish the
+    // guess may change: the waiting jobs of batches off the new path are dropped.
+    if (queue.size() > 1 && std::all_of(batch->requests.begin(), batch->requests.end(), [&](const PostureRequest& r) {
+          return onlyFailed(r.contacts);
+        })) {
+      guessAhead(*batch);
+    }
     queue.wait(batch->tickets, [&] {
       if (queue.size() < 2) return;
       const auto finished = std::count_if(batch->tickets.begin(), batch->tickets.end(),
                                           [&](int t) { return queue.finished(t); });
       if (finished == 0 || finished == static_cast<long>(batch->tickets.size())) return;
-      const std::vector<const Batch*> path = guessPath(*batch, open);
-      abandonWaiting([&](const Batch* b) { return std::find(path.begin(), path.end(), b) == path.end(); });
+      guessAhead(*batch);
     });
     const std::vector<PostureRequest>& requests = batch->requests;
     // A speculative batch was made with fewer nodes in the tree: its sons that are
@@ -397,6 +424,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     // Merge in request order: identical for any number of threads.
     for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
       if (skipped[k]) continue;
+      recordOutcome(requests[k].contacts, batch->sons[k].has_value());
       if (!batch->sons[k]) continue;  // not solved
       ++stats.postureSuccesses;
       TreeNode son = std::move(*batch->sons[k]);

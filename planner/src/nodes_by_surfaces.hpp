@@ -11,6 +11,10 @@
 
 namespace stance::planner::detail {
 
+// A contact set's surfaces, placements aside: its (robot surface, environment
+// surface) codes, sorted, in `key`.
+void surfaceSetKey(const ContactSet& contacts, std::vector<std::uint64_t>& key);
+
 class NodesBySurfaces {
  public:
   void add(const ContactSet& contacts, int id);
@@ -19,9 +23,6 @@ class NodesBySurfaces {
   const std::vector<int>& find(const ContactSet& contacts);
 
  private:
-  // The set as sorted (robot surface, environment surface) codes, in key_.
-  void makeKey(const ContactSet& contacts);
-
   std::map<std::vector<std::uint64_t>, std::vector<int>> groups_;
   std::vector<std::uint64_t> key_;
   const std::vector<int> none_;
