@@ -56,19 +56,24 @@ TEST(ContactPlanner, WalksOnFlatGroundAndEveryNodeVerifies) {
   EXPECT_GE(plan.nodes.back().q[0], 1.1);
 }
 
+// About a thousand posture generations: minutes under the sanitizers, and without
+// -march the floating-point rounding (no FMA) takes the search down another path. The
+// Release build plans them; the sanitizers cover the same code through the shorter
+// scenarios.
+bool releaseBuildOnly(const std::string& name) {
+#if defined(__SANITIZE_ADDRESS__)
+  return name == "under_table" || name == "sit_glass";
+#else
+  (void)name;
+  return false;
+#endif
+}
+
 // Every shipped scenario that plans today, re-verified node by node.
 class ShippedScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenario, PlansAndEveryNodeVerifies) {
-#if defined(__SANITIZE_ADDRESS__)
-  // About a thousand posture generations: minutes under the sanitizers, and without
-  // -march the floating-point rounding (no FMA) takes the search down another path.
-  // The Release build plans and verifies it; the sanitizers cover the same code
-  // through the shorter scenarios.
-  if (GetParam() == std::string("under_table") || GetParam() == std::string("sit_glass")) {
-    GTEST_SKIP() << "Release-build only";
-  }
-#endif
+  if (releaseBuildOnly(GetParam())) GTEST_SKIP() << "Release-build only";
   Scenario s = scenario(GetParam());
   // The search is deterministic: bound it by nodes, not by the speed of the build
   // (the sanitizer build is about ten times slower).
@@ -84,11 +89,13 @@ TEST_P(ShippedScenario, PlansAndEveryNodeVerifies) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::Values("walk_flat", "stairs", "under_table", "sit_glass"));
 
-// Two threads speculate (start the sons of the probable next father early); the plan
-// and the search must not change.
+// Two threads speculate (start the sons of the probable next fathers early, reuse
+// guesses finished rounds before); the plan and the search must not change. The
+// branching searches exercise the guesses off the path and the kept batches.
 class ThreadCount : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
+  if (releaseBuildOnly(GetParam())) GTEST_SKIP() << "Release-build only";
   Scenario one = scenario(GetParam());
   one.planner.threads = 1;
   one.planner.maxSeconds = 1e6;
@@ -110,7 +117,7 @@ TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
               b.statistics.speculationHits, b.statistics.speculativeGenerations);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ThreadCount, ::testing::Values("default", "stairs"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, ThreadCount, ::testing::Values("default", "stairs", "under_table", "sit_glass"));
 
 // Walking, each step's son that lifts the foot just put down is its grandfather
 // again: known before any generation, never generated, never a node.
