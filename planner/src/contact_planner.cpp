@@ -185,7 +185,9 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
 
   // The root: the start contacts held where the start posture puts them.
   std::vector<TreeNode> tree;
-  detail::NodesBySurfaces nodesBySurfaces;  // the tree's ids by contact surfaces; this thread's only
+  // The tree's ids by contact surfaces. Its find() writes a scratch key: used by this
+  // thread, and by the idle hook while this thread is inside queue.wait() (never both).
+  detail::NodesBySurfaces nodesBySurfaces;
   {
     const PostureRequest& request = rootRequest;
     const PostureResult root = generate(request, 0);
@@ -312,11 +314,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   // that had one become abandoned.
   auto abandonWaiting = [&](const auto& which) {
     for (auto it = ahead.begin(); it != ahead.end();) {
-      bool dropped = false;
-      if (which(it->get())) {
-        for (int t : (*it)->tickets) dropped = queue.drop(t) || dropped;
-      }
-      if (dropped) {
+      if (which(it->get()) && queue.drop((*it)->tickets) > 0) {
         abandoned.push_back(std::move(*it));
         it = ahead.erase(it);
       } else {
@@ -377,8 +375,8 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       abandonWaiting([](const Batch*) { return true; });
       batch = startBatch(father, false);
     }
-    if (ahead.size() > kKeptGuesses) {  // the oldest guess goes
-      for (int t : ahead.front()->tickets) queue.drop(t);
+    while (ahead.size() > kKeptGuesses) {  // the oldest guesses go
+      queue.drop(ahead.front()->tickets);
       abandoned.push_back(std::move(ahead.front()));
       ahead.erase(ahead.begin());
     }

@@ -115,25 +115,21 @@ void JobQueue::promote(int ticket) {
   c.work.notify_all();
 }
 
-void JobQueue::dropSpeculative() {
+int JobQueue::drop(const std::vector<int>& tickets) {
   Core& c = *core_;
   std::lock_guard<std::mutex> lock(c.mutex);
-  for (int t : c.speculation) {
-    c.states[static_cast<std::size_t>(t)] = State::Dropped;
-    c.jobs[static_cast<std::size_t>(t)] = nullptr;
+  int dropped = 0;
+  for (int ticket : tickets) {
+    const auto t = static_cast<std::size_t>(ticket);
+    if (c.states[t] != State::Pending || !c.speculative[t]) continue;
+    const auto waiting = std::find(c.speculation.begin(), c.speculation.end(), ticket);
+    if (waiting == c.speculation.end()) continue;  // promoted: a round job now
+    c.speculation.erase(waiting);
+    c.states[t] = State::Dropped;
+    c.jobs[t] = nullptr;
+    ++dropped;
   }
-  c.speculation.clear();
-}
-
-bool JobQueue::drop(int ticket) {
-  Core& c = *core_;
-  std::lock_guard<std::mutex> lock(c.mutex);
-  const auto waiting = std::find(c.speculation.begin(), c.speculation.end(), ticket);
-  if (waiting == c.speculation.end()) return false;
-  c.speculation.erase(waiting);
-  c.states[static_cast<std::size_t>(ticket)] = State::Dropped;
-  c.jobs[static_cast<std::size_t>(ticket)] = nullptr;
-  return true;
+  return dropped;
 }
 
 bool JobQueue::waiting(int ticket) const {
@@ -202,7 +198,11 @@ void JobQueue::callIdle(Core& c, std::unique_lock<std::mutex>& lock, int worker)
   lock.unlock();
   {
     std::lock_guard<std::mutex> one(c.idleMutex);
-    (*idle)();
+    try {
+      (*idle)();
+    } catch (...) {
+      // A guess that could not be made (out of memory): the search goes on without it.
+    }
   }
   lock.lock();
   --c.idleCalls;

@@ -38,10 +38,8 @@ class JobQueue {
   int submit(Job job, bool speculative);
   // A speculative job still waiting becomes a round job (no-op once it started).
   void promote(int ticket);
-  // A speculative job still waiting never runs: true if it was waiting.
-  bool drop(int ticket);
-  // Speculative jobs still waiting never run.
-  void dropSpeculative();
+  // The speculative jobs among `tickets` still waiting never run: how many there were.
+  int drop(const std::vector<int>& tickets);
   // Not started yet, and not dropped.
   bool waiting(int ticket) const;
   bool finished(int ticket) const;
@@ -52,7 +50,8 @@ class JobQueue {
   // (the moment to submit a speculation) is called whenever a worker, this thread
   // included, finishes a round job and finds no other waiting, or another worker
   // finishes a speculative one and finds no job at all waiting, and whenever this
-  // thread finds none to start: on any thread, never two at once, outside the
+  // thread finds none to start: on any thread (an exception from it loses that call's
+  // guess, nothing else), never two at once, outside the
   // queue's lock, and never after wait() has returned.
   void wait(const std::vector<int>& tickets, const std::function<void()>& idle);
   // Speculative jobs that ran to completion since construction.

@@ -40,7 +40,7 @@ TEST(JobQueue, DroppedSpeculationsNeverRunAndAreSettled) {
   bool ran = false;
   const int t = queue.submit([&](int) { ran = true; }, true);
   EXPECT_FALSE(queue.settled(t));
-  queue.dropSpeculative();
+  EXPECT_EQ(queue.drop({t}), 1);
   EXPECT_TRUE(queue.settled(t));
   EXPECT_FALSE(queue.finished(t));
   queue.promote(t);  // too late: stays dropped
@@ -49,24 +49,30 @@ TEST(JobQueue, DroppedSpeculationsNeverRunAndAreSettled) {
 }
 
 // The planner drops the guesses off its guessed path one batch at a time.
-TEST(JobQueue, DroppingOneSpeculationLeavesTheOthers) {
+TEST(JobQueue, DroppingSomeSpeculationsLeavesTheOthers) {
   JobQueue queue(1);
   std::vector<int> ran;
   const int a = queue.submit([&](int) { ran.push_back(0); }, true);
   const int b = queue.submit([&](int) { ran.push_back(1); }, true);
+  const int c = queue.submit([&](int) { ran.push_back(2); }, true);
+  const int d = queue.submit([&](int) { ran.push_back(3); }, true);
   EXPECT_TRUE(queue.waiting(a));
-  EXPECT_TRUE(queue.drop(a));
-  EXPECT_FALSE(queue.drop(a));  // dropped already
+  EXPECT_EQ(queue.drop({a, c}), 2);
+  EXPECT_EQ(queue.drop({a}), 0);  // dropped already
   EXPECT_FALSE(queue.waiting(a));
   EXPECT_TRUE(queue.settled(a));
-  EXPECT_TRUE(queue.waiting(b));
-  queue.promote(b);
-  EXPECT_TRUE(queue.waiting(b));  // a round job now, not started
+  EXPECT_TRUE(queue.settled(c));
+  queue.promote(d);
+  EXPECT_TRUE(queue.waiting(d));     // a round job now, not started
+  EXPECT_EQ(queue.drop({d}), 0);     // and not droppable
+  // Waiting for b walks the speculations left, in order: b; d ran first as a round job.
   queue.wait({b}, nullptr);
   EXPECT_FALSE(queue.waiting(b));
-  EXPECT_FALSE(queue.drop(b));  // finished: nothing to drop
+  EXPECT_EQ(queue.drop({b, d}), 0);  // finished: nothing to drop
   EXPECT_TRUE(queue.finished(b));
-  EXPECT_EQ(ran, (std::vector<int>{1}));
+  EXPECT_TRUE(queue.finished(d));
+  EXPECT_FALSE(queue.finished(a));
+  EXPECT_EQ(ran, (std::vector<int>{3, 1}));
 }
 
 // A worker that finishes a speculative job and finds nothing waiting calls the hook
@@ -127,7 +133,7 @@ TEST(JobQueue, TwoThreadsRunEveryJobOnceAndTheCallerGuessesOnlyWhenNoRoundJobWai
     promoted.push_back(speculative[k]);
   }
   queue.wait(promoted, nullptr);
-  queue.dropSpeculative();
+  queue.drop(speculative);
   for (int i = 0; i < kJobs; ++i) {
     if (i % 3 != 0) EXPECT_EQ(runs[i].load(), 1) << i;
     else EXPECT_LE(runs[i].load(), 1) << i;

@@ -94,30 +94,53 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::Values("walk_fla
 // branching searches exercise the guesses off the path and the kept batches.
 class ThreadCount : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
-  if (releaseBuildOnly(GetParam())) GTEST_SKIP() << "Release-build only";
-  Scenario one = scenario(GetParam());
-  one.planner.threads = 1;
-  one.planner.maxSeconds = 1e6;
-  Scenario two = scenario(GetParam());
-  two.planner.threads = 2;
-  two.planner.maxSeconds = 1e6;
-  const Plan a = planContacts(one);
-  const Plan b = planContacts(two);
-  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+// The same search on one and two threads, up to `maxNodes` (0: the scenario's own).
+// Returns the two-thread run's statistics.
+PlanStatistics expectTheSameSearchOnOneAndTwoThreads(const std::string& name, int maxNodes) {
+  Scenario s = scenario(name);
+  s.planner.maxSeconds = 1e6;
+  if (maxNodes > 0) s.planner.maxNodes = maxNodes;
+  s.planner.threads = 1;
+  const Plan a = planContacts(s);
+  s.planner.threads = 2;
+  const Plan b = planContacts(s);
+  EXPECT_EQ(a.statistics.stopReason, b.statistics.stopReason);
+  EXPECT_EQ(a.nodes.size(), b.nodes.size());
   EXPECT_EQ(a.statistics.nodesGenerated, b.statistics.nodesGenerated);
+  EXPECT_EQ(a.statistics.treeSize, b.statistics.treeSize);
   EXPECT_EQ(a.statistics.postureGenerations, b.statistics.postureGenerations);
+  EXPECT_EQ(a.statistics.postureSuccesses, b.statistics.postureSuccesses);
   EXPECT_EQ(a.statistics.duplicatesSkipped, b.statistics.duplicatesSkipped);
-  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+  EXPECT_EQ(a.statistics.discardedTooClose, b.statistics.discardedTooClose);
+  EXPECT_EQ(a.statistics.bestPotential, b.statistics.bestPotential);
+  for (std::size_t i = 0; i < std::min(a.nodes.size(), b.nodes.size()); ++i) {
     EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
     EXPECT_EQ((a.nodes[i].q - b.nodes[i].q).cwiseAbs().maxCoeff(), 0.0) << "node " << i;
   }
   EXPECT_EQ(a.statistics.speculativeGenerations, 0);
-  std::printf("%s: %d speculation hits, %d speculative generations\n", GetParam().c_str(),
-              b.statistics.speculationHits, b.statistics.speculativeGenerations);
+  std::printf("%s: %d speculation hits, %d speculative generations\n", name.c_str(), b.statistics.speculationHits,
+              b.statistics.speculativeGenerations);
+  return b.statistics;
+}
+
+TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
+  if (releaseBuildOnly(GetParam())) GTEST_SKIP() << "Release-build only";
+  const PlanStatistics two = expectTheSameSearchOnOneAndTwoThreads(GetParam(), 0);
+  // Hundreds of rounds of many sons: the second thread guessed right some of the time
+  // (else this test would not exercise the speculation at all).
+  if (GetParam() == std::string("under_table") || GetParam() == std::string("sit_glass")) {
+    EXPECT_GT(two.speculationHits, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ThreadCount, ::testing::Values("default", "stairs", "under_table", "sit_glass"));
+
+// The branching searches' first nodes in every build (the sanitizers' included): their
+// rounds have many sons, so guesses go off the path, are dropped, and are kept.
+TEST(ThreadCountWithinANodeLimit, SameSearchUnderTheTableAndSittingWithTheGlass) {
+  expectTheSameSearchOnOneAndTwoThreads("under_table", 40);
+  expectTheSameSearchOnOneAndTwoThreads("sit_glass", 25);
+}
 
 // Walking, each step's son that lifts the foot just put down is its grandfather
 // again: known before any generation, never generated, never a node.
