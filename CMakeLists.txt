@@ -15,6 +15,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(STANCE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(STANCE_BUILD_BENCHMARKS "Build the Google Benchmark programs and their peers" ON)
 option(STANCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STANCE_SANITIZE_THREAD "Build with ThreadSanitizer (not with STANCE_SANITIZE)" OFF)
+if(STANCE_SANITIZE AND STANCE_SANITIZE_THREAD)
+  message(FATAL_ERROR "STANCE_SANITIZE and STANCE_SANITIZE_THREAD cannot be combined")
+endif()
 # Target CPU. x86-64-v3 (AVX2 + FMA) runs on every x86 robot computer of the last
 # decade; "native" tunes for the build machine; empty leaves the compiler default.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

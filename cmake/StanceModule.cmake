@@ -6,13 +6,17 @@ function(stance_target_options target)
   if(STANCE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-  if(STANCE_ARCH AND NOT STANCE_SANITIZE)
+  if(STANCE_ARCH AND NOT STANCE_SANITIZE AND NOT STANCE_SANITIZE_THREAD)
     target_compile_options(${target} PRIVATE -march=${STANCE_ARCH})
   endif()
   if(STANCE_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(STANCE_SANITIZE_THREAD)
+    target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=thread)
   endif()
 endfunction()
 
@@ -32,13 +36,17 @@ function(stance_add_module name)
   stance_target_options(${target})
   # Eigen's alignment of fixed-size members depends on the instruction set, so code
   # that includes stance headers must be compiled for the same target CPU.
-  if(STANCE_ARCH AND NOT STANCE_SANITIZE)
+  if(STANCE_ARCH AND NOT STANCE_SANITIZE AND NOT STANCE_SANITIZE_THREAD)
     target_compile_options(${target} PUBLIC -march=${STANCE_ARCH})
   endif()
   # Sanitizer flags must reach consumers too, or ASan reports false container overflows.
   if(STANCE_SANITIZE)
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined)
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+  if(STANCE_SANITIZE_THREAD)
+    target_compile_options(${target} PUBLIC -fsanitize=thread)
+    target_link_options(${target} PUBLIC -fsanitize=thread)
   endif()
   install(TARGETS ${target} EXPORT stanceTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds stance (Release, then ASan + UBSan) and runs the
-# whole test suite on both builds. Used by the README's quick start and by CI.
+# whole test suite on both builds, then the multi-threaded tests under TSan. Used by
+# the README's quick start and by CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,4 +20,11 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
+  # ThreadSanitizer on what runs on several threads: the planner's job queue and worker
+  # pool, and searches planned on one and on two threads (speculation included).
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_SANITIZE_THREAD=ON \
+        -DSTANCE_BUILD_BENCHMARKS=OFF
+  cmake --build build-tsan -j"$jobs" --target planner_tests
+  TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/planner/planner_tests \
+    --gtest_filter='JobQueue.*:WorkerPool.*:*ThreadCount*:ContactPlanner.ASeed*'
 fi

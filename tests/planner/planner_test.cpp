@@ -61,7 +61,7 @@ TEST(ContactPlanner, WalksOnFlatGroundAndEveryNodeVerifies) {
 // Release build plans them; the sanitizers cover the same code through the shorter
 // scenarios.
 bool releaseBuildOnly(const std::string& name) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   return name == "under_table" || name == "sit_glass";
 #else
   (void)name;
