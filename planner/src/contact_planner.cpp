@@ -215,11 +215,12 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     });
   };
   // A son whose contacts are all fixed (one removed from its father) and whose set
-  // is a node already would be discarded whatever its witness.
-  auto knownDuplicate = [&](const ContactSet& contacts) {
+  // is a node already (by `duplicate`) would be discarded whatever its witness.
+  auto knownDuplicateBy = [&](const ContactSet& contacts, const auto& duplicate) {
     return std::all_of(contacts.begin(), contacts.end(), [](const Contact& c) { return c.fixed; }) &&
-           isDuplicate(contacts, scenario.posture.checkTolerance);
+           duplicate(contacts, scenario.posture.checkTolerance);
   };
+  auto knownDuplicate = [&](const ContactSet& contacts) { return knownDuplicateBy(contacts, isDuplicate); };
   auto reachesGoal = [&](const TreeNode& node) {
     kinematics::forwardKinematics(model, data, node.q);
     return reachedGoal(scenario, node, data);
@@ -278,9 +279,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     auto merge = [&](const Batch& b) {  // true at the goal
       for (std::size_t k = 0; k < b.requests.size(); ++k) {
         if (!queue.finished(b.tickets[k]) || !b.sons[k]) continue;
-        const ContactSet& contacts = b.requests[k].contacts;
-        const bool allFixed = std::all_of(contacts.begin(), contacts.end(), [](const Contact& c) { return c.fixed; });
-        if (allFixed && duplicate(contacts, scenario.posture.checkTolerance)) continue;  // skipped
+        if (knownDuplicateBy(b.requests[k].contacts, duplicate)) continue;  // skipped
         const TreeNode& son = *b.sons[k];
         if (duplicate(son.contacts, 0.0)) continue;
         guessed.push_back(&son);
