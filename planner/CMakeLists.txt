@@ -15,6 +15,7 @@ stance_add_module(planner
     src/potential.cpp
     src/worker_pool.cpp
     src/job_queue.cpp
+    src/posture_batch.cpp
     src/son_candidates.cpp
     src/nodes_by_surfaces.cpp
     src/contact_planner.cpp

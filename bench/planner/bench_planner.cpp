@@ -3,9 +3,15 @@
 #include <benchmark/benchmark.h>
 #include <sched.h>
 
+#include <algorithm>
+#include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "stance/planner/contact_planner.hpp"
+#include "stance/planner/posture_batch.hpp"
+#include "stance/planner/potential.hpp"
 
 namespace {
 
@@ -66,6 +72,85 @@ STANCE_PLAN_BENCHMARK(PlanWalkFlat, "walk_flat")
 STANCE_PLAN_BENCHMARK(PlanStairs, "stairs")
 STANCE_PLAN_BENCHMARK(PlanUnderTable, "under_table", ->Iterations(1))
 STANCE_PLAN_BENCHMARK(PlanSitGlass, "sit_glass", ->Iterations(1))
+
+// The generator's throughput on a scenario's own generations: each step of its plan
+// (planned once, on one thread) generated again from its father's witness, all steps
+// as one batch over 1 or 2 threads. A chain-shaped search (the walks, the stairs) has
+// one generation at a time to give the cores; this is what its generations reach
+// when there is work for both.
+std::vector<PostureRequest> planSteps(const Scenario& scenario, const Plan& plan, const GuidePotential& potential) {
+  std::vector<PostureRequest> steps;
+  for (std::size_t i = 1; i < plan.nodes.size(); ++i) {
+    const ContactSet& father = plan.nodes[i - 1].contacts;
+    PostureRequest r;
+    for (Contact c : plan.nodes[i].contacts) {
+      c.fixed = std::any_of(father.begin(), father.end(), [&](const Contact& f) { return f.sameSurfaces(c); });
+      r.contacts.push_back(c);  // a held contact keeps its placement: the father's
+    }
+    r.tasks = scenario.tasks;
+    r.start = r.reference = plan.nodes[i - 1].q;
+    r.criterion = &potential;
+    steps.push_back(std::move(r));
+  }
+  return steps;
+}
+
+// A scenario's plan steps, planned once per process (Google Benchmark calls a
+// benchmark function several times while it sizes the iteration count).
+struct PlanSteps {
+  Scenario scenario;
+  std::unique_ptr<GuidePotential> potential;  // the steps' criterion: kept in place
+  std::vector<PostureRequest> steps;
+};
+
+const PlanSteps* planStepsOf(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<PlanSteps>> prepared;
+  std::unique_ptr<PlanSteps>& entry = prepared[name];
+  if (!entry) {
+    entry = std::make_unique<PlanSteps>();
+    entry->scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    entry->scenario.planner.threads = 1;
+    const Plan plan = planContacts(entry->scenario);
+    if (!plan.statistics.success) return nullptr;
+    entry->potential = std::make_unique<GuidePotential>(entry->scenario.robot->model, entry->scenario.guide,
+                                                        entry->scenario.potential);
+    entry->steps = planSteps(entry->scenario, plan, *entry->potential);
+  }
+  return entry->steps.empty() ? nullptr : entry.get();
+}
+
+void generatePlanSteps(benchmark::State& state, const std::string& name, int threads) {
+  const PlanSteps* prepared = planStepsOf(name);
+  if (!prepared) {
+    state.SkipWithError("the scenario did not plan");
+    return;
+  }
+  const Scenario& scenario = prepared->scenario;
+  const std::vector<PostureRequest>& steps = prepared->steps;
+  double generations = 0, solved = 0;
+  for (auto _ : state) {
+    const std::vector<PostureResult> results = generatePostures(scenario.scene, scenario.posture, steps, threads);
+    generations += static_cast<double>(results.size());
+    solved += static_cast<double>(std::count_if(results.begin(), results.end(), [](const PostureResult& r) {
+      return r.status == PostureStatus::Solved;
+    }));
+  }
+  state.counters["generations_per_second"] = benchmark::Counter(generations, benchmark::Counter::kIsRate);
+  state.counters["steps"] = static_cast<double>(steps.size());
+  state.counters["solved"] = generations > 0 ? solved / generations : 0.0;
+}
+
+#define STANCE_STEPS_BENCHMARK(Operation, file)                                                              \
+  BENCHMARK_CAPTURE(generatePlanSteps, stance_threads1, std::string(file), 1)                               \
+      ->Name(#Operation "/stance_threads1")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);    \
+  BENCHMARK_CAPTURE(generatePlanSteps, stance_threads2, std::string(file), 2)                               \
+      ->Name(#Operation "/stance_threads2")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+
+STANCE_STEPS_BENCHMARK(GeneratePlanStepsDefault, "default")
+STANCE_STEPS_BENCHMARK(GeneratePlanStepsWalkFlat, "walk_flat")
+STANCE_STEPS_BENCHMARK(GeneratePlanStepsStairs, "stairs")
+STANCE_STEPS_BENCHMARK(GeneratePlanStepsUnderTable, "under_table")
+STANCE_STEPS_BENCHMARK(GeneratePlanStepsSitGlass, "sit_glass")
 
 }  // namespace
 

@@ -11,13 +11,13 @@
 #include <queue>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/potential.hpp"
 #include "job_queue.hpp"
 #include "nodes_by_surfaces.hpp"
 #include "son_candidates.hpp"
+#include "worker_pool.hpp"
 
 namespace stance::planner {
 namespace {
@@ -70,11 +70,6 @@ bool reachedGoal(const Scenario& scenario, const TreeNode& node, const kinematic
 constexpr std::size_t kGuessDepth = 16;
 // How many speculative batches are kept, finished ones included.
 constexpr std::size_t kKeptGuesses = 64;
-
-int threadCount(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
-}
 
 // The same node: same contacts at the same placements, same posture (bit for bit).
 bool sameNode(const TreeNode& a, const TreeNode& b) {
@@ -155,7 +150,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   // One generator per worker: a generation depends on its request alone (the solver
   // and the collision warm starts restart with every request), so the plan is
   // bit-identical for any thread count, and workspaces are allocated once.
-  const int threads = threadCount(settings.threads);
+  const int threads = detail::threadCount(settings.threads);
   std::vector<PostureGenerator> generators;
   generators.reserve(static_cast<std::size_t>(threads));  // never moved: Eigen's LLT inside
   for (int w = 0; w < threads; ++w) generators.emplace_back(scenario.scene, scenario.posture);

@@ -1,6 +1,13 @@
 #include "worker_pool.hpp"
 
+#include <algorithm>
+
 namespace stance::planner::detail {
+
+int threadCount(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 WorkerPool& WorkerPool::instance() {
   static WorkerPool pool;

@@ -13,6 +13,9 @@
 
 namespace stance::planner::detail {
 
+// Threads for a requested count: itself when positive, else every core (at least one).
+int threadCount(int requested);
+
 class WorkerPool {
  public:
   static WorkerPool& instance();
