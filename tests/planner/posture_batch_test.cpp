@@ -93,5 +93,33 @@ TEST(GeneratePostures, NoRequestsNoResultsAndNegativeThreadCountsRefused) {
   }
 }
 
+// The README's example ("Many postures at once"), as written there.
+TEST(GeneratePostures, TheReadmeExampleStandsThreeTimes) {
+  const Robot robot = loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.stance.yaml");
+  Environment environment;
+  environment.addFloor("floor");
+  const Scene scene = makeScene(robot, environment);
+  std::vector<PostureRequest> requests;
+  for (double x : {0.0, 0.1, 0.2}) {
+    PostureRequest r;
+    for (const char* sole : {"r_sole", "l_sole"}) {
+      Contact c;  // not fixed: the generator chooses where on the floor
+      c.robotSurface = robot.surfaceIndex(sole);
+      c.environmentSurface = scene.environment.surfaceIndex("floor");
+      r.contacts.push_back(c);
+    }
+    r.start = robot.postures.at("half_sitting");
+    r.start[0] = x;
+    requests.push_back(r);
+  }
+  const std::vector<PostureResult> results = generatePostures(scene, PostureSettings{}, requests, 0);
+  ASSERT_EQ(results.size(), 3u);
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    ASSERT_EQ(results[k].status, PostureStatus::Solved) << results[k].message;
+    EXPECT_LE(results[k].violations.maximum(), 1e-6) << results[k].violations.worst;
+    for (const Transform& sole : results[k].placements) EXPECT_NEAR(sole.translation.z(), 0.0, 1e-6);
+  }
+}
+
 }  // namespace
 }  // namespace stance::testing
