@@ -3,7 +3,6 @@ stance_add_test(posture_tests LABEL posture
     posture_generator_test.cpp
     posture_jacobian_test.cpp
     posture_catalogue_test.cpp
-    posture_batch_test.cpp
   DEPS stance::planner)
 
 # Scenario and plan files (written by the scenario work; built once present).
@@ -20,6 +19,7 @@ stance_add_test(planner_tests LABEL planner
     planner_test.cpp
     potential_test.cpp
     job_queue_test.cpp
+    posture_batch_test.cpp
     son_candidates_test.cpp
     nodes_by_surfaces_test.cpp
   DEPS stance::planner)
