@@ -8,6 +8,7 @@ stance_add_module(kinematics
     src/forward_kinematics.cpp
     src/jacobians.cpp
     src/center_of_mass.cpp
+    src/static_torques.cpp
     src/configuration.cpp
     src/reach.cpp
     src/urdf_loader.cpp

@@ -7,6 +7,7 @@ stance_add_test(kinematics_tests LABEL kinematics
     forward_kinematics_test.cpp
     jacobian_test.cpp
     center_of_mass_test.cpp
+    static_torques_test.cpp
     configuration_test.cpp
     reach_test.cpp
     urdf_loader_test.cpp

@@ -6,6 +6,7 @@
 
 #include "allocation_counter.hpp"
 #include "stance/kinematics/kinematics.hpp"
+#include "stance/kinematics/static_torques.hpp"
 #include "test_models.hpp"
 
 namespace stance::kinematics {
@@ -20,6 +21,8 @@ TEST(Allocation, KinematicsHotPathsDoNotAllocate) {
     Matrix6X frame(6, model.nv);
     Matrix3X point(3, model.nv), com(3, model.nv);
     Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(model.nv);
+    Eigen::VectorXd tau(model.nv);
+    StaticTorques torques(model);
     randomConfiguration(model, random, q);
     randomConfiguration(model, random, q2);
 
@@ -33,6 +36,10 @@ TEST(Allocation, KinematicsHotPathsDoNotAllocate) {
                                Vector3::UnitX(), 1.0, row);
     centerOfMass(model, data);
     centerOfMassJacobian(model, data, com);
+    torques.reset(model, data);
+    torques.addForce(model.bodyCount() - 1, Vector3(0.1, 0.2, 0.3), Vector3(1.0, 2.0, 3.0));
+    torques.torques(model, data, tau);
+    torques.addJointTorqueGradient(model, data, model.bodyCount() - 1, 1.0, row);
     difference(model, q, q2, v);
     integrate(model, q, v, q2);
     interpolate(model, q, q2, 0.3, q2);

@@ -7,4 +7,5 @@
 #include "stance/kinematics/model.hpp"
 #include "stance/kinematics/reach.hpp"
 #include "stance/kinematics/spatial.hpp"
+#include "stance/kinematics/static_torques.hpp"
 #include "stance/kinematics/urdf_loader.hpp"
