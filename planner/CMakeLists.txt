@@ -10,6 +10,8 @@ stance_add_module(planner
     src/task.cpp
     src/posture_problem.cpp
     src/posture_check.cpp
+    src/balance_margin.cpp
+    src/nnls.cpp
     src/reach_check.cpp
     src/posture_generator.cpp
     src/potential.cpp

@@ -116,26 +116,39 @@ int reproduce(const std::vector<std::string>& args) {
     }
   }
   std::ostringstream table;
-  table << "| experiment | paper (2009, FSQP) | stance: result | nodes | plan length | wall time | speed-up |\n"
-        << "|---|---|---|---|---|---|---|\n";
+  // Each experiment twice: with the paper's posture model (static equilibrium, no
+  // margin, no torques) and with stance's default robust one (balance and friction
+  // margins, joint torques within the effort limits). Figures: the paper's model.
+  table << "| experiment | model | paper (2009, FSQP) | stance: result | nodes | plan length | wall time | speed-up |\n"
+        << "|---|---|---|---|---|---|---|---|\n";
   for (const Experiment& e : kExperiments) {
     if (!only.empty() && std::filesystem::path(e.scenario).stem() != only) continue;
-    planner::Scenario scenario = planner::loadScenario(directory + e.scenario);
-    scenario.potential.useBodyFields = e.bodyFields;
-    if (maxSeconds > 0.0) scenario.planner.maxSeconds = maxSeconds;
-    if (figures) scenario.planner.recordExploration = true;
-    std::cerr << e.name << " ...\n";
-    const planner::Plan plan = planner::planContacts(scenario);
-    const planner::PlanStatistics& s = plan.statistics;
-    char speedup[64] = "n/a";
-    if (s.success && e.paperSeconds > 0.0) std::snprintf(speedup, sizeof speedup, "%.0fx", e.paperSeconds / s.seconds);
-    char line[512];
-    std::snprintf(line, sizeof line, "| %s | %s | %s | %d | %zu | %.2f s | %s |\n", e.name, e.paper,
-                  s.success ? "success" : s.stopReason.c_str(), s.nodesGenerated, plan.nodes.size(), s.seconds,
-                  speedup);
-    table << line;
-    std::cout << line << std::flush;
-    if (figures) figures->add(e, scenario, plan);
+    for (const bool paperModel : {true, false}) {
+      planner::Scenario scenario = planner::loadScenario(directory + e.scenario);
+      scenario.potential.useBodyFields = e.bodyFields;
+      if (paperModel) scenario.posture.withPaperModel();
+      char model[128];
+      if (paperModel) {
+        std::snprintf(model, sizeof model, "paper's (equilibrium)");
+      } else {
+        std::snprintf(model, sizeof model, "robust (%.0f cm, friction -%.0f %%, torques)",
+                      100.0 * scenario.posture.balanceMargin, 100.0 * scenario.posture.frictionMargin);
+      }
+      if (maxSeconds > 0.0) scenario.planner.maxSeconds = maxSeconds;
+      if (figures && paperModel) scenario.planner.recordExploration = true;
+      std::cerr << e.name << ", " << model << " model ...\n";
+      const planner::Plan plan = planner::planContacts(scenario);
+      const planner::PlanStatistics& s = plan.statistics;
+      char speedup[64] = "n/a";
+      if (s.success && e.paperSeconds > 0.0) std::snprintf(speedup, sizeof speedup, "%.0fx", e.paperSeconds / s.seconds);
+      char line[512];
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %d | %zu | %.2f s | %s |\n", e.name, model, e.paper,
+                    s.success ? "success" : s.stopReason.c_str(), s.nodesGenerated, plan.nodes.size(), s.seconds,
+                    speedup);
+      table << line;
+      std::cout << line << std::flush;
+      if (figures && paperModel) figures->add(e, scenario, plan);
+    }
   }
   if (figures) figures->finish();
   std::ofstream file(output);

@@ -1,4 +1,5 @@
 #include "stance/planner/contact_planner.hpp"
+#include "stance/planner/posture_check.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -459,6 +460,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       kinematics::forwardKinematics(model, data, node.q);
       out.centerOfMass = kinematics::centerOfMass(model, data);
       out.vertexForces = node.forces;
+      out.torques = staticTorques(scenario.scene, node.contacts, node.forces, node.q);
       out.potential = node.potential;
       plan.nodes.push_back(std::move(out));
     }

@@ -177,7 +177,21 @@ void writeNode(Json& json, const PlanNode& node, std::size_t index, const Scenar
     }
     json.raw("]");
   }
-  json.raw("]}");
+  json.raw("]");
+  if (node.torques.size() != 0) {
+    if (node.torques.size() != model.nv) {
+      throw std::runtime_error(path + ": refusing to write the plan: " + name + ".torques has " +
+                               std::to_string(node.torques.size()) + " entries, robot '" + robot.name +
+                               "' has nv = " + std::to_string(model.nv));
+    }
+    json.raw(",\n     ").key("torques").raw("{");
+    for (Index b = 1; b < model.bodyCount(); ++b) {
+      json.raw(b == 1 ? "" : ", ").key(model.jointNames[b].c_str());
+      json.number(node.torques[model.vIndex[b]], name + ".torques." + model.jointNames[b]);
+    }
+    json.raw("}");
+  }
+  json.raw("}");
 }
 
 void writeEnvironment(Json& json, const Environment& environment) {

@@ -22,7 +22,31 @@ void raise(PostureViolations& v, double& field, double value, const std::string&
 }  // namespace
 
 double PostureViolations::maximum() const {
-  return std::max({contact, collision, equilibrium, friction, limits, tasks});
+  return std::max({contact, collision, equilibrium, friction, limits, tasks, torques});
+}
+
+Eigen::VectorXd staticTorques(const Scene& scene, const ContactSet& contacts,
+                              const std::vector<std::vector<Vector3>>& vertexForces, const Eigen::VectorXd& q) {
+  const Robot& robot = *scene.robot;
+  const kinematics::Model& model = robot.model;
+  kinematics::Data data(model);
+  kinematics::forwardKinematics(model, data, q);
+  kinematics::centerOfMass(model, data);
+  kinematics::Matrix3X jacobian(3, model.nv);
+  kinematics::centerOfMassJacobian(model, data, jacobian);
+  // g(q) = dV/dq, V = M g z_com.
+  Eigen::VectorXd tau = (model.totalMass * kGravity) * jacobian.row(2).transpose();
+  for (std::size_t i = 0; i < contacts.size() && i < vertexForces.size(); ++i) {
+    const RobotSurface& rs = robot.surfaces[contacts[i].robotSurface];
+    const Transform placed = kinematics::frameTransform(model, data, rs.frame);
+    const Index body = model.frames[rs.frame].body;
+    for (std::size_t k = 0; k < rs.polygon.size() && k < vertexForces[i].size(); ++k) {
+      kinematics::pointJacobian(model, data, body, placed.act(Vector3(rs.polygon[k].x(), rs.polygon[k].y(), 0.0)),
+                                jacobian);
+      tau.noalias() -= jacobian.transpose() * vertexForces[i][k];
+    }
+  }
+  return tau;
 }
 
 PostureViolations checkPosture(const PostureCheckInput& in) {
@@ -117,8 +141,9 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
       torque += (point - com).cross(f);
       const double normal = f.dot(es.normal());
       const double tangential = (f - normal * es.normal()).norm();
-      raise(v, v.friction, std::max(-normal, tangential - es.friction * normal) / weight,
-            "contact " + rs.name + ": force outside the friction cone");
+      const double friction = (1.0 - in.settings->frictionMargin) * es.friction;
+      raise(v, v.friction, std::max(-normal, tangential - friction * normal) / weight,
+            "contact " + rs.name + ": force outside the friction cone (less the friction margin)");
     }
   }
   if (in.vertexForces.size() != in.contacts.size()) {
@@ -126,6 +151,15 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
   }
   raise(v, v.equilibrium, force.norm() / weight, "equilibrium: net force");
   raise(v, v.equilibrium, torque.norm() / weight, "equilibrium: net torque about the CoM");
+
+  // Static joint torques within their bounds.
+  if (in.settings->modelsTorques() && in.vertexForces.size() == in.contacts.size()) {
+    const Eigen::VectorXd tau = staticTorques(scene, in.contacts, in.vertexForces, in.q);
+    for (Index b = 1; b < model.bodyCount(); ++b) {
+      const double bound = in.settings->torqueLimitScale * model.effortLimit[model.vIndex[b]];
+      raise(v, v.torques, std::abs(tau[model.vIndex[b]]) / bound - 1.0, "torque of joint " + model.jointNames[b]);
+    }
+  }
 
   // Tasks, through their own definitions.
   std::vector<Vector3> points;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "posture_problem.hpp"
 #include "reach_check.hpp"
@@ -43,11 +44,41 @@ PostureSettings PostureSettings::forPlanning() {
   return s;
 }
 
+PostureSettings& PostureSettings::withPaperModel() {
+  balanceMargin = 0.0;
+  frictionMargin = 0.0;
+  torqueLimitScale = std::numeric_limits<double>::infinity();
+  return *this;
+}
+
+bool PostureSettings::modelsTorques() const { return std::isfinite(torqueLimitScale); }
+
+std::string PostureSettings::validate() const {
+  auto atLeastZero = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!atLeastZero(environmentMargin)) return "environment_margin must be a finite number >= 0";
+  if (!atLeastZero(selfMargin)) return "self_margin must be a finite number >= 0";
+  if (!atLeastZero(balanceMargin)) return "balance_margin must be a finite number >= 0 (m)";
+  if (!(frictionMargin >= 0.0 && frictionMargin < 1.0)) return "friction_margin must lie in [0, 1)";
+  if (!(torqueLimitScale > 0.0)) return "torque_limit_scale must be > 0 (infinity: torques not modelled)";
+  if (!atLeastZero(contactInset)) return "contact_inset must be a finite number >= 0";
+  if (!atLeastZero(referenceWeight)) return "reference_weight must be a finite number >= 0";
+  if (!atLeastZero(forceRegularization)) return "force_regularization must be a finite number >= 0";
+  if (frictionPyramidSides < 3) return "friction_pyramid_sides must be >= 3";
+  if (!(rootRotationBound > 0.0)) return "root_rotation_bound must be > 0";
+  if (!(checkTolerance > 0.0) || !std::isfinite(checkTolerance)) return "check_tolerance must be a finite number > 0";
+  if (iterationBudget < 1) return "iteration_budget must be >= 1";
+  return "";
+}
+
 PostureGenerator::PostureGenerator(const Scene& scene, PostureSettings settings)
     : scene_(&scene),
       settings_(std::move(settings)),
       problem_(std::make_unique<PostureProblem>(scene, settings_)),
-      solver_(settings_.solver) {}
+      solver_(settings_.solver) {
+  if (const std::string wrong = settings_.validate(); !wrong.empty()) {
+    throw std::invalid_argument("posture settings: " + wrong);
+  }
+}
 
 PostureGenerator::~PostureGenerator() = default;
 PostureGenerator::PostureGenerator(PostureGenerator&&) noexcept = default;
@@ -155,6 +186,7 @@ bool PostureGenerator::solve(const PostureRequest& request, int unlessRows) {
   const Eigen::VectorXd& x = solve.x.size() == n ? solve.x : x0;
   problem_->configuration(x, result_.q);
   problem_->vertexForces(x, result_.vertexForces);
+  result_.torques = staticTorques(*scene_, request.contacts, result_.vertexForces, result_.q);
   result_.criterion = problem_->criterion(x);
 
   kinematics::Data data(model);

@@ -18,12 +18,12 @@ constexpr double kCornerSoftness = 0.002;
 
 bool isHorizontalUp(const EnvironmentSurface& s) { return s.normal().z() > 1.0 - 1e-9; }
 
-// Friction-pyramid generators inscribed in the cone of half-angle atan(mu).
-std::vector<Vector3> pyramidGenerators(const EnvironmentSurface& s, int sides, bool verticalOnly) {
+// Friction-pyramid generators inscribed in the cone of half-angle atan(scale mu).
+std::vector<Vector3> pyramidGenerators(const EnvironmentSurface& s, int sides, bool verticalOnly, double scale) {
   const Matrix3& r = s.worldFromSurface.rotation;
   if (verticalOnly) return {r.col(2)};
   std::vector<Vector3> generators;
-  const double inscribed = s.friction * std::cos(std::numbers::pi / sides);
+  const double inscribed = scale * s.friction * std::cos(std::numbers::pi / sides);
   for (int k = 0; k < sides; ++k) {
     const double angle = 2.0 * std::numbers::pi * k / sides;
     const Vector3 tangent = std::cos(angle) * r.col(0) + std::sin(angle) * r.col(1);
@@ -49,7 +49,9 @@ PostureProblem::PostureProblem(const Scene& scene, const PostureSettings& settin
       scratchA_(3, nv_),
       scratchB_(3, nv_),
       scratchC_(3, nv_),
-      criterionGradient_(nv_) {
+      criterionGradient_(nv_),
+      torques_(scene.robot->model),
+      tau_(nv_) {
   reachDistance_ = settings.reachDistance;
   // Inactive collision rows sit at margin - activation distance, which must be < 0.
   settings_.activationDistance =
@@ -132,7 +134,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     layout.body = model.frames[layout.robot->frame].body;
     layout.fixed = c.fixed;
     layout.target = c.worldFromRobotSurface;
-    layout.generators = pyramidGenerators(*layout.environment, settings_.frictionPyramidSides, supportPolygon_);
+    layout.generators = pyramidGenerators(*layout.environment, settings_.frictionPyramidSides, supportPolygon_,
+                                          1.0 - settings_.frictionMargin);
     layout.firstForce = nv_ + forceCount_;
     forceCount_ += static_cast<int>(layout.robot->polygon.size() * layout.generators.size());
     // Edges of the environment polygon; one farther inside than the reach distance
@@ -168,9 +171,18 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       inequalities += 1 + static_cast<int>(layout.robot->polygon.size() * layout.edgeNormals.size());
     }
   }
+  // Force sets: the contacts' forces once, or four times for the margin square.
+  forcesPerSet_ = forceCount_;
+  setShift_.assign(1, Vector3::Zero());
+  if (settings_.balanceMargin > 0.0) {
+    const double d = settings_.balanceMargin;
+    setShift_ = {Vector3(d, d, 0.0), Vector3(-d, d, 0.0), Vector3(-d, -d, 0.0), Vector3(d, -d, 0.0)};
+  }
+  forceSets_ = static_cast<int>(setShift_.size());
+  forceCount_ = forceSets_ * forcesPerSet_;
   equilibriumRow_ = equalities;
   equilibriumRows_ = supportPolygon_ ? 3 : 6;
-  equalities += equilibriumRows_;
+  equalities += forceSets_ * equilibriumRows_;
   taskEqualityRow_.clear();
   taskInequalityRow_.clear();
   for (const auto& task : tasks_) {
@@ -178,6 +190,21 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     taskInequalityRow_.push_back(inequalities);
     equalities += task->equalityCount();
     inequalities += task->inequalityCount();
+  }
+  torqueBodies_.clear();
+  torqueBound_.clear();
+  torqueRow_ = inequalities;
+  if (settings_.modelsTorques()) {
+    for (Index b = 1; b < model.bodyCount(); ++b) {
+      const double effort = model.effortLimit[model.vIndex[b]];
+      if (!std::isfinite(effort) || !(effort > 0.0)) {
+        message = "joint " + model.jointNames[b] + " has no effort limit (URDF <limit effort>), needed to bound its torque";
+        return false;
+      }
+      torqueBodies_.push_back(b);
+      torqueBound_.push_back(settings_.torqueLimitScale * effort);
+      inequalities += 2;
+    }
   }
   // Collision rows. A robot body resting on an environment object touches it by
   // design: those pairs are no constraints while the contact holds. Pairs farther
@@ -285,7 +312,7 @@ void PostureProblem::bounds(Eigen::Ref<sqp::Vector> lower, Eigen::Ref<sqp::Vecto
 
 void PostureProblem::initialPoint(Eigen::Ref<Eigen::VectorXd> x) const {
   x.head(nv_).setZero();
-  x.tail(forceCount_).setConstant(1.0 / std::max(forceCount_, 1));
+  x.tail(forceCount_).setConstant(1.0 / std::max(forcesPerSet_, 1));  // each set carries the weight
 }
 
 void PostureProblem::configuration(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> q) const {
@@ -298,12 +325,22 @@ void PostureProblem::vertexForces(const Eigen::Ref<const Eigen::VectorXd>& x,
   out.resize(contacts_.size());
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     const ContactLayout& c = contacts_[i];
-    out[i].assign(c.robot->polygon.size(), Vector3::Zero());
-    int var = c.firstForce;
+    out[i].resize(c.robot->polygon.size());
     for (std::size_t k = 0; k < c.robot->polygon.size(); ++k) {
-      for (const Vector3& u : c.generators) out[i][k] += weight * x[var++] * u;
+      out[i][k] = weight * meanVertexForce(x, c, static_cast<int>(k));
     }
   }
+}
+
+Vector3 PostureProblem::meanVertexForce(const Eigen::Ref<const sqp::Vector>& x, const ContactLayout& c,
+                                        int vertex) const {
+  Vector3 force = Vector3::Zero();
+  const int first = c.firstForce + vertex * static_cast<int>(c.generators.size());
+  for (int set = 0; set < forceSets_; ++set) {
+    int var = first + set * forcesPerSet_;
+    for (const Vector3& u : c.generators) force += x[var++] * u;
+  }
+  return force / forceSets_;
 }
 
 bool PostureProblem::evaluate(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out) {
@@ -322,7 +359,8 @@ bool PostureProblem::evaluate(const Eigen::Ref<const sqp::Vector>& x, bool deriv
     contactPoints_[i] = kinematics::frameTransform(model, data_, c.surfaceFrame).act(onSurface(c.robot->centre));
     addContactRows(c, derivatives, out);
   }
-  addEquilibriumRows(x, derivatives, out);
+  for (int set = 0; set < forceSets_; ++set) addEquilibriumRows(x, set, derivatives, out);
+  addTorqueRows(x, derivatives, out);
   TaskContext context{scene_->robot, &contactSet_, &contactPoints_, &scratchA_, &scratchB_, &scratchC_};
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     const Task& task = *tasks_[t];
@@ -390,20 +428,21 @@ void PostureProblem::addContactRows(const ContactLayout& c, bool derivatives, sq
   }
 }
 
-void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, bool derivatives,
+void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, int set, bool derivatives,
                                         sqp::Evaluation& out) {
   // Static equilibrium in units of the weight W: sum f = e_z and
-  // sum (p - c) x f = 0 about the centre of mass c (gravity has no moment there).
+  // sum (p - c) x f = 0 about the centre of mass c (gravity has no moment there),
+  // with c moved by the set's shift.
   const kinematics::Model& model = *model_;
-  const Vector3& com = data_.centerOfMass;
+  const Vector3 com = data_.centerOfMass + setShift_[set];
   Vector3 force = Vector3::Zero(), torque = Vector3::Zero();
-  const int e = equilibriumRow_;
+  const int e = equilibriumRow_ + set * equilibriumRows_;
   // Rows used: all six, or (F_z, tau_x, tau_y) for vertical forces.
   auto forceRow = [&](int axis) { return supportPolygon_ ? (axis == 2 ? e : -1) : e + axis; };
   auto torqueRow = [&](int axis) { return supportPolygon_ ? (axis < 2 ? e + 1 + axis : -1) : e + 3 + axis; };
   for (const ContactLayout& c : contacts_) {
     const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
-    int var = c.firstForce;
+    int var = c.firstForce + set * forcesPerSet_;
     for (const Vector2& vertex : c.robot->polygon) {
       const Vector3 point = surface.act(onSurface(vertex));
       const Vector3 arm = point - com;
@@ -439,6 +478,60 @@ void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, 
       if (derivatives) {
         // (F x dc)_a = (e_a x F)' J_c dq
         out.equalityJacobian.row(row).head(nv_).noalias() += Vector3::Unit(a).cross(force).transpose() * comJacobian_;
+      }
+    }
+  }
+}
+
+void PostureProblem::addTorqueRows(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out) {
+  // tau = g(q) - sum J' f with the sets' mean forces (newtons: W times the variables'
+  // units), bounded on both sides; the rows are scaled by the bound.
+  if (torqueBodies_.empty()) return;
+  const kinematics::Model& model = *model_;
+  const double weight = model.totalMass * kGravity;
+  kinematics::computeJointJacobians(model, data_);
+  torques_.reset(model, data_, Vector3(0.0, 0.0, -kGravity));
+  for (const ContactLayout& c : contacts_) {
+    const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
+    for (std::size_t k = 0; k < c.robot->polygon.size(); ++k) {
+      torques_.addForce(c.body, surface.act(onSurface(c.robot->polygon[k])),
+                        weight * meanVertexForce(x, c, static_cast<int>(k)));
+    }
+  }
+  torques_.torques(model, data_, tau_);
+  for (std::size_t j = 0; j < torqueBodies_.size(); ++j) {
+    const int row = torqueRow_ + 2 * static_cast<int>(j);
+    const double tau = tau_[model.vIndex[torqueBodies_[j]]] / torqueBound_[j];
+    out.inequalities[row] = tau - 1.0;
+    out.inequalities[row + 1] = -tau - 1.0;
+    if (!derivatives) continue;
+    const double scale = 1.0 / torqueBound_[j];
+    torques_.addJointTorqueGradient(model, data_, torqueBodies_[j], scale, out.inequalityJacobian.row(row).head(nv_));
+    out.inequalityJacobian.row(row + 1).head(nv_) = -out.inequalityJacobian.row(row).head(nv_);
+  }
+  if (!derivatives) return;
+  // Force columns: a vertex's force acts on the joints from its body to the root.
+  const double perSet = weight / forceSets_;
+  for (const ContactLayout& c : contacts_) {
+    const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
+    for (std::size_t k = 0; k < c.robot->polygon.size(); ++k) {
+      const Vector3 point = surface.act(onSurface(c.robot->polygon[k]));
+      const int first = c.firstForce + static_cast<int>(k * c.generators.size());
+      for (Index a = model.supportOffset[c.body]; a < model.supportOffset[c.body + 1]; ++a) {
+        const Index body = model.supportBodies[a];
+        const auto it = std::lower_bound(torqueBodies_.begin(), torqueBodies_.end(), body);
+        if (it == torqueBodies_.end() || *it != body) continue;
+        const auto j = static_cast<int>(it - torqueBodies_.begin());
+        const int row = torqueRow_ + 2 * j;
+        const Vector3 gradient = (perSet / torqueBound_[j]) * torques_.forceGradient(model, data_, body, c.body, point);
+        for (std::size_t g = 0; g < c.generators.size(); ++g) {
+          const double value = gradient.dot(c.generators[g]);
+          for (int set = 0; set < forceSets_; ++set) {
+            const int var = first + static_cast<int>(g) + set * forcesPerSet_;
+            out.inequalityJacobian(row, var) = value;
+            out.inequalityJacobian(row + 1, var) = -value;
+          }
+        }
       }
     }
   }
@@ -564,10 +657,11 @@ void PostureProblem::addObjective(const Eigen::Ref<const sqp::Vector>& x, bool d
   const double w = settings_.referenceWeight;
   value += 0.5 * w * (chart - referenceChart_).squaredNorm();
   const auto forces = x.tail(forceCount_);
-  value += 0.5 * settings_.forceRegularization * forces.squaredNorm();
+  const double regularization = forceRegularization();
+  value += 0.5 * regularization * forces.squaredNorm();
   if (derivatives) {
     out.objectiveGradient.head(nv_) += w * (chart - referenceChart_);
-    out.objectiveGradient.tail(forceCount_) += settings_.forceRegularization * forces;
+    out.objectiveGradient.tail(forceCount_) += regularization * forces;
   }
   out.objective = value;
 }
@@ -575,7 +669,7 @@ void PostureProblem::addObjective(const Eigen::Ref<const sqp::Vector>& x, bool d
 bool PostureProblem::knownCurvature(Eigen::Ref<sqp::Vector> diagonal) const {
   if (forceCount_ == 0 || !(settings_.forceRegularization > 0.0)) return false;
   diagonal.setZero();
-  diagonal.tail(forceCount_).setConstant(settings_.forceRegularization);
+  diagonal.tail(forceCount_).setConstant(forceRegularization());
   return true;
 }
 
@@ -583,7 +677,7 @@ double PostureProblem::criterion(const Eigen::Ref<const Eigen::VectorXd>& x) {
   sqp::Evaluation scratch;
   scratch.resize(dimensions_);
   evaluate(x, false, scratch);
-  return scratch.objective - 0.5 * settings_.forceRegularization * x.tail(forceCount_).squaredNorm();
+  return scratch.objective - 0.5 * forceRegularization() * x.tail(forceCount_).squaredNorm();
 }
 
 }  // namespace stance::planner

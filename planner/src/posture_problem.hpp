@@ -2,7 +2,7 @@
 // The posture generator's NLP as an sqp::Problem.
 //
 // Variables x = [chart (nv) | contact forces (one per pyramid generator and polygon
-// vertex)]. The chart is the tangent of kinematics::integrate at the start posture
+// vertex, in one set, or four with a balance margin: set-major)]. The chart is the tangent of kinematics::integrate at the start posture
 // q0: q(x) = q0 (+) x, so the root rotation is exp(x[3..5]) R0 and Jacobians in the
 // tangent layout become chart Jacobians by right-multiplying the root-rotation
 // columns with the SO(3) left Jacobian. Forces are in units of the robot's weight.
@@ -10,9 +10,12 @@
 // Rows (all in this order, so callers can name them):
 //   equalities   free contacts (3 each: normal opposition x2 as the stereographic
 //                projection of n_r from the pole +n_e, plane), fixed contacts
-//                (6 each: position, orientation), equilibrium (3 or 6), tasks
+//                (6 each: position, orientation), equilibrium (3 or 6 per force set),
+//                tasks
 //   inequalities free contacts (1 + vertices x edges each: away from the pole, robot
-//                vertices inside the surface polygon), tasks, collision pairs (one per
+//                vertices inside the surface polygon), tasks, joint torques (two per
+//                actuated joint: tau / limit - 1 and -tau / limit - 1, with the mean
+//                forces), collision pairs (one per
 //                pair of the collision model within the reach distance at the start
 //                and not resting on a contact; inactive ones are constant), box-corner
 //                rows (one soft minimum of the corner heights per robot box over a plane)
@@ -23,6 +26,7 @@
 
 #include "stance/collision/collision_model.hpp"
 #include "stance/kinematics/kinematics.hpp"
+#include "stance/kinematics/static_torques.hpp"
 #include "stance/planner/posture_generator.hpp"
 #include "stance/sqp/problem.hpp"
 
@@ -61,6 +65,10 @@ class PostureProblem final : public sqp::Problem {
   void setReachPosture(const Eigen::VectorXd& q) { reachPosture_ = q; }
   bool usesSupportPolygon() const { return supportPolygon_; }
   int forceVariableCount() const { return forceCount_; }
+  int forceSetCount() const { return forceSets_; }
+  // The torque rows: [torqueRow(), torqueRow() + torqueRowCount()) of the inequalities.
+  int torqueRow() const { return torqueRow_; }
+  int torqueRowCount() const { return 2 * static_cast<int>(torqueBodies_.size()); }
   // A necessary condition of equilibrium, exact for the NLP's own pyramids: the
   // weight's opposite lies in the cone of all contact force generators (torques
   // aside). False: no posture with these contacts can stand (feet on a wall).
@@ -86,7 +94,13 @@ class PostureProblem final : public sqp::Problem {
 
   void addObjective(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out);
   void addContactRows(const ContactLayout& c, bool derivatives, sqp::Evaluation& out);
-  void addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out);
+  // The regularisation's weight per force variable: the setting shared among the sets.
+  double forceRegularization() const { return settings_.forceRegularization / forceSets_; }
+  void addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, int set, bool derivatives, sqp::Evaluation& out);
+  void addTorqueRows(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out);
+  // The mean over the force sets of the force at vertex k of contact c, in units of
+  // the weight.
+  Vector3 meanVertexForce(const Eigen::Ref<const sqp::Vector>& x, const ContactLayout& c, int vertex) const;
   void addCollisionRows(bool derivatives, sqp::Evaluation& out);
   void addCornerRows(bool derivatives, sqp::Evaluation& out);
 
@@ -105,7 +119,14 @@ class PostureProblem final : public sqp::Problem {
   bool supportPolygon_ = true;
   bool collisionsEnabled_ = true;
   int forceCount_ = 0;
-  int equilibriumRow_ = 0, equilibriumRows_ = 0;
+  // Force sets: one, or four balancing the CoM moved by setShift_ (the margin square).
+  int forceSets_ = 1, forcesPerSet_ = 0;
+  std::vector<Vector3> setShift_;
+  int equilibriumRow_ = 0, equilibriumRows_ = 0;  // rows per set
+  // Torque rows: bodies whose joint gets two rows, from torqueRow_, and the bound.
+  std::vector<Index> torqueBodies_;
+  std::vector<double> torqueBound_;
+  int torqueRow_ = 0;
   std::vector<int> taskEqualityRow_, taskInequalityRow_;
   int collisionRow_ = 0;
   // Box-on-plane pairs (feet and hands over the floor) get a soft minimum of the
@@ -142,6 +163,8 @@ class PostureProblem final : public sqp::Problem {
   Eigen::VectorXd q_;
   kinematics::Matrix3X comJacobian_, scratchA_, scratchB_, scratchC_;
   Eigen::RowVectorXd criterionGradient_;
+  kinematics::StaticTorques torques_;
+  Eigen::VectorXd tau_;
   std::vector<Vector3> contactPoints_;
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <stdexcept>
 
 #include "polygon.hpp"
@@ -63,6 +64,7 @@ class ScenarioReader {
     s.end = readGoal(in_.child(root, "goal", "goal"));
     if (root["limits"]) s.planner = readLimits(root["limits"]);
     if (root["posture"]) s.posture = readPostureSettings(root["posture"]);
+    requireEffortLimits(root, s.posture);
     return s;
   }
 
@@ -501,11 +503,25 @@ class ScenarioReader {
     return p;
   }
 
+  // Torques bounded by the URDF's effort limits need one on every actuated joint.
+  void requireEffortLimits(const YAML::Node& root, const PostureSettings& posture) const {
+    if (!posture.modelsTorques()) return;
+    const kinematics::Model& model = robot_->model;
+    for (Index b = 1; b < model.bodyCount(); ++b) {
+      const double effort = model.effortLimit[model.vIndex[b]];
+      if (std::isfinite(effort) && effort > 0.0) continue;
+      in_.fail(root["posture"] ? root["posture"] : root, "posture.torque_limits",
+               "an effort limit on every actuated joint of " + robot_->urdfPath + " (joint '" + model.jointNames[b] +
+                   "' has none: <limit effort> missing or 0), or posture.torque_limits: false");
+    }
+  }
+
   PostureSettings readPostureSettings(const YAML::Node& node) const {
     requireKeys(node, "posture",
                 {"environment_margin", "self_margin", "activation_distance", "contact_inset", "reference_weight",
                  "force_regularization", "stability", "friction_pyramid_sides", "root_rotation_bound",
-                 "check_tolerance", "iteration_budget", "solver"});
+                 "check_tolerance", "iteration_budget", "solver", "balance_margin", "friction_margin",
+                 "torque_limits", "torque_limit_scale", "model"});
     PostureSettings p = PostureSettings::forPlanning();
     auto set = [&](const char* key, double& out, bool strictlyPositive) {
       if (const YAML::Node value = node[key]) {
@@ -521,6 +537,19 @@ class ScenarioReader {
     set("force_regularization", p.forceRegularization, false);
     set("root_rotation_bound", p.rootRotationBound, true);
     set("check_tolerance", p.checkTolerance, true);
+    // The paper's model first, so that the keys below refine it.
+    if (const YAML::Node model = node["model"]) {
+      const std::string value = in_.text(model, "posture.model");
+      if (value == "paper") p.withPaperModel();
+      else if (value != "robust") in_.fail(model, "posture.model", "one of robust, paper, got '" + value + "'");
+    }
+    set("balance_margin", p.balanceMargin, false);
+    set("friction_margin", p.frictionMargin, false);
+    if (p.frictionMargin >= 1.0) in_.fail(node["friction_margin"], "posture.friction_margin", "a number in [0, 1)");
+    if (node["torque_limit_scale"]) p.torqueLimitScale = in_.positive(node["torque_limit_scale"], "posture.torque_limit_scale");
+    if (node["torque_limits"] && !in_.boolean(node["torque_limits"], "posture.torque_limits")) {
+      p.torqueLimitScale = std::numeric_limits<double>::infinity();
+    }
     if (p.activationDistance <= std::max(p.environmentMargin, p.selfMargin)) {
       in_.fail(node, "posture.activation_distance", "an activation distance larger than both margins");
     }

@@ -287,6 +287,16 @@ int QpSolver::mostViolated() {
   return violated;
 }
 
+// The range-space form's regularised equalities, checked where it takes a point for
+// their solution: a residual beyond round-off means they are inconsistent.
+bool QpSolver::equalitiesHold(const QpProblem& problem, const Vector& x) {
+  if (me_ == 0) return true;
+  const double bScale = 1.0 + problem.equalityValues.cwiseAbs().maxCoeff();
+  scratchY_.noalias() = problem.equalityRows * x;
+  scratchY_ -= problem.equalityValues;
+  return scratchY_.cwiseAbs().maxCoeff() <= 1e-6 * bScale;
+}
+
 void QpSolver::finish(QpStatus status) {
   const QpProblem& problem = *problem_;
   QpResult& r = result_;
@@ -422,14 +432,9 @@ void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpac
       return;
     }
     equalityWeights_ = unconstrainedY_;
-    if (me_ > 0) {
-      const double bScale = 1.0 + problem.equalityValues.cwiseAbs().maxCoeff();
-      scratchY_.noalias() = problem.equalityRows * unconstrainedX_;
-      scratchY_ -= problem.equalityValues;
-      if (scratchY_.cwiseAbs().maxCoeff() > 1e-6 * bScale) {
-        finish(QpStatus::Infeasible);
-        return;
-      }
+    if (!equalitiesHold(problem, unconstrainedX_)) {
+      finish(QpStatus::Infeasible);
+      return;
     }
   }
   factorized_ = true;
@@ -447,7 +452,10 @@ void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpac
   for (;;) {
     const int violated = mostViolated();
     if (violated < 0) {
-      finish(QpStatus::Solved);
+      // The range-space form holds the equalities through a regularised KKT matrix: when
+      // they and the active set are inconsistent it returns their least-squares
+      // compromise instead of failing a step. That is no solution: the QP is infeasible.
+      finish(nullSpace_ || equalitiesHold(problem, x_) ? QpStatus::Solved : QpStatus::Infeasible);
       return;
     }
 

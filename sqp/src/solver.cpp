@@ -397,6 +397,10 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   r.inequalityMultipliers.setZero();
   r.boundMultipliers.setZero();
   qpWarm_ = relaxedWarm_ = restoring_ = false;
+  // A solve depends on its problem and start alone, not on the problems this solver
+  // saw before (the planner reuses solvers and needs the same plan on any thread count).
+  qp_.forgetAnalysis();
+  relaxedQp_.forgetAnalysis();
   shift_.reset();
   exactModel_ = false;
   auto elapsed = [&] {

@@ -3,6 +3,7 @@ stance_add_test(posture_tests LABEL posture
     posture_generator_test.cpp
     posture_jacobian_test.cpp
     posture_catalogue_test.cpp
+    balance_margin_test.cpp
   DEPS stance::planner)
 
 # Scenario and plan files (written by the scenario work; built once present).

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 
+#include "stance/planner/balance_margin.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_check.hpp"
 
@@ -32,6 +35,15 @@ void verifyPlan(const Scenario& s, const Plan& plan) {
     PostureCheckInput input{&s.scene, &s.posture, node.contacts, node.vertexForces, s.tasks, node.q};
     const PostureViolations v = checkPosture(input);
     EXPECT_LE(v.maximum(), 1e-6) << "node " << i << ": " << v.worst;
+    // The balance margin, from the contacts and the posture alone (no forces).
+    if (s.posture.balanceMargin > 0.0) {
+      BalanceMarginOptions options;
+      options.frictionScale = 1.0 - s.posture.frictionMargin;
+      const BalanceMargin margin = balanceMargin(s.scene, node.contacts, node.q, options);
+      EXPECT_TRUE(margin.balanced) << "node " << i;
+      EXPECT_GE(margin.lower, s.posture.balanceMargin * std::cos(std::numbers::pi / options.directions) - 1e-6)
+          << "node " << i;
+    }
     if (i == 0) continue;
     const ContactSet& before = plan.nodes[i - 1].contacts;
     const int shared = sharedContacts(before, node.contacts);
@@ -67,6 +79,31 @@ bool releaseBuildOnly(const std::string& name) {
   (void)name;
   return false;
 #endif
+}
+
+// The paper's model (equilibrium with no margin) puts the robot on one knee pad with
+// its CoM on the pad's edge under the table; the margin check refuses those nodes,
+// and the default (robust) model plans no node that fails it (ShippedScenario).
+TEST(ContactPlanner, ThePaperModelStandsOnOneKneeAtTheEdgeAndTheMarginCheckRefusesIt) {
+  if (releaseBuildOnly("under_table")) GTEST_SKIP() << "Release-build only";
+  Scenario s = scenario("under_table");
+  s.planner.maxSeconds = 1e6;
+  s.posture.withPaperModel();
+  const Plan plan = planContacts(s);
+  ASSERT_TRUE(plan.statistics.success) << plan.statistics.stopReason;
+  int singleKnee = 0, refused = 0;
+  for (const PlanNode& node : plan.nodes) {
+    const BalanceMargin margin = balanceMargin(s.scene, node.contacts, node.q);
+    const bool alone = node.contacts.size() == 1;
+    const std::string name = alone ? s.robot->surfaces[node.contacts[0].robotSurface].name : "";
+    if (alone && (name == "r_knee" || name == "l_knee")) {
+      ++singleKnee;
+      EXPECT_LT(margin.upper, PostureSettings{}.balanceMargin) << "node " << node.id;
+    }
+    refused += margin.lower < PostureSettings{}.balanceMargin;
+  }
+  EXPECT_GT(singleKnee, 0);
+  EXPECT_GT(refused, singleKnee);
 }
 
 // Every shipped scenario that plans today, re-verified node by node.

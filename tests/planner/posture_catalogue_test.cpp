@@ -1,9 +1,12 @@
 // Every catalogue stance solved and re-checked; every infeasible set refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
+#include <numbers>
 
 #include "posture_fixture.hpp"
+#include "stance/planner/balance_margin.hpp"
 
 namespace stance::testing {
 namespace {
@@ -40,6 +43,13 @@ TEST_P(PostureCatalogueTest, SolvesFeasibleAndRefusesInfeasible) {
   EXPECT_LE(v.friction, 1e-6) << v.worst;
   EXPECT_LE(v.limits, 1e-9) << v.worst;
   EXPECT_LE(v.tasks, 1e-6) << v.worst;
+  EXPECT_LE(v.torques, 1e-6) << v.worst;
+  // The balance margin, from the posture and contacts alone.
+  BalanceMarginOptions options;
+  options.frictionScale = 1.0 - generator.settings().frictionMargin;
+  const BalanceMargin margin = balanceMargin(scene, check.contacts, result.q, options);
+  EXPECT_TRUE(margin.balanced);
+  EXPECT_GE(margin.lower, generator.settings().balanceMargin * std::cos(std::numbers::pi / options.directions) - 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, PostureCatalogueTest, ::testing::ValuesIn(postureCatalogue()),

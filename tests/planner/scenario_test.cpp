@@ -2,6 +2,8 @@
 // bad file gives an error naming the file, the line and the field.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 #include <string>
 
@@ -101,6 +103,11 @@ TEST(ScenarioLoader, MinimalScenarioValuesAndDefaults) {
   EXPECT_EQ(s.candidates[1].environmentSurface, 1);
   EXPECT_EQ(s.planner.maxNodes, PlannerSettings{}.maxNodes);
   EXPECT_EQ(s.posture.environmentMargin, PostureSettings{}.environmentMargin);
+  // The robust model by default: a balance margin, a friction margin, torque limits.
+  EXPECT_EQ(s.posture.balanceMargin, PostureSettings{}.balanceMargin);
+  EXPECT_GT(s.posture.balanceMargin, 0.0);
+  EXPECT_GT(s.posture.frictionMargin, 0.0);
+  EXPECT_TRUE(s.posture.modelsTorques());
   // ...except the solver's effort per son: the planner's defaults.
   EXPECT_EQ(s.posture.solver.maxIterations, PostureSettings::forPlanning().solver.maxIterations);
   EXPECT_EQ(s.posture.iterationBudget, PostureSettings::forPlanning().iterationBudget);
@@ -157,7 +164,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_candidates_both.yaml", 22, "candidates.pairs: expected either pairs or"},
                       BadFile{"bad_candidate_pair.yaml", 23, "candidates.pairs[1]: expected a pair"},
                       BadFile{"bad_not_alone.yaml", 22, "candidates.not_alone[1]: expected a contact surface"},
-                      BadFile{"bad_not_alone_empty.yaml", 22, "leave the key out for none"}),
+                      BadFile{"bad_not_alone_empty.yaml", 22, "leave the key out for none"},
+                      BadFile{"bad_balance_margin.yaml", 21, "posture.balance_margin"},
+                      BadFile{"bad_friction_margin.yaml", 21, "posture.friction_margin: expected a number in [0, 1)"},
+                      BadFile{"bad_torque_limit_scale.yaml", 21, "posture.torque_limit_scale"},
+                      BadFile{"bad_posture_model.yaml", 21, "posture.model: expected one of robust, paper"}),
     [](const ::testing::TestParamInfo<BadFile>& param) {
       return std::filesystem::path(param.param.file).stem().string();
     });
@@ -177,6 +188,42 @@ TEST(ScenarioLoader, CandidatePairsAndNotAloneSurfacesAreTakenAsGiven) {
   EXPECT_EQ(s.robot->surfaces[s.notAlone[0]].name, "r_palm");
   EXPECT_EQ(s.robot->surfaces[s.notAlone[1]].name, "l_palm");
   EXPECT_TRUE(loadScenario(kData + "minimal.yaml").notAlone.empty());
+}
+
+// Torques bounded by effort limits need one on every joint: a URDF whose elbow has
+// effort="0" is refused with the URDF's path and the joint's name, and loads once the
+// scenario turns torque limits off.
+TEST(ScenarioLoader, TorqueLimitsNeedAnEffortLimitOnEveryJoint) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "stance_no_effort_test";
+  std::filesystem::create_directories(dir);
+  auto read = [](const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::string urdf = read(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.urdf");
+  const std::string elbow = "upper=\"0\" velocity=\"4\" effort=\"60\"";
+  const std::size_t at = urdf.find(elbow, urdf.find("<joint name=\"RARM_JOINT3\""));
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, elbow.size(), "upper=\"0\" velocity=\"4\" effort=\"0\"");
+  std::ofstream(dir / "hrp2c.urdf") << urdf;
+  std::ofstream(dir / "hrp2c.stance.yaml") << read(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.stance.yaml");
+  std::string scenario = read(kData + "minimal.yaml");
+  const std::string robotLine = "robot: ../../../robots/hrp2c/hrp2c.stance.yaml";
+  ASSERT_NE(scenario.find(robotLine), std::string::npos);
+  scenario.replace(scenario.find(robotLine), robotLine.size(), "robot: hrp2c.stance.yaml");
+  std::ofstream(dir / "scenario.yaml") << scenario;
+  try {
+    loadScenario((dir / "scenario.yaml").string());
+    FAIL() << "a joint without an effort limit was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("RARM_JOINT3"), std::string::npos) << message;
+    EXPECT_NE(message.find((dir / "hrp2c.urdf").string()), std::string::npos) << message;
+    EXPECT_NE(message.find("posture.torque_limits"), std::string::npos) << message;
+  }
+  std::ofstream(dir / "scenario.yaml") << scenario << "posture:\n  torque_limits: false\n";
+  EXPECT_FALSE(loadScenario((dir / "scenario.yaml").string()).posture.modelsTorques());
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ScenarioLoader, MissingFileNamesThePath) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stance/sqp/qp.hpp>
 #include <stance/sqp/test_problems.hpp>
 
@@ -83,6 +84,36 @@ TEST(QpSolver, SatisfiesKktOnHumanoidLikeQpsWithBothKktPaths) {
       EXPECT_NEAR(a.objective, b.objective, 1e-8 * (1 + std::abs(a.objective)));
     }
   }
+}
+
+// A solver that forgot its analysis answers a problem exactly as a fresh one does,
+// whatever it solved before: the sparse ordering (and so the rounding) comes from the
+// problem itself. Without forgetting, a pattern that covers the new one is reused.
+TEST(QpSolver, AfterForgettingItsAnalysisASolverAnswersAsAFreshOne) {
+  HumanoidLikeQpOptions options;
+  options.variables = 120;
+  options.equalities = 30;
+  options.inequalities = 100;
+  const OwnedQp first = makeHumanoidLikeQp(options);
+  // The same problem with a sparser pattern: every other equality row loses its
+  // free-flyer columns.
+  OwnedQp second = first;
+  for (Eigen::Index r = 0; r < second.equalityRows.rows(); r += 2) second.equalityRows.row(r).head(6).setZero();
+  QpSolver fresh = solverFor(second);
+  const QpResult expected = fresh.solve(second.view());
+  ASSERT_EQ(expected.status, QpStatus::Solved);
+  ASSERT_TRUE(expected.usedSparseKkt);
+  QpSolver used = solverFor(second);
+  ASSERT_EQ(used.solve(first.view()).status, QpStatus::Solved);
+  const int analyses = used.kkt().sparse().symbolicAnalyses();
+  ASSERT_EQ(used.solve(second.view()).status, QpStatus::Solved);
+  EXPECT_EQ(used.kkt().sparse().symbolicAnalyses(), analyses);  // the first one's pattern, reused
+  used.forgetAnalysis();
+  const QpResult& again = used.solve(second.view());
+  ASSERT_EQ(again.status, QpStatus::Solved);
+  EXPECT_EQ(used.kkt().sparse().symbolicAnalyses(), analyses + 1);
+  EXPECT_EQ((again.x - expected.x).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(again.iterations, expected.iterations);
 }
 
 TEST(QpSolver, DenseHessianHumanoidLikeQp) {
@@ -216,6 +247,44 @@ TEST(QpSolver, InfeasibleConstraintSetsAreReported) {
       EXPECT_EQ(r.status, QpStatus::Infeasible);
       EXPECT_TRUE(r.x.allFinite());
     }
+  }
+}
+
+// Equalities that non-negative variables cannot meet, with more variables than
+// equalities and more active bounds than the space leaves (a balance test: is a
+// point inside the cone of many force generators?). The range-space form used to
+// return its regularised KKT's least-squares compromise as "solved".
+TEST(QpSolver, EqualitiesOutsideTheConeOfNonNegativeVariablesAreInfeasible) {
+  const int n = 128, me = 6;
+  std::mt19937_64 random(17);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  OwnedQp qp;
+  qp.hessian = Eigen::MatrixXd::Identity(n, n);
+  qp.gradient = Vector::Zero(n);
+  qp.equalityRows.resize(me, n);
+  for (int i = 0; i < me; ++i)
+    for (int j = 0; j < n; ++j) qp.equalityRows(i, j) = normal(random);
+  // Every column has a positive first entry: b with a negative one is out of reach.
+  qp.equalityRows.row(0) = qp.equalityRows.row(0).cwiseAbs().array() + 0.1;
+  qp.equalityValues = Vector::Constant(me, 0.5);
+  qp.equalityValues[0] = -0.01;
+  qp.inequalityRows.resize(0, n);
+  qp.inequalityLower.resize(0);
+  qp.inequalityUpper.resize(0);
+  qp.lowerBounds.setZero(n);
+  qp.upperBounds.setConstant(n, kInfinity);
+  for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+    QpSolver solver = solverFor(qp, backend);
+    EXPECT_EQ(solver.solve(qp.view()).status, QpStatus::Infeasible) << static_cast<int>(backend);
+  }
+  // The same rows with b inside the cone: solved, the equalities met.
+  qp.equalityValues = qp.equalityRows * Vector::Constant(n, 0.01);
+  for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
+    QpSolver solver = solverFor(qp, backend);
+    const QpResult& r = solver.solve(qp.view());
+    ASSERT_EQ(r.status, QpStatus::Solved) << static_cast<int>(backend);
+    EXPECT_LE((qp.equalityRows * r.x - qp.equalityValues).cwiseAbs().maxCoeff(), 1e-8);
+    EXPECT_GE(r.x.minCoeff(), -1e-9);
   }
 }
 

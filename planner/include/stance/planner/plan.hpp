@@ -16,6 +16,9 @@ struct PlanNode {
   Eigen::VectorXd q;
   Vector3 centerOfMass = Vector3::Zero();
   std::vector<std::vector<Vector3>> vertexForces;  // per contact, per polygon vertex (N)
+  // Static torques tau = g(q) - sum J' f of those forces (nv, tangent layout; the
+  // root's entries are the residual wrench, zero in equilibrium), N m or N.
+  Eigen::VectorXd torques;
   double potential = 0.0;
 };
 

@@ -16,6 +16,24 @@
 // projection lying in the support polygon, and the generator uses that cheaper
 // form (one vertical generator per vertex, three equilibrium rows).
 //
+// Robust balance (PostureSettings::balanceMargin d > 0): the forces are four sets
+// instead of one, each balancing the robot with its centre of mass moved by
+// (+-d, +-d, 0): a square of half-side d about the CoM, hence the disk of radius d,
+// lies in the static-equilibrium CoM region of the contact set (that region is a
+// vertical prism with a convex cross-section, Bretl & Lall 2008), so the CoM can
+// drift or be mis-modelled by d in any horizontal direction and the contacts still
+// hold the robot. On one plane this is the CoM's projection d inside the support
+// polygon; on non-coplanar contacts it is the same statement about the region that
+// generalises the polygon. Chosen over eroding each contact polygon (which cannot
+// use small contacts such as a hand on a wall at all) and over an explicit region
+// (a polytope projection per evaluation, not smooth in q). The reported forces are
+// the four sets' mean, which balances the robot at the CoM itself. The forces also
+// stay inside cones of friction coefficient (1 - frictionMargin) mu.
+//
+// Joint torques (torqueLimitScale finite): the static torques of gravity and the
+// reported forces, tau = g(q) - sum J_c' f, lie within torqueLimitScale times the
+// URDF effort limits, two rows per actuated joint (stance::kinematics::StaticTorques).
+//
 // One generator per thread: it owns its workspaces and allocates only when the
 // shape of the problem (numbers of contacts, rows) changes.
 #include <memory>
@@ -54,6 +72,19 @@ struct PostureSettings {
   double forceRegularization = 1e-2;  // 1/2 w |lambda|^2 (forces in units of the weight)
   StabilityModel stability = StabilityModel::Automatic;
   int frictionPyramidSides = 4;
+  // Robust balance (m): the CoM may move this far horizontally in any direction and
+  // the contacts still hold the robot. 2 cm by default: what a position-controlled
+  // humanoid's balance loop is commonly kept within (the ZMP error of HRP-2-class
+  // stabilisers), and the static lean a steady horizontal push of 2.5 % of the weight
+  // at a standing CoM height (0.8 m) needs; it keeps single-knee and tip-toe stances
+  // out (a 6 cm pad leaves a 2 cm square). 0: the paper's model (equilibrium only).
+  double balanceMargin = 0.02;
+  // Forces inside cones of friction coefficient (1 - frictionMargin) mu: 20 % spare
+  // against a friction coefficient known to a few tenths, as is usual. In [0, 1).
+  double frictionMargin = 0.2;
+  // Static joint torques within this factor of the URDF effort limits (every
+  // actuated joint must then have one); infinity: torques not modelled (the paper).
+  double torqueLimitScale = 1.0;
   double rootRotationBound = 1.5;     // chart bound on each rotation-vector component (rad)
   double checkTolerance = 1e-6;       // acceptance of the independent re-check
   // When the direct solve fails: solve without collision rows, then with them from
@@ -70,6 +101,12 @@ struct PostureSettings {
   // the solver cannot settle within 60 iterations (100 over all retries) is dropped;
   // the father gets other sons. The catalogue's far starts need the general defaults.
   static PostureSettings forPlanning();
+  // The paper's model (eqs. 5-7 as written): static equilibrium with no margin, the
+  // full friction cones and no joint torques.
+  PostureSettings& withPaperModel();
+  bool modelsTorques() const;
+  // "" when the settings are usable, else what is wrong, naming the field.
+  std::string validate() const;
 };
 
 struct PostureRequest {
@@ -97,6 +134,7 @@ struct PostureViolations {
   double friction = 0.0;     // forces outside their cones (units of the weight)
   double limits = 0.0;       // joint limit excess
   double tasks = 0.0;        // task residual
+  double torques = 0.0;      // static torque beyond its bound, in units of the bound
   std::string worst;         // which constraint is worst, for messages
   double maximum() const;
 };
@@ -108,6 +146,7 @@ struct PostureResult {
   // (world frame, newtons).
   std::vector<Transform> placements;
   std::vector<std::vector<Vector3>> vertexForces;
+  Eigen::VectorXd torques;  // static torques (nv; the root's are the residual wrench), N m or N
   PostureViolations violations;
   double criterion = 0.0;
   sqp::Result solve;  // the last solve; iterations and seconds summed over all solves

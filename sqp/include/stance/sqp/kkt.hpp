@@ -53,6 +53,9 @@ class SparseKkt {
                  const Eigen::Ref<const RowMatrix>& equalityRows, double regularization);
   void solve(Eigen::Ref<Vector> top, Eigen::Ref<Vector> bottom);
 
+  // The next factorize() analyses its own pattern (the ordering, hence the rounding,
+  // then depends on that matrix alone, not on the ones factorised before).
+  void forgetAnalysis() { analysed_ = false; }
   // Number of symbolic analyses so far (tests check that they are reused).
   int symbolicAnalyses() const { return symbolicAnalyses_; }
   int factorNonzeros() const { return lp_.empty() ? 0 : lp_.back(); }
@@ -88,6 +91,12 @@ class KktFactorization {
   bool prefersSparse(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
                      const Eigen::Ref<const RowMatrix>& equalityRows) const;
   const SparseKkt& sparse() const { return sparse_; }
+  // Forget what earlier matrices taught (the sparse pattern and ordering, a fill found
+  // too dense): the next factorisations depend on their own data alone.
+  void forgetAnalysis() {
+    sparse_.forgetAnalysis();
+    sparseTooDense_ = false;
+  }
 
   // The automatic rule (measured in sqp/README.md): dense below kSparseFromRows
   // KKT rows (n + m) or with a dense-ish Hessian; otherwise sparse, unless its

@@ -113,6 +113,9 @@ class QpSolver {
   const QpResult& resolve(const QpProblem& problem, bool warmStart = false);
   const QpResult& result() const { return result_; }
   const KktFactorization& kkt() const { return kkt_; }
+  // The next solves choose and order their KKT factorisation from their own data, as
+  // a freshly set-up solver would (see KktFactorization::forgetAnalysis).
+  void forgetAnalysis() { kkt_.forgetAnalysis(); }
   // The active set a warm start begins from (the last solved one), to put back
   // after a solve whose outcome is not used: allocation-free once `out` has held
   // as many constraints.
@@ -137,6 +140,7 @@ class QpSolver {
   int mostViolated();
   void solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace, bool reuseFactors = false);
   void finish(QpStatus status);
+  bool equalitiesHold(const QpProblem& problem, const Vector& x);
 
   QpSettings settings_;
   int n_ = 0, me_ = 0, mi_ = 0, maxActive_ = 0;
