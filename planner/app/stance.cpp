@@ -18,6 +18,7 @@
 #include "stance/viewer/figures.hpp"
 #include "stance/viewer/viewer.hpp"
 #include "stance/planner/contact_planner.hpp"
+#include "stance/planner/motion.hpp"
 #include "stance/planner/plan.hpp"
 #include "stance/planner/scenario.hpp"
 
@@ -65,10 +66,25 @@ void printSummary(const Plan& plan) {
                s.discardedTooClose, s.duplicatesSkipped, s.treeSize, s.seconds, s.threads, s.threads == 1 ? "" : "s", plan.nodes.size());
 }
 
+void printMotionSummary(const Motion& motion) {
+  int samples = 0, solves = 0, failed = 0;
+  for (const Transition& t : motion.transitions) {
+    samples += static_cast<int>(t.samples.size());
+    solves += t.waypointSolves;
+    failed += !t.ok;
+  }
+  std::fprintf(stderr, "motion: %zu transitions, %d samples (%d waypoint solves), %.1f s long, computed in %.2f s%s\n",
+               motion.transitions.size(), samples, solves, motion.duration, motion.seconds,
+               motion.complete ? "" : "; INCOMPLETE");
+  for (const Transition& t : motion.transitions) {
+    if (!t.ok) std::fprintf(stderr, "  transition %d -> %d: %s\n", t.fromNode, t.toNode, t.failure.c_str());
+  }
+}
+
 int plan(const std::vector<std::string>& args) {
   std::string scenarioPath, output;
   double threads = -1, seed = -1, maxNodes = -1, maxSeconds = -1;
-  bool noBodyFields = false, quiet = false, recordExploration = false;
+  bool noBodyFields = false, quiet = false, recordExploration = false, noMotion = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](double& out) {
@@ -90,6 +106,8 @@ int plan(const std::vector<std::string>& args) {
       noBodyFields = true;
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--no-motion") {
+      noMotion = true;
     } else if (a == "--record-exploration") {
       recordExploration = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -109,11 +127,17 @@ int plan(const std::vector<std::string>& args) {
   if (maxSeconds > 0) scenario.planner.maxSeconds = maxSeconds;
   if (noBodyFields) scenario.potential.useBodyFields = false;
   if (recordExploration) scenario.planner.recordExploration = true;
-  const Plan result = planContacts(scenario, quiet ? ProgressCallback{} : ProgressCallback(printProgress));
+  Plan result = planContacts(scenario, quiet ? ProgressCallback{} : ProgressCallback(printProgress));
   printSummary(result);
   if (!result.statistics.success) {
     std::cerr << "stance: no plan found (" << result.statistics.stopReason << "); nothing written to " << output << "\n";
     return 1;
+  }
+  if (!noMotion) {
+    MotionSettings motionSettings;
+    motionSettings.threads = scenario.planner.threads;
+    result.motion = planMotion(scenario, result, motionSettings);
+    printMotionSummary(result.motion);
   }
   writePlanJson(result, scenario, output);
   std::cerr << "plan written to " << output << "\n";

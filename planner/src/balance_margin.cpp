@@ -24,6 +24,7 @@ class EquilibriumMap {
     com_ = kinematics::centerOfMass(model, data);
     std::vector<Eigen::Matrix<double, 6, 1>> columns;
     for (const Contact& c : contacts) {
+      if (!c.loaded) continue;  // held in place, carrying nothing
       const RobotSurface& rs = robot.surfaces[c.robotSurface];
       const EnvironmentSurface& es = scene.environment.surfaces()[c.environmentSurface];
       const Matrix3& frame = es.worldFromSurface.rotation;

@@ -194,6 +194,61 @@ void writeNode(Json& json, const PlanNode& node, std::size_t index, const Scenar
   json.raw("}");
 }
 
+// The motion between the nodes: per transition its samples (time, q, CoM, the contacts
+// held there).
+void writeMotion(Json& json, const Motion& motion, const Scenario& scenario, const std::string& path) {
+  const Robot& robot = *scenario.robot;
+  const Environment& environment = scenario.scene.environment;
+  json.raw("{\n    ").key("complete").boolean(motion.complete);
+  json.raw(", ").key("duration").number(motion.duration, "motion.duration");
+  json.raw(", ").key("seconds").number(motion.seconds, "motion.seconds");
+  json.raw(",\n    ").key("transitions").raw("[");
+  for (std::size_t i = 0; i < motion.transitions.size(); ++i) {
+    const Transition& t = motion.transitions[i];
+    const std::string name = "motion.transitions[" + std::to_string(i) + "]";
+    json.raw(i == 0 ? "\n     {" : ",\n     {");
+    json.key("from").integer(t.fromNode);
+    json.raw(", ").key("to").integer(t.toNode);
+    json.raw(", ").key("ok").boolean(t.ok);
+    if (!t.ok) json.raw(", ").key("failure").string(t.failure);
+    if (t.ok) {
+      json.raw(", ").key("proven_clearance").number(t.provenClearance, name + ".proven_clearance");
+      json.raw(", ").key("contact_drift").number(t.contactDrift, name + ".contact_drift");
+    }
+    json.raw(",\n      ").key("samples").raw("[");
+    for (std::size_t k = 0; k < t.samples.size(); ++k) {
+      const MotionSample& s = t.samples[k];
+      const std::string what = name + ".samples[" + std::to_string(k) + "]";
+      if (s.q.size() != robot.model.nq) {
+        throw std::runtime_error(path + ": refusing to write the plan: " + what + ".q has " + std::to_string(s.q.size()) +
+                                 " entries, robot '" + robot.name + "' has nq = " + std::to_string(robot.model.nq));
+      }
+      json.raw(k == 0 ? "\n       {" : ",\n       {");
+      json.key("t").number(s.time, what + ".t");
+      json.raw(", ").key("q").numbers(s.q, what + ".q");
+      json.raw(", ").key("com").numbers(s.centerOfMass, what + ".com");
+      json.raw(", ").key("contacts").raw("[");
+      for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+        const Contact& contact = s.contacts[c];
+        if (contact.robotSurface < 0 || contact.robotSurface >= static_cast<int>(robot.surfaces.size()) ||
+            contact.environmentSurface < 0 ||
+            contact.environmentSurface >= static_cast<int>(environment.surfaces().size())) {
+          throw std::runtime_error(path + ": refusing to write the plan: " + what + " holds a contact on no surface");
+        }
+        json.raw(c == 0 ? "{" : ", {");
+        json.key("robot_surface").string(robot.surfaces[contact.robotSurface].name);
+        json.raw(", ").key("environment_surface").string(environment.surfaces()[contact.environmentSurface].name);
+        json.raw(", ").key("loaded").boolean(contact.loaded);
+        json.raw(", ").key("clearance").number(contact.clearance, what + ".contacts.clearance");
+        json.raw("}");
+      }
+      json.raw("]}");
+    }
+    json.raw("]}");
+  }
+  json.raw("]\n  }");
+}
+
 void writeEnvironment(Json& json, const Environment& environment) {
   json.raw("{\n    ").key("objects").raw("[");
   for (std::size_t i = 0; i < environment.objects().size(); ++i) {
@@ -277,6 +332,10 @@ std::string planText(const Plan& plan, const Scenario& scenario, const std::stri
       json.raw("}");
     }
     json.raw("]");
+  }
+  if (!plan.motion.transitions.empty()) {
+    json.raw(",\n  ").key("motion");
+    writeMotion(json, plan.motion, scenario, path);
   }
   json.raw(",\n  ").key("environment");
   writeEnvironment(json, scenario.scene.environment);

@@ -86,12 +86,13 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     for (const Vector2& vertex : rs.polygon) {
       const Vector3 world = placed.act(Vector3(vertex.x(), vertex.y(), 0.0));
       const Vector3 local = es.worldFromSurface.actInverse(world);
-      raise(v, v.contact, std::abs(local.z()), name + ": vertex off the plane");
+      raise(v, v.contact, std::abs(local.z() - c.clearance),
+            name + (c.clearance > 0.0 ? ": vertex not at its clearance" : ": vertex off the plane"));
       raise(v, v.contact, detail::signedDistanceToConvexPolygon(es.polygon, local.head<2>()),
             name + ": vertex outside the surface");
     }
     if (c.fixed) {
-      raise(v, v.contact, (placed.translation - c.worldFromRobotSurface.translation).norm(), name + ": moved");
+      raise(v, v.contact, (placed.translation - c.heldPlacement().translation).norm(), name + ": moved");
       raise(v, v.contact, kinematics::rotationLog(placed.rotation * c.worldFromRobotSurface.rotation.transpose()).norm(),
             name + ": turned");
     }
@@ -136,6 +137,10 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     const Transform placed = kinematics::frameTransform(model, data, rs.frame);
     for (std::size_t k = 0; k < rs.polygon.size() && k < in.vertexForces[i].size(); ++k) {
       const Vector3& f = in.vertexForces[i][k];
+      if (!c.loaded) {
+        raise(v, v.friction, f.norm() / weight, "contact " + rs.name + ": a force on an unloaded contact");
+        continue;
+      }
       const Vector3 point = placed.act(Vector3(rs.polygon[k].x(), rs.polygon[k].y(), 0.0));
       force += f;
       torque += (point - com).cross(f);

@@ -13,6 +13,9 @@ namespace {
 constexpr double kGravity = 9.81;
 // n_r . n_e <= kAwayFromPole keeps the alignment rows away from their pole n_r = +n_e.
 constexpr double kAwayFromPole = 0.5;
+// A self pair of two bodies held by fixed contacts this close to its margin at the
+// start gets no row (see configure()): its distance cannot change.
+constexpr double kFixedPairSlack = 1e-4;
 // Softness of the box-corner soft minimum (m): at most tau log 8 = 4 mm conservative.
 constexpr double kCornerSoftness = 0.002;
 
@@ -97,7 +100,16 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       message = "contact refers to a surface that does not exist";
       return false;
     }
-    allHorizontal = allHorizontal && isHorizontalUp(environment.surfaces()[c.environmentSurface]);
+    // Unloaded contacts carry no force: they do not decide the stability model.
+    if (c.loaded) allHorizontal = allHorizontal && isHorizontalUp(environment.surfaces()[c.environmentSurface]);
+    if (!c.loaded && !c.fixed) {
+      message = "an unloaded contact must be fixed (held where it is)";
+      return false;
+    }
+    if (!(c.clearance >= 0.0) || !std::isfinite(c.clearance) || (c.clearance > 0.0 && c.loaded)) {
+      message = "a contact's clearance must be finite, >= 0, and 0 unless the contact is unloaded";
+      return false;
+    }
   }
   for (std::size_t i = 0; i < request.contacts.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -107,8 +119,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       }
     }
   }
-  if (request.contacts.empty()) {
-    message = "a posture needs at least one contact to be statically stable";
+  if (std::none_of(request.contacts.begin(), request.contacts.end(), [](const Contact& c) { return c.loaded; })) {
+    message = "a posture needs at least one loaded contact to be statically stable";
     return false;
   }
   supportPolygon_ = settings_.stability == StabilityModel::SupportPolygon ||
@@ -133,9 +145,12 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     layout.surfaceFrame = layout.robot->frame;
     layout.body = model.frames[layout.robot->frame].body;
     layout.fixed = c.fixed;
-    layout.target = c.worldFromRobotSurface;
-    layout.generators = pyramidGenerators(*layout.environment, settings_.frictionPyramidSides, supportPolygon_,
-                                          1.0 - settings_.frictionMargin);
+    layout.target = c.heldPlacement();
+    layout.generators.clear();
+    if (c.loaded) {
+      layout.generators = pyramidGenerators(*layout.environment, settings_.frictionPyramidSides, supportPolygon_,
+                                            1.0 - settings_.frictionMargin);
+    }
     layout.firstForce = nv_ + forceCount_;
     forceCount_ += static_cast<int>(layout.robot->polygon.size() * layout.generators.size());
     // Edges of the environment polygon; one farther inside than the reach distance
@@ -229,9 +244,28 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
   pairRow_.assign(pairs.size(), -1);
   cornerPairs_.clear();
   collisionRow_ = inequalities;
+  // Bodies whose pose a fixed contact holds: a self pair of two of them has a distance
+  // the equalities fix. Its row is redundant while the pair is clear of the margin, and
+  // impossible to satisfy (no step may move it) when it sits at the margin, as two
+  // feet set down side by side can: then it gets no row (the re-check still measures
+  // it, against the margin).
+  auto heldByAFixedContact = [&](Index body) {
+    return std::any_of(contacts_.begin(), contacts_.end(),
+                       [&](const ContactLayout& c) { return c.fixed && c.body == body; });
+  };
+  auto atTheMargin = [&](const collision::RobotShape& a, const collision::RobotShape& b, double margin) {
+    collision::DistanceResult distance;
+    collision::computeDistance(a.shape, data_.worldFromBody[a.body] * a.bodyFromShape, b.shape,
+                               data_.worldFromBody[b.body] * b.bodyFromShape, distance);
+    return distance.distance < margin + kFixedPairSlack;
+  };
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     const collision::CollisionPair& pair = pairs[p];
     const collision::RobotShape& a = robotShapes[pair.shapeA];
+    if (!pair.environment && heldByAFixedContact(a.body) && heldByAFixedContact(robotShapes[pair.shapeB].body) &&
+        atTheMargin(a, robotShapes[pair.shapeB], pairMargin_[p])) {
+      continue;
+    }
     if (!pair.environment && std::isfinite(reachDistance_)) {
       const collision::RobotShape& b = robotShapes[pair.shapeB];
       const auto placeB = [&](const kinematics::Data& d) { return d.worldFromBody[b.body] * b.bodyFromShape; };

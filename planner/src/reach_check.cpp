@@ -24,7 +24,7 @@ Region regionOf(const Scene& scene, const Contact& c) {
   Region r;
   if (c.fixed) {
     r.point = true;
-    r.centre = c.worldFromRobotSurface.act(Vector3(robotSurface.centre.x(), robotSurface.centre.y(), 0.0));
+    r.centre = c.heldPlacement().act(Vector3(robotSurface.centre.x(), robotSurface.centre.y(), 0.0));
     return r;
   }
   const EnvironmentSurface& s = scene.environment.surfaces()[c.environmentSurface];

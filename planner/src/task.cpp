@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "stance/kinematics/forward_kinematics.hpp"
+#include "stance/kinematics/jacobians.hpp"
 #include "stereographic.hpp"
 
 namespace stance::planner {
@@ -112,6 +114,42 @@ Index frameOrThrow(const Robot& robot, const std::string& name) {
 }
 
 }  // namespace
+
+// h_k = height - z(p_k) <= 0 for each vertex p_k of the surface's polygon.
+class SurfaceAbove final : public Task {
+ public:
+  SurfaceAbove(const RobotSurface& surface, Index body, double height)
+      : surface_(surface), body_(body), height_(height) {}
+  std::string name() const override { return "keep '" + surface_.name + "' above " + std::to_string(height_) + " m"; }
+  int equalityCount() const override { return 0; }
+  int inequalityCount() const override { return static_cast<int>(surface_.polygon.size()); }
+
+  void evaluate(const kinematics::Model& model, const kinematics::Data& data, const TaskContext&,
+                Eigen::Ref<Eigen::VectorXd>, Eigen::Ref<RowMatrix>, Eigen::Ref<Eigen::VectorXd> h,
+                Eigen::Ref<RowMatrix> hRows) const override {
+    const Transform surface = kinematics::frameTransform(model, data, surface_.frame);
+    for (std::size_t k = 0; k < surface_.polygon.size(); ++k) {
+      const Vector3 p = surface.act(Vector3(surface_.polygon[k].x(), surface_.polygon[k].y(), 0.0));
+      const auto row = static_cast<Eigen::Index>(k);
+      h[row] = height_ - p.z();
+      hRows.row(row).setZero();
+      kinematics::addPointJacobianProjection(model, data, body_, p, Vector3::UnitZ(), -1.0, hRows.row(row));
+    }
+  }
+
+ private:
+  RobotSurface surface_;
+  Index body_;
+  double height_;
+};
+
+std::shared_ptr<Task> makeSurfaceAboveTask(const Robot& robot, int robotSurface, double height) {
+  if (robotSurface < 0 || robotSurface >= static_cast<int>(robot.surfaces.size())) {
+    throw std::invalid_argument("robot '" + robot.name + "' has no contact surface " + std::to_string(robotSurface));
+  }
+  const RobotSurface& surface = robot.surfaces[static_cast<std::size_t>(robotSurface)];
+  return std::make_shared<SurfaceAbove>(surface, robot.model.frames[surface.frame].body, height);
+}
 
 std::shared_ptr<Task> makeKeepAxisVerticalTask(const Robot& robot, const std::string& toolName,
                                                double minimumUpComponent) {

@@ -39,6 +39,7 @@ TEST_P(PostureJacobianTest, RowsMatchFiniteDifferences) {
   request.tasks.push_back(makeKeepAxisVerticalTask(hrp2c(), "glass"));
   request.tasks.push_back(makeGazeAtPointTask(hrp2c(), "gaze", Vector3(1.0, 0.2, 0.5), 0.5));
   request.tasks.push_back(makeLookAtNewContactTask(hrp2c(), "gaze", 0.6));
+  request.tasks.push_back(makeSurfaceAboveTask(hrp2c(), hrp2c().surfaceIndex("r_palm"), 0.3));
   // One fixed contact where the start places it, to cover those rows too.
   {
     kinematics::Data data(hrp2c().model);

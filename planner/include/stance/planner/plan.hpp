@@ -54,11 +54,46 @@ struct PlanStatistics {
   bool bodyFields = true;
 };
 
+struct MotionSample {
+  double time = 0.0;      // s from the start of the plan
+  Eigen::VectorXd q;
+  ContactSet contacts;    // held here: loaded ones carry the robot, unloaded ones hover or touch
+  std::vector<std::vector<Vector3>> vertexForces;  // per contact per vertex (N)
+  Eigen::VectorXd torques;  // static joint torques (nv)
+  Vector3 centerOfMass = Vector3::Zero();
+  // A travelling robot surface whose polygon is kept above a height here (-1: none),
+  // and that height (m).
+  int swingSurface = -1;
+  double swingFloor = 0.0;
+};
+
+struct Transition {
+  int fromNode = 0, toNode = 0;     // indices into Plan::nodes
+  bool ok = false;
+  std::string failure;              // why not, when !ok
+  std::vector<MotionSample> samples;  // the first is the from-node's witness, the last the to-node's
+  // Bounds measured on the path between samples: the least clearance proven for any
+  // collision pair (m, against its margin-free distance), and the largest drift of a
+  // held contact's reference point off its place along the interpolation (m).
+  double provenClearance = 0.0;
+  double contactDrift = 0.0;
+  int waypointSolves = 0;
+};
+
+// The motion between the nodes of a plan (motion.hpp makes it).
+struct Motion {
+  std::vector<Transition> transitions;
+  bool complete = false;  // every transition ok
+  double duration = 0.0;  // s
+  double seconds = 0.0;   // wall time spent computing it
+};
+
 struct Plan {
   std::string scenario;
   std::vector<PlanNode> nodes;  // from the start to the goal
   PlanStatistics statistics;
   std::vector<ExploredNode> exploration;  // when PlannerSettings::recordExploration
+  Motion motion;  // no transitions: not computed
 };
 
 // Writes the plan as JSON (schema: docs/plan-schema.md): whole or not at all (a

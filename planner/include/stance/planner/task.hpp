@@ -53,4 +53,8 @@ std::shared_ptr<Task> makeGazeAtPointTask(const Robot& robot, const std::string&
 std::shared_ptr<Task> makeLookAtNewContactTask(const Robot& robot, const std::string& gazeFrame,
                                                double halfAngle);
 
+// Keeps every vertex of a robot surface's polygon at least `height` above the world
+// plane z = 0 (m): a swinging foot or hand kept up, and level enough, over an edge.
+std::shared_ptr<Task> makeSurfaceAboveTask(const Robot& robot, int robotSurface, double height);
+
 }  // namespace stance::planner

@@ -1,0 +1,50 @@
+#pragma once
+// The motion between stances: for each pair of consecutive plan nodes, a quasi-static
+// whole-body trajectory that a position-controlled robot can follow.
+//
+// Contacts both nodes share stay where they are for the whole transition. A contact
+// that is added travels to a point `clearance` above its new place, comes down along
+// the surface normal with the robot balanced on the contacts it already had, and only
+// then takes weight (the robot shifts its CoM with every contact held). A contact
+// that is removed first gives its weight up (every contact held), then lifts off along
+// the normal by `clearance` and travels to where the next node has it. Each phase is
+// a string of waypoints, each a posture-generator solve warm-started from the last
+// and drawn to the phase's straight line in configuration space, so every waypoint
+// keeps the held contacts, robust balance (the scenario's margins) on the contacts
+// that carry the robot, the joint and torque limits and the collision margins.
+//
+// Between consecutive waypoints the robot follows the straight line in configuration
+// space. No point of the robot moves farther along it than a bound from the joint
+// motions and link lengths (swept_clearance.hpp); every collision pair is proven at
+// least half its collision margin apart on every segment from its distances at the
+// ends and that bound, subdividing where needed, and where it cannot be a solved
+// waypoint is inserted: nothing passes through an obstacle between samples. Timing:
+// each segment lasts long enough for every joint to stay within `speedFraction` of its
+// URDF velocity limit and every collision shape's centre below `maxPointSpeed`.
+//
+// A transition that cannot be made (a waypoint without a solution, a segment that
+// cannot be proven clear) is reported with its reason; the plan's motion is then
+// incomplete and says which transition failed.
+#include <string>
+#include <vector>
+
+#include "stance/planner/plan.hpp"
+#include "stance/planner/scenario.hpp"
+
+namespace stance::planner {
+
+// The motion's data (MotionSample, Transition, Motion) are in plan.hpp.
+struct MotionSettings {
+  double clearance = 0.03;      // lift-off and landing height along the normal (m)
+  double waypointStep = 0.05;   // bound on any point's motion between solved waypoints (m)
+  double speedFraction = 0.5;   // of each joint's URDF velocity limit
+  double maxPointSpeed = 0.2;   // m/s, any point of the robot (quasi-static)
+  int maxSubdivisions = 12;     // bisections of a segment when proving it clear
+  int threads = 0;              // transitions in parallel; 0: every core
+  // "" when usable, else what is wrong, naming the field.
+  std::string validate() const;
+};
+
+Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings = {});
+
+}  // namespace stance::planner

@@ -1,0 +1,417 @@
+#include "stance/planner/motion.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+#include "job_queue.hpp"
+#include "stance/kinematics/kinematics.hpp"
+#include "stance/planner/posture_check.hpp"
+#include "stance/planner/posture_generator.hpp"
+#include "swept_clearance.hpp"
+#include "worker_pool.hpp"
+
+namespace stance::planner {
+
+std::string MotionSettings::validate() const {
+  if (!(clearance > 0.0) || !std::isfinite(clearance)) return "motion.clearance must be a finite number > 0 (m)";
+  if (!(waypointStep > 0.0) || !std::isfinite(waypointStep)) return "motion.waypoint_step must be a finite number > 0 (m)";
+  if (!(speedFraction > 0.0 && speedFraction <= 1.0)) return "motion.speed_fraction must lie in (0, 1]";
+  if (!(maxPointSpeed > 0.0) || !std::isfinite(maxPointSpeed)) return "motion.max_point_speed must be a finite number > 0 (m/s)";
+  if (maxSubdivisions < 0) return "motion.max_subdivisions must be >= 0";
+  if (threads < 0) return "motion.threads must be >= 0 (0: every core)";
+  return "";
+}
+
+namespace {
+
+// A contact held at its placement: loaded (carrying the robot) or not, at a clearance.
+Contact held(const Contact& c, bool loaded, double clearance = 0.0) {
+  Contact out = c;
+  out.fixed = true;
+  out.loaded = loaded;
+  out.clearance = clearance;
+  return out;
+}
+
+ContactSet allHeld(const ContactSet& set) {
+  ContactSet out;
+  for (const Contact& c : set) out.push_back(held(c, true));
+  return out;
+}
+
+// One phase: from `from` to `end.q` with the contacts `contactsAt(s)` (s in [0, 1])
+// held; `end` is its last sample, a key posture (or the next node) already solved.
+struct Phase {
+  Eigen::VectorXd from;
+  std::function<ContactSet(double)> contactsAt;
+  MotionSample end;
+  // A travel phase's moving robot surface (-1: none): its polygon rises to the clearance
+  // above the higher of its two end heights in the first quarter and stays there until
+  // the last quarter, so that a foot climbing a step goes up before it goes over.
+  int movingSurface = -1;
+};
+
+constexpr double kSwingShare = 0.25;
+
+MotionSample sampleOf(const Eigen::VectorXd& q, const ContactSet& contacts,
+                      const std::vector<std::vector<Vector3>>& forces, const Eigen::VectorXd& torques) {
+  MotionSample s;
+  s.q = q;
+  s.contacts = contacts;
+  s.vertexForces = forces;
+  s.torques = torques;
+  return s;
+}
+
+// Makes the motion of one transition with one generator.
+class TransitionMaker {
+ public:
+  TransitionMaker(const Scenario& scenario, const MotionSettings& settings, PostureGenerator& generator,
+                  const detail::SweptClearance& swept)
+      : scenario_(scenario), settings_(settings), generator_(generator), swept_(swept) {}
+
+  Transition make(const Plan& plan, int index) {
+    const PlanNode& from = plan.nodes[static_cast<std::size_t>(index)];
+    const PlanNode& to = plan.nodes[static_cast<std::size_t>(index) + 1];
+    Transition t;
+    t.fromNode = index;
+    t.toNode = index + 1;
+    t.provenClearance = std::numeric_limits<double>::infinity();
+    t.samples.push_back(sampleOf(from.q, allHeld(from.contacts), from.vertexForces, from.torques));
+    const MotionSample last = sampleOf(to.q, allHeld(to.contacts), to.vertexForces, to.torques);
+
+    std::vector<Phase> phases;
+    const double h = settings_.clearance;
+    if (to.contacts.size() > from.contacts.size()) {
+      // Added: travel above the new place, come down on the old contacts, take weight.
+      const Contact added = newcomer(to.contacts, from.contacts);
+      const ContactSet old = allHeld(from.contacts);
+      auto with = [=](double clearance) {
+        ContactSet set = old;
+        set.push_back(held(added, false, clearance));
+        return set;
+      };
+      MotionSample touch, above;
+      if (!solveKey(with(0.0), to.q, from.q, t, "touching down", touch)) return t;
+      if (!solveKey(with(h), touch.q, from.q, t, "above the new contact", above)) return t;
+      phases.push_back({from.q, [old](double) { return old; }, above, added.robotSurface});
+      phases.push_back({above.q, [with, h](double s) { return with(h * (1.0 - s)); }, touch});
+      const ContactSet all = allHeld(to.contacts);
+      phases.push_back({touch.q, [all](double) { return all; }, last});
+    } else {
+      // Removed: give the weight up with every contact held, lift off, travel.
+      const Contact removed = newcomer(from.contacts, to.contacts);
+      const ContactSet kept = allHeld(to.contacts);
+      auto with = [=](double clearance) {
+        ContactSet set = kept;
+        set.push_back(held(removed, false, clearance));
+        return set;
+      };
+      MotionSample release, lifted;
+      if (!solveKey(with(0.0), from.q, to.q, t, "with the weight off the contact", release)) return t;
+      if (!solveKey(with(h), release.q, to.q, t, "lifted off", lifted)) return t;
+      const ContactSet all = allHeld(from.contacts);
+      phases.push_back({from.q, [all](double) { return all; }, release});
+      phases.push_back({release.q, [with, h](double s) { return with(h * s); }, lifted});
+      phases.push_back({lifted.q, [kept](double) { return kept; }, last, removed.robotSurface});
+    }
+    for (const Phase& phase : phases) {
+      if (!follow(phase, t)) return t;
+    }
+    t.ok = prove(t);
+    return t;
+  }
+
+ private:
+  // The contact of `bigger` whose surfaces are not in `smaller`.
+  static Contact newcomer(const ContactSet& bigger, const ContactSet& smaller) {
+    for (const Contact& c : bigger) {
+      if (std::none_of(smaller.begin(), smaller.end(), [&](const Contact& d) { return c.sameSurfaces(d); })) return c;
+    }
+    throw std::logic_error("planMotion: consecutive nodes that do not differ by one contact");
+  }
+
+  const PostureResult* solve(const ContactSet& contacts, const Eigen::VectorXd& start,
+                             const Eigen::VectorXd& reference, Transition& t,
+                             const std::shared_ptr<const Task>& extra = nullptr) {
+    PostureRequest request;
+    request.contacts = contacts;
+    request.tasks = scenario_.tasks;
+    if (extra) request.tasks.push_back(extra);
+    request.start = start;
+    request.reference = reference;
+    ++t.waypointSolves;
+    const PostureResult& r = generator_.generate(request);
+    return r.status == PostureStatus::Solved ? &r : nullptr;
+  }
+
+  // A key posture of the transition near `near` (from there, else from `other`), as a
+  // sample.
+  bool solveKey(const ContactSet& contacts, const Eigen::VectorXd& near, const Eigen::VectorXd& other, Transition& t,
+                const char* what, MotionSample& out) {
+    const PostureResult* r = solve(contacts, near, near, t);
+    if (!r) r = solve(contacts, other, near, t);
+    if (!r) {
+      t.failure = std::string("no posture ") + what + ": " + generator_.result().message;
+      return false;
+    }
+    out = sampleOf(r->q, contacts, r->vertexForces, r->torques);
+    return true;
+  }
+
+  // Waypoints along a phase, then its end.
+  bool follow(const Phase& phase, Transition& t) {
+    const kinematics::Model& model = scenario_.robot->model;
+    const int steps = std::max(1, static_cast<int>(std::ceil(swept_.maxTravel(phase.from, phase.end.q) /
+                                                             settings_.waypointStep)));
+    Eigen::VectorXd reference(model.nq);
+    // The swing's height floor (see Phase::movingSurface), 1 mm under the ends' heights.
+    std::function<double(double)> floorAt = [](double) { return -std::numeric_limits<double>::infinity(); };
+    if (phase.movingSurface >= 0) {
+      const double from = lowestVertex(phase.from, phase.movingSurface);
+      const double to = lowestVertex(phase.end.q, phase.movingSurface);
+      const double top = std::max(from, to) + settings_.clearance;
+      floorAt = [=](double s) {
+        const double rise = from + (top - from) * std::min(1.0, s / kSwingShare);
+        const double fall = to + (top - to) * std::min(1.0, (1.0 - s) / kSwingShare);
+        return std::min(rise, fall) - 1e-3;
+      };
+    }
+    double reached = 0.0;  // phase parameter of the last sample
+    for (int k = 1; k < steps; ++k) {
+      const double target = static_cast<double>(k) / steps;
+      // A waypoint the solver cannot reach from the last one is approached in halves
+      // (a limb pushed round an obstacle moves off the straight line).
+      for (int halvings = 0;; ++halvings) {
+        const double s = reached + (target - reached) / (1 << halvings);
+        kinematics::interpolate(model, phase.from, phase.end.q, s, reference);
+        const ContactSet contacts = phase.contactsAt(s);
+        if (const PostureResult* r = solve(contacts, t.samples.back().q, reference, t,
+                                           swingTask(phase.movingSurface, floorAt(s)))) {
+          t.samples.push_back(sampleOf(r->q, contacts, r->vertexForces, r->torques));
+          t.samples.back().swingSurface = phase.movingSurface;
+          t.samples.back().swingFloor = floorAt(s);
+          reached = s;
+          if (s == target) break;
+          halvings = -1;  // from the new sample, aim at the target again
+          continue;
+        }
+        if (halvings == kMaxHalvings) {
+          t.failure = "no waypoint at " + std::to_string(s) + " of a phase: " + generator_.result().message;
+          return false;
+        }
+      }
+    }
+    t.samples.push_back(phase.end);
+    return true;
+  }
+
+  std::shared_ptr<const Task> swingTask(int surface, double floor) const {
+    if (surface < 0) return nullptr;
+    return makeSurfaceAboveTask(*scenario_.robot, surface, floor);
+  }
+
+  // Height of the lowest vertex of a robot surface's polygon at q.
+  double lowestVertex(const Eigen::VectorXd& q, int surface) const {
+    const kinematics::Model& model = scenario_.robot->model;
+    const RobotSurface& rs = scenario_.robot->surfaces[static_cast<std::size_t>(surface)];
+    kinematics::Data data(model);
+    kinematics::forwardKinematics(model, data, q);
+    const Transform placed = kinematics::frameTransform(model, data, rs.frame);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Vector2& v : rs.polygon) lowest = std::min(lowest, placed.act(Vector3(v.x(), v.y(), 0.0)).z());
+    return lowest;
+  }
+
+  static constexpr int kMaxHalvings = 3;
+  static constexpr int kMaxInsertions = 64;  // solved waypoints added where a segment is not proven clear
+
+  // A solved waypoint between samples k and k + 1 (the midpoint's reference, the
+  // contacts both hold), inserted after k; false when there is none.
+  bool insertBetween(Transition& t, std::size_t k) {
+    const kinematics::Model& model = scenario_.robot->model;
+    const MotionSample& a = t.samples[k];
+    const MotionSample& b = t.samples[k + 1];
+    ContactSet contacts;
+    for (const Contact& c : a.contacts) {
+      for (const Contact& d : b.contacts) {
+        if (!c.sameSurfaces(d)) continue;
+        Contact between = c;
+        between.loaded = c.loaded && d.loaded;
+        between.clearance = between.loaded ? 0.0 : 0.5 * (c.clearance + d.clearance);
+        contacts.push_back(between);
+      }
+    }
+    // Within a swing, the lower of the two floors.
+    int swing = -1;
+    double floor = std::numeric_limits<double>::infinity();
+    for (const MotionSample* s : {&a, &b}) {
+      if (s->swingSurface < 0) continue;
+      swing = s->swingSurface;
+      floor = std::min(floor, s->swingFloor);
+    }
+    Eigen::VectorXd reference(model.nq);
+    kinematics::interpolate(model, a.q, b.q, 0.5, reference);
+    const PostureResult* r = solve(contacts, a.q, reference, t, swingTask(swing, floor));
+    if (!r) return false;
+    MotionSample sample = sampleOf(r->q, contacts, r->vertexForces, r->torques);
+    sample.swingSurface = swing;
+    sample.swingFloor = swing >= 0 ? floor : 0.0;
+    t.samples.insert(t.samples.begin() + static_cast<std::ptrdiff_t>(k) + 1, std::move(sample));
+    return true;
+  }
+
+  // Every segment proven clear (solved waypoints inserted where it is not); the
+  // contact drift between samples measured.
+  bool prove(Transition& t) {
+    const kinematics::Model& model = scenario_.robot->model;
+    const Robot& robot = *scenario_.robot;
+    kinematics::Data data(model);
+    Eigen::VectorXd mid(model.nq);
+    int insertions = 0;
+    for (std::size_t k = 0; k + 1 < t.samples.size(); ++k) {
+      std::vector<std::pair<Index, int>> resting;  // bodies on contacts both ends hold
+      for (const Contact& c : t.samples[k].contacts) {
+        for (const Contact& d : t.samples[k + 1].contacts) {
+          if (!c.sameSurfaces(d)) continue;
+          resting.emplace_back(model.frames[robot.surfaces[c.robotSurface].frame].body,
+                               scenario_.scene.environment.surfaces()[c.environmentSurface].object);
+        }
+      }
+      const detail::SweptClearance::Proof proof =
+          swept_.provenClearance(t.samples[k].q, t.samples[k + 1].q, resting, settings_.maxSubdivisions);
+      if (!proof.proven && insertions < kMaxInsertions && insertBetween(t, k)) {
+        ++insertions;
+        --k;  // check the first half now (unsigned wrap-around, undone by ++k)
+        continue;
+      }
+      t.provenClearance = std::min(t.provenClearance, proof.clearance);
+      if (!proof.proven) {
+        t.failure = "segment " + std::to_string(k) + " of " + std::to_string(t.samples.size() - 1) +
+                    " could not be proven clear by half the collision margin: " + swept_.pairName(proof.worstPair) +
+                    " (proven " + std::to_string(proof.clearance) + " m)";
+        return false;
+      }
+      // How far a held contact drifts off its place midway along the segment.
+      const MotionSample& a = t.samples[k];
+      const MotionSample& b = t.samples[k + 1];
+      kinematics::interpolate(model, a.q, b.q, 0.5, mid);
+      kinematics::forwardKinematics(model, data, mid);
+      for (const Contact& c : a.contacts) {
+        for (const Contact& d : b.contacts) {
+          if (!c.sameSurfaces(d)) continue;
+          const RobotSurface& rs = robot.surfaces[c.robotSurface];
+          Contact between = c;
+          between.clearance = 0.5 * (c.clearance + d.clearance);
+          const Vector3 centre(rs.centre.x(), rs.centre.y(), 0.0);
+          const double drift = (kinematics::frameTransform(model, data, rs.frame).act(centre) -
+                                between.heldPlacement().act(centre)).norm();
+          t.contactDrift = std::max(t.contactDrift, drift);
+        }
+      }
+    }
+    return true;
+  }
+
+  const Scenario& scenario_;
+  const MotionSettings& settings_;
+  PostureGenerator& generator_;
+  const detail::SweptClearance& swept_;
+};
+
+// How far the farthest-moving collision shape's centre moves from qa to qb (a point's
+// actual travel, for timing; the swept bound is for proofs and several times larger).
+double largestShapeMotion(const Scenario& scenario, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) {
+  const kinematics::Model& model = scenario.robot->model;
+  kinematics::Data a(model), b(model);
+  kinematics::forwardKinematics(model, a, qa);
+  kinematics::forwardKinematics(model, b, qb);
+  double largest = 0.0;
+  for (const collision::RobotShape& s : scenario.scene.collision.robotShapes()) {
+    const Vector3 centre = s.bodyFromShape.act(s.shape.centre());
+    largest = std::max(largest, (a.worldFromBody[s.body].act(centre) - b.worldFromBody[s.body].act(centre)).norm());
+  }
+  return largest;
+}
+
+// Durations: every joint within its share of the velocity limit, every shape's centre
+// below the speed limit.
+void time(const Scenario& scenario, const MotionSettings& settings, Motion& motion) {
+  const kinematics::Model& model = scenario.robot->model;
+  kinematics::Data data(model);
+  Eigen::VectorXd dv(model.nv);
+  double clock = 0.0;
+  for (Transition& t : motion.transitions) {
+    for (std::size_t k = 0; k < t.samples.size(); ++k) {
+      MotionSample& s = t.samples[k];
+      if (k > 0) {
+        const Eigen::VectorXd& before = t.samples[k - 1].q;
+        kinematics::difference(model, before, s.q, dv);
+        double seconds = largestShapeMotion(scenario, before, s.q) / settings.maxPointSpeed;
+        for (Index b = 1; b < model.bodyCount(); ++b) {
+          const double limit = model.velocityLimit[model.vIndex[b]];
+          if (std::isfinite(limit) && limit > 0.0) {
+            seconds = std::max(seconds, std::abs(dv[model.vIndex[b]]) / (settings.speedFraction * limit));
+          }
+        }
+        clock += seconds;
+      }
+      s.time = clock;
+      kinematics::forwardKinematics(model, data, s.q);
+      s.centerOfMass = kinematics::centerOfMass(model, data);
+    }
+  }
+  motion.duration = clock;
+}
+
+}  // namespace
+
+Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings) {
+  if (const std::string wrong = settings.validate(); !wrong.empty()) throw std::invalid_argument(wrong);
+  const auto begin = std::chrono::steady_clock::now();
+  Motion motion;
+  const int count = std::max(0, static_cast<int>(plan.nodes.size()) - 1);
+  motion.transitions.resize(static_cast<std::size_t>(count));
+  const detail::SweptClearance swept(scenario.scene, scenario.posture.environmentMargin, scenario.posture.selfMargin);
+  if (count > 0) {
+    const int workers = std::min(detail::threadCount(settings.threads), count);
+    std::vector<PostureGenerator> generators;
+    generators.reserve(static_cast<std::size_t>(workers));  // never moved
+    // The scenario's posture model, with the general solver effort: a waypoint is a
+    // local solve, but one that must push a limb round an obstacle may need more
+    // iterations than the planner grants a son.
+    PostureSettings posture = scenario.posture;
+    posture.solver.maxIterations = PostureSettings{}.solver.maxIterations;
+    posture.iterationBudget = PostureSettings{}.iterationBudget;
+    for (int w = 0; w < workers; ++w) generators.emplace_back(scenario.scene, posture);
+    detail::JobQueue queue(workers);
+    std::vector<int> tickets;
+    for (int i = 0; i < count; ++i) {
+      tickets.push_back(queue.submit(
+          [&, i](int worker) {
+            TransitionMaker maker(scenario, settings, generators[static_cast<std::size_t>(worker)], swept);
+            try {
+              motion.transitions[static_cast<std::size_t>(i)] = maker.make(plan, i);
+            } catch (const std::exception& e) {
+              Transition& t = motion.transitions[static_cast<std::size_t>(i)];
+              t = Transition{};
+              t.fromNode = i;
+              t.toNode = i + 1;
+              t.failure = e.what();
+            }
+          },
+          false));
+    }
+    queue.wait(tickets, nullptr);
+  }
+  motion.complete = std::all_of(motion.transitions.begin(), motion.transitions.end(),
+                                [](const Transition& t) { return t.ok; });
+  time(scenario, settings, motion);
+  motion.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return motion;
+}
+
+}  // namespace stance::planner
