@@ -83,6 +83,11 @@ class TransitionMaker {
     t.samples.push_back(sampleOf(from.q, allHeld(from.contacts), from.vertexForces, from.torques));
     const MotionSample last = sampleOf(to.q, allHeld(to.contacts), to.vertexForces, to.torques);
 
+    if (!differByOneContact(from.contacts, to.contacts)) {
+      t.failure = "nodes " + std::to_string(index) + " and " + std::to_string(index + 1) +
+                  " do not differ by exactly one contact (the others kept where they are)";
+      return t;
+    }
     std::vector<Phase> phases;
     const double h = settings_.clearance;
     if (to.contacts.size() > from.contacts.size()) {
@@ -126,6 +131,22 @@ class TransitionMaker {
   }
 
  private:
+  // Consecutive nodes of a plan: one contact more or less, the others in place (to the
+  // planner's re-check tolerance).
+  static bool differByOneContact(const ContactSet& a, const ContactSet& b) {
+    const ContactSet& bigger = a.size() > b.size() ? a : b;
+    const ContactSet& smaller = a.size() > b.size() ? b : a;
+    if (bigger.size() != smaller.size() + 1) return false;
+    for (const Contact& c : smaller) {
+      const bool kept = std::any_of(bigger.begin(), bigger.end(), [&](const Contact& d) {
+        return c.sameSurfaces(d) &&
+               (c.worldFromRobotSurface.translation - d.worldFromRobotSurface.translation).norm() <= 1e-5;
+      });
+      if (!kept) return false;
+    }
+    return true;
+  }
+
   // The contact of `bigger` whose surfaces are not in `smaller`.
   static Contact newcomer(const ContactSet& bigger, const ContactSet& smaller) {
     for (const Contact& c : bigger) {

@@ -23,4 +23,5 @@ stance_add_test(planner_tests LABEL planner
     posture_batch_test.cpp
     son_candidates_test.cpp
     nodes_by_surfaces_test.cpp
+    motion_test.cpp
   DEPS stance::planner)
