@@ -24,6 +24,7 @@ stance_add_module(planner
     src/scenario_loader.cpp
     src/atomic_file.cpp
     src/plan_writer.cpp
+    src/transition_posture.cpp
     src/swept_clearance.cpp
     src/motion.cpp
   PUBLIC_DEPS stance::kinematics stance::collision stance::sqp Threads::Threads

@@ -126,7 +126,10 @@ int reproduce(const std::vector<std::string>& args) {
     for (const bool paperModel : {true, false}) {
       planner::Scenario scenario = planner::loadScenario(directory + e.scenario);
       scenario.potential.useBodyFields = e.bodyFields;
-      if (paperModel) scenario.posture.withPaperModel();
+      if (paperModel) {
+        scenario.posture.withPaperModel();
+        scenario.planner.checkTransitions = false;
+      }
       char model[128];
       if (paperModel) {
         std::snprintf(model, sizeof model, "paper's (equilibrium)");

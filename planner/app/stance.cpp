@@ -60,10 +60,12 @@ void printProgress(const PlannerProgress& p) {
 
 void printSummary(const Plan& plan) {
   const PlanStatistics& s = plan.statistics;
-  std::fprintf(stderr, "\n%s: %s after %d nodes (%d posture generations, %d solved, %d discarded as too close, %d known duplicates skipped), "
+  std::fprintf(stderr, "\n%s: %s after %d nodes (%d posture generations, %d solved, %d refused for want of a transition, "
+                       "%d discarded as too close, %d known duplicates skipped), "
                        "tree %d, %.2f s on %d thread%s; plan of %zu nodes\n",
                plan.scenario.c_str(), s.stopReason.c_str(), s.nodesGenerated, s.postureGenerations, s.postureSuccesses,
-               s.discardedTooClose, s.duplicatesSkipped, s.treeSize, s.seconds, s.threads, s.threads == 1 ? "" : "s", plan.nodes.size());
+               s.transitionsRefused, s.discardedTooClose, s.duplicatesSkipped, s.treeSize, s.seconds, s.threads,
+               s.threads == 1 ? "" : "s", plan.nodes.size());
 }
 
 void printMotionSummary(const Motion& motion) {

@@ -18,6 +18,7 @@
 #include "job_queue.hpp"
 #include "nodes_by_surfaces.hpp"
 #include "son_candidates.hpp"
+#include "transition_posture.hpp"
 #include "worker_pool.hpp"
 
 namespace stance::planner {
@@ -132,6 +133,7 @@ struct Batch {
   std::vector<PostureRequest> requests;
   std::vector<PostureResult> results;
   std::vector<std::optional<TreeNode>> sons;
+  std::vector<char> refused;  // solved, but no transition posture from the father
   std::vector<int> tickets;
   int knownDuplicates = 0;  // sons not generated: their contact set is a node already
 };
@@ -241,14 +243,30 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
     batch->results.assign(batch->requests.size(), PostureResult{});
     batch->sons.resize(batch->requests.size());
+    batch->refused.assign(batch->requests.size(), 0);
     Batch* b = batch.get();
     for (std::size_t k = 0; k < b->requests.size(); ++k) {
       b->tickets.push_back(queue.submit(
-          [b, k, &generate, &potential](int worker) {
+          [b, k, &generate, &potential, &scenario, &settings](int worker) {
             try {
               b->results[k] = generate(b->requests[k], worker);
-              if (b->results[k].status == PostureStatus::Solved)
-                b->sons[k] = nodeFrom(b->requests[k], b->results[k], potential);
+              if (b->results[k].status != PostureStatus::Solved) return;
+              TreeNode son = nodeFrom(b->requests[k], b->results[k], potential);
+              // The son must be reachable: the contact made (or broken) with the robot
+              // balanced on the contacts of both (transition_posture.hpp).
+              if (settings.checkTransitions) {
+                const PostureResult& transition =
+                    generate(detail::transitionRequest(b->father.contacts, b->father.q, son.contacts, son.q,
+                                                       scenario.tasks, 0.0),
+                             worker);
+                if (transition.status != PostureStatus::Solved) {
+                  b->refused[k] = 1;
+                  b->results[k].status = PostureStatus::Failed;
+                  b->results[k].message = "no transition posture from the father: " + transition.message;
+                  return;
+                }
+              }
+              b->sons[k] = std::move(son);
             } catch (const std::exception& e) {
               b->results[k].status = PostureStatus::Failed;
               b->results[k].message = e.what();
@@ -417,7 +435,8 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
       if (skipped[k]) continue;
       recordOutcome(requests[k].contacts, batch->sons[k].has_value());
-      if (!batch->sons[k]) continue;  // not solved
+      stats.transitionsRefused += batch->refused[k];
+      if (!batch->sons[k]) continue;  // not solved, or not reachable
       ++stats.postureSuccesses;
       TreeNode son = std::move(*batch->sons[k]);
       son.parent = fatherId;

@@ -11,6 +11,7 @@
 #include "stance/planner/posture_check.hpp"
 #include "stance/planner/posture_generator.hpp"
 #include "swept_clearance.hpp"
+#include "transition_posture.hpp"
 #include "worker_pool.hpp"
 
 namespace stance::planner {
@@ -27,18 +28,14 @@ std::string MotionSettings::validate() const {
 
 namespace {
 
-// A contact held at its placement: loaded (carrying the robot) or not, at a clearance.
-Contact held(const Contact& c, bool loaded, double clearance = 0.0) {
-  Contact out = c;
-  out.fixed = true;
-  out.loaded = loaded;
-  out.clearance = clearance;
-  return out;
-}
-
+// Every contact of a node held where it is, carrying the robot.
 ContactSet allHeld(const ContactSet& set) {
-  ContactSet out;
-  for (const Contact& c : set) out.push_back(held(c, true));
+  ContactSet out = set;
+  for (Contact& c : out) {
+    c.fixed = true;
+    c.loaded = true;
+    c.clearance = 0.0;
+  }
   return out;
 }
 
@@ -90,38 +87,32 @@ class TransitionMaker {
     }
     std::vector<Phase> phases;
     const double h = settings_.clearance;
+    // The transition posture's contacts at a clearance: the smaller set loaded, the
+    // moving contact (last) unloaded.
+    auto with = [&](double clearance) {
+      return detail::transitionRequest(from.contacts, from.q, to.contacts, to.q, scenario_.tasks, clearance).contacts;
+    };
+    ContactSet loaded = with(0.0);
+    const int moving = loaded.back().robotSurface;
+    loaded.pop_back();
     if (to.contacts.size() > from.contacts.size()) {
       // Added: travel above the new place, come down on the old contacts, take weight.
-      const Contact added = newcomer(to.contacts, from.contacts);
-      const ContactSet old = allHeld(from.contacts);
-      auto with = [=](double clearance) {
-        ContactSet set = old;
-        set.push_back(held(added, false, clearance));
-        return set;
-      };
       MotionSample touch, above;
       if (!solveKey(with(0.0), to.q, from.q, t, "touching down", touch)) return t;
       if (!solveKey(with(h), touch.q, from.q, t, "above the new contact", above)) return t;
-      phases.push_back({from.q, [old](double) { return old; }, above, added.robotSurface});
+      phases.push_back({from.q, [loaded](double) { return loaded; }, above, moving});
       phases.push_back({above.q, [with, h](double s) { return with(h * (1.0 - s)); }, touch});
       const ContactSet all = allHeld(to.contacts);
       phases.push_back({touch.q, [all](double) { return all; }, last});
     } else {
       // Removed: give the weight up with every contact held, lift off, travel.
-      const Contact removed = newcomer(from.contacts, to.contacts);
-      const ContactSet kept = allHeld(to.contacts);
-      auto with = [=](double clearance) {
-        ContactSet set = kept;
-        set.push_back(held(removed, false, clearance));
-        return set;
-      };
       MotionSample release, lifted;
       if (!solveKey(with(0.0), from.q, to.q, t, "with the weight off the contact", release)) return t;
       if (!solveKey(with(h), release.q, to.q, t, "lifted off", lifted)) return t;
       const ContactSet all = allHeld(from.contacts);
       phases.push_back({from.q, [all](double) { return all; }, release});
       phases.push_back({release.q, [with, h](double s) { return with(h * s); }, lifted});
-      phases.push_back({lifted.q, [kept](double) { return kept; }, last, removed.robotSurface});
+      phases.push_back({lifted.q, [loaded](double) { return loaded; }, last, moving});
     }
     for (const Phase& phase : phases) {
       if (!follow(phase, t)) return t;
@@ -145,14 +136,6 @@ class TransitionMaker {
       if (!kept) return false;
     }
     return true;
-  }
-
-  // The contact of `bigger` whose surfaces are not in `smaller`.
-  static Contact newcomer(const ContactSet& bigger, const ContactSet& smaller) {
-    for (const Contact& c : bigger) {
-      if (std::none_of(smaller.begin(), smaller.end(), [&](const Contact& d) { return c.sameSurfaces(d); })) return c;
-    }
-    throw std::logic_error("planMotion: consecutive nodes that do not differ by one contact");
   }
 
   const PostureResult* solve(const ContactSet& contacts, const Eigen::VectorXd& start,

@@ -491,7 +491,7 @@ class ScenarioReader {
 
   PlannerSettings readLimits(const YAML::Node& node) const {
     requireKeys(node, "limits", {"max_nodes", "max_seconds", "seed", "start_jitter", "threads", "min_node_distance",
-                                 "record_exploration"});
+                                 "record_exploration", "check_transitions"});
     PlannerSettings p;
     if (node["max_nodes"]) p.maxNodes = integerAtLeast(node["max_nodes"], "limits.max_nodes", 1);
     if (node["max_seconds"]) p.maxSeconds = in_.positive(node["max_seconds"], "limits.max_seconds");
@@ -500,6 +500,7 @@ class ScenarioReader {
     if (node["threads"]) p.threads = integerAtLeast(node["threads"], "limits.threads", 0);
     if (node["min_node_distance"]) p.minNodeDistance = nonNegative(node["min_node_distance"], "limits.min_node_distance");
     if (node["record_exploration"]) p.recordExploration = in_.boolean(node["record_exploration"], "limits.record_exploration");
+    if (node["check_transitions"]) p.checkTransitions = in_.boolean(node["check_transitions"], "limits.check_transitions");
     return p;
   }
 

@@ -10,6 +10,7 @@
 #include "stance/planner/balance_margin.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_check.hpp"
+#include "../../planner/src/transition_posture.hpp"
 
 namespace stance::planner {
 namespace {
@@ -104,6 +105,26 @@ TEST(ContactPlanner, ThePaperModelStandsOnOneKneeAtTheEdgeAndTheMarginCheckRefus
   }
   EXPECT_GT(singleKnee, 0);
   EXPECT_GT(refused, singleKnee);
+}
+
+// With transitions checked, a son whose transition posture does not exist is refused
+// (the stairs have two), and every step of the plan has its transition posture.
+TEST(ContactPlanner, CheckedTransitionsRefuseUnreachableSonsAndEveryStepHasOne) {
+  Scenario s = scenario("stairs");
+  s.planner.checkTransitions = true;
+  s.planner.maxSeconds = 1e6;
+  const Plan plan = planContacts(s);
+  verifyPlan(s, plan);
+  if (HasFatalFailure()) return;
+  EXPECT_GT(plan.statistics.transitionsRefused, 0);
+  PostureGenerator generator(s.scene, s.posture);
+  for (std::size_t i = 1; i < plan.nodes.size(); ++i) {
+    const PlanNode& father = plan.nodes[i - 1];
+    const PlanNode& son = plan.nodes[i];
+    const PostureResult& r = generator.generate(
+        detail::transitionRequest(father.contacts, father.q, son.contacts, son.q, s.tasks, 0.0));
+    EXPECT_EQ(r.status, PostureStatus::Solved) << "node " << i << ": " << r.message;
+  }
 }
 
 // Every shipped scenario that plans today, re-verified node by node.

@@ -34,6 +34,9 @@ struct PlanStatistics {
   int nodesGenerated = 0;   // successful posture generations that became tree nodes
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
+  // Sons whose posture was solved but whose transition posture from the father was
+  // not (PlannerSettings::checkTransitions): refused.
+  int transitionsRefused = 0;
   int discardedTooClose = 0;
   // Sons that remove a contact from a set whose remainder is a node already: known
   // to be too close before any generation, so none is run for them.
