@@ -20,4 +20,5 @@ endforeach()
 # The posture generator's benchmark (label `posture`, built with the planner).
 if(TARGET stance_planner)
   add_subdirectory(posture)
+  add_subdirectory(motion)
 endif()

@@ -64,7 +64,39 @@ void CenterOfMassJacobianStance(benchmark::State& state) {
       });
 }
 
+// Static torques of gravity and eight contact forces (two soles' corners), then every
+// joint's gradient row: what the posture generator's torque rows cost per evaluation.
+void StaticTorquesStance(benchmark::State& state) {
+  const BenchSetup& s = benchSetup();
+  kin::Data data(s.model);
+  kin::StaticTorques torques(s.model);
+  Eigen::VectorXd tau(s.model.nv);
+  Eigen::RowVectorXd row(s.model.nv);
+  const kin::Index foot = s.model.frames[s.model.frameIndexOrThrow(kFootFrame)].body;
+  runWithPreparedState(
+      state,
+      [&](int k) {
+        kin::forwardKinematics(s.model, data, s.configurations[k]);
+        kin::computeJointJacobians(s.model, data);
+      },
+      [&] {
+        torques.reset(s.model, data);
+        for (int c = 0; c < 8; ++c) {
+          const kin::Vector3 corner(0.1 * ((c & 1) ? 1 : -1), 0.05 * ((c & 2) ? 1 : -1), -0.1);
+          torques.addForce(foot, data.worldFromBody[foot].act(corner), kin::Vector3(0.0, 0.0, 70.0));
+        }
+        torques.torques(s.model, data, tau);
+        for (kin::Index b = 1; b < s.model.bodyCount(); ++b) {
+          row.setZero();
+          torques.addJointTorqueGradient(s.model, data, b, 1.0, row);
+          benchmark::DoNotOptimize(row.data());
+        }
+        benchmark::DoNotOptimize(tau.data());
+      });
+}
+
 BENCHMARK(ForwardKinematicsStance)->Name("ForwardKinematics/stance");
+BENCHMARK(StaticTorquesStance)->Name("StaticTorquesAndGradients/stance");
 BENCHMARK(JointJacobiansStance)->Name("JointJacobians/stance");
 BENCHMARK(FrameJacobianStance)->Name("FrameJacobian/stance");
 BENCHMARK(CenterOfMassStance)->Name("CenterOfMass/stance");

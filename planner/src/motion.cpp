@@ -86,7 +86,7 @@ class TransitionMaker {
       return t;
     }
     std::vector<Phase> phases;
-    const double h = settings_.clearance;
+    double h = settings_.clearance;  // lowered where the full clearance cannot be had
     // The transition posture's contacts at a clearance: the smaller set loaded, the
     // moving contact (last) unloaded.
     auto with = [&](double clearance) {
@@ -99,7 +99,7 @@ class TransitionMaker {
       // Added: travel above the new place, come down on the old contacts, take weight.
       MotionSample touch, above;
       if (!solveKey(with(0.0), to.q, from.q, t, "touching down", touch)) return t;
-      if (!solveKey(with(h), touch.q, from.q, t, "above the new contact", above)) return t;
+      if (!solveHover(with, touch.q, from.q, t, "above the new contact", above, h)) return t;
       phases.push_back({from.q, [loaded](double) { return loaded; }, above, moving});
       phases.push_back({above.q, [with, h](double s) { return with(h * (1.0 - s)); }, touch});
       const ContactSet all = allHeld(to.contacts);
@@ -108,7 +108,7 @@ class TransitionMaker {
       // Removed: give the weight up with every contact held, lift off, travel.
       MotionSample release, lifted;
       if (!solveKey(with(0.0), from.q, to.q, t, "with the weight off the contact", release)) return t;
-      if (!solveKey(with(h), release.q, to.q, t, "lifted off", lifted)) return t;
+      if (!solveHover(with, release.q, to.q, t, "lifted off", lifted, h)) return t;
       const ContactSet all = allHeld(from.contacts);
       phases.push_back({from.q, [all](double) { return all; }, release});
       phases.push_back({release.q, [with, h](double s) { return with(h * s); }, lifted});
@@ -150,6 +150,21 @@ class TransitionMaker {
     ++t.waypointSolves;
     const PostureResult& r = generator_.generate(request);
     return r.status == PostureStatus::Solved ? &r : nullptr;
+  }
+
+  // The key posture with the moving contact hovering at the clearance, else at a third
+  // of it (a limb in a tight space); `clearance` receives the one used.
+  template <class With>
+  bool solveHover(const With& with, const Eigen::VectorXd& near, const Eigen::VectorXd& other, Transition& t,
+                  const char* what, MotionSample& out, double& clearance) {
+    for (const double share : {1.0, 1.0 / 3.0}) {
+      if (solveKey(with(settings_.clearance * share), near, other, t, what, out)) {
+        clearance = settings_.clearance * share;
+        t.failure.clear();
+        return true;
+      }
+    }
+    return false;
   }
 
   // A key posture of the transition near `near` (from there, else from `other`), as a

@@ -1,6 +1,8 @@
 #include "polygon.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace stance::planner::detail {
@@ -55,6 +57,57 @@ double distanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, cons
     nearest = std::min(nearest, (a + t * edge - p).norm());
   }
   return nearest;
+}
+
+std::vector<Eigen::Vector2d> insetConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, double inset) {
+  const std::size_t n = polygon.size();
+  if (n < 3) return {};
+  // Edge k from vertex k to k + 1, as a line n_k . x = b_k with n_k the outward normal.
+  std::vector<Eigen::Vector2d> normals(n);
+  std::vector<double> offsets(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d edge = polygon[(k + 1) % n] - polygon[k];
+    if (edge.norm() <= 0.0) return {};
+    normals[k] = Eigen::Vector2d(edge.y(), -edge.x()).normalized();
+    offsets[k] = normals[k].dot(polygon[k]) - inset;
+  }
+  std::vector<Eigen::Vector2d> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t before = (k + n - 1) % n;
+    Eigen::Matrix2d lines;
+    lines.row(0) = normals[before].transpose();
+    lines.row(1) = normals[k].transpose();
+    if (std::abs(lines.determinant()) < 1e-12) return {};
+    out[k] = lines.inverse() * Eigen::Vector2d(offsets[before], offsets[k]);
+  }
+  // Nothing left when an inset vertex lies outside another inset edge (the edges crossed).
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (normals[j].dot(out[k]) > offsets[j] + 1e-12) return {};
+    }
+  }
+  return out;
+}
+
+std::vector<double> convexWeights(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  const std::size_t n = polygon.size();
+  std::vector<double> weights(n, 0.0);
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const Eigen::Vector2d a = polygon[0], b = polygon[k], c = polygon[k + 1];
+    const double area = cross(b - a, c - a);
+    if (area <= 0.0) continue;
+    const double wb = cross(p - a, c - a) / area, wc = cross(b - a, p - a) / area;
+    const double wa = 1.0 - wb - wc;
+    if (wa < -1e-12 || wb < -1e-12 || wc < -1e-12) continue;
+    weights[0] = std::max(wa, 0.0);
+    weights[k] = std::max(wb, 0.0);
+    weights[k + 1] = std::max(wc, 0.0);
+    const double sum = weights[0] + weights[k] + weights[k + 1];
+    for (double& w : weights) w /= sum;
+    return weights;
+  }
+  return {};  // outside
 }
 
 }  // namespace stance::planner::detail

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "polygon.hpp"
 #include "stereographic.hpp"
 
 namespace stance::planner {
@@ -151,8 +152,22 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
       layout.generators = pyramidGenerators(*layout.environment, settings_.frictionPyramidSides, supportPolygon_,
                                             1.0 - settings_.frictionMargin);
     }
+    const auto& vertices = layout.robot->polygon;
+    layout.forcePoints = vertices;
+    layout.vertexWeights.assign(vertices.size(), std::vector<double>(vertices.size(), 0.0));
+    for (std::size_t k = 0; k < vertices.size(); ++k) layout.vertexWeights[k][k] = 1.0;
+    if (supportPolygon_ && settings_.balanceMargin > 0.0) {
+      // A polygon too small for the margin carries no force.
+      layout.forcePoints = detail::insetConvexPolygon(vertices, settings_.balanceMargin);
+      layout.vertexWeights.clear();
+      for (const Vector2& p : layout.forcePoints) layout.vertexWeights.push_back(detail::convexWeights(vertices, p));
+    }
+    if (layout.generators.empty()) {
+      layout.forcePoints.clear();
+      layout.vertexWeights.clear();
+    }
     layout.firstForce = nv_ + forceCount_;
-    forceCount_ += static_cast<int>(layout.robot->polygon.size() * layout.generators.size());
+    forceCount_ += static_cast<int>(layout.forcePoints.size() * layout.generators.size());
     // Edges of the environment polygon; one farther inside than the reach distance
     // from the robot surface at the start (the floor's) gets no rows.
     const auto& polygon = layout.environment->polygon;
@@ -189,7 +204,7 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
   // Force sets: the contacts' forces once, or four times for the margin square.
   forcesPerSet_ = forceCount_;
   setShift_.assign(1, Vector3::Zero());
-  if (settings_.balanceMargin > 0.0) {
+  if (settings_.balanceMargin > 0.0 && !supportPolygon_) {
     const double d = settings_.balanceMargin;
     setShift_ = {Vector3(d, d, 0.0), Vector3(-d, d, 0.0), Vector3(-d, -d, 0.0), Vector3(d, -d, 0.0)};
   }
@@ -359,15 +374,16 @@ void PostureProblem::vertexForces(const Eigen::Ref<const Eigen::VectorXd>& x,
   out.resize(contacts_.size());
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     const ContactLayout& c = contacts_[i];
-    out[i].resize(c.robot->polygon.size());
-    for (std::size_t k = 0; k < c.robot->polygon.size(); ++k) {
-      out[i][k] = weight * meanVertexForce(x, c, static_cast<int>(k));
+    out[i].assign(c.robot->polygon.size(), Vector3::Zero());
+    for (std::size_t k = 0; k < c.forcePoints.size(); ++k) {
+      const Vector3 force = weight * meanPointForce(x, c, static_cast<int>(k));
+      for (std::size_t v = 0; v < out[i].size(); ++v) out[i][v] += c.vertexWeights[k][v] * force;
     }
   }
 }
 
-Vector3 PostureProblem::meanVertexForce(const Eigen::Ref<const sqp::Vector>& x, const ContactLayout& c,
-                                        int vertex) const {
+Vector3 PostureProblem::meanPointForce(const Eigen::Ref<const sqp::Vector>& x, const ContactLayout& c,
+                                       int vertex) const {
   Vector3 force = Vector3::Zero();
   const int first = c.firstForce + vertex * static_cast<int>(c.generators.size());
   for (int set = 0; set < forceSets_; ++set) {
@@ -477,7 +493,7 @@ void PostureProblem::addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, 
   for (const ContactLayout& c : contacts_) {
     const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
     int var = c.firstForce + set * forcesPerSet_;
-    for (const Vector2& vertex : c.robot->polygon) {
+    for (const Vector2& vertex : c.forcePoints) {
       const Vector3 point = surface.act(onSurface(vertex));
       const Vector3 arm = point - com;
       Vector3 vertexForce = Vector3::Zero();
@@ -527,9 +543,9 @@ void PostureProblem::addTorqueRows(const Eigen::Ref<const sqp::Vector>& x, bool 
   torques_.reset(model, data_, Vector3(0.0, 0.0, -kGravity));
   for (const ContactLayout& c : contacts_) {
     const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
-    for (std::size_t k = 0; k < c.robot->polygon.size(); ++k) {
-      torques_.addForce(c.body, surface.act(onSurface(c.robot->polygon[k])),
-                        weight * meanVertexForce(x, c, static_cast<int>(k)));
+    for (std::size_t k = 0; k < c.forcePoints.size(); ++k) {
+      torques_.addForce(c.body, surface.act(onSurface(c.forcePoints[k])),
+                        weight * meanPointForce(x, c, static_cast<int>(k)));
     }
   }
   torques_.torques(model, data_, tau_);
@@ -548,8 +564,8 @@ void PostureProblem::addTorqueRows(const Eigen::Ref<const sqp::Vector>& x, bool 
   const double perSet = weight / forceSets_;
   for (const ContactLayout& c : contacts_) {
     const Transform surface = kinematics::frameTransform(model, data_, c.surfaceFrame);
-    for (std::size_t k = 0; k < c.robot->polygon.size(); ++k) {
-      const Vector3 point = surface.act(onSurface(c.robot->polygon[k]));
+    for (std::size_t k = 0; k < c.forcePoints.size(); ++k) {
+      const Vector3 point = surface.act(onSurface(c.forcePoints[k]));
       const int first = c.firstForce + static_cast<int>(k * c.generators.size());
       for (Index a = model.supportOffset[c.body]; a < model.supportOffset[c.body + 1]; ++a) {
         const Index body = model.supportBodies[a];

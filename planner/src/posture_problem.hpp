@@ -12,6 +12,11 @@
 //                projection of n_r from the pole +n_e, plane), fixed contacts
 //                (6 each: position, orientation), equilibrium (3 or 6 per force set),
 //                tasks
+// The balance margin d: on horizontal supports (vertical forces) one force set acts
+// at the contact polygons inset by d, so the CoM moved by any |delta| <= d is held by
+// the same forces moved by delta, inside the polygons; on others (friction cones),
+// four force sets hold the CoM moved to the corners of the square of half-side d
+// (the convex region then holds the whole square). See posture_generator.hpp.
 //   inequalities free contacts (1 + vertices x edges each: away from the pole, robot
 //                vertices inside the surface polygon), tasks, joint torques (two per
 //                actuated joint: tau / limit - 1 and -tau / limit - 1, with the mean
@@ -87,6 +92,11 @@ class PostureProblem final : public sqp::Problem {
     std::vector<Vector3> edgeNormals;  // world, outward, of the environment polygon
     std::vector<Vector3> edgePoints;
     std::vector<Vector3> generators;   // world directions of the force generators
+    // Where forces act (surface frame): the robot polygon's vertices, or, for the balance
+    // margin on horizontal supports, that polygon inset by the margin; and each one's
+    // convex weights over the polygon's vertices (to report vertex forces).
+    std::vector<Vector2> forcePoints;
+    std::vector<std::vector<double>> vertexWeights;
     int firstForce = 0;                // index of its first force variable in x
     int equalityRow = 0;
     int inequalityRow = 0;
@@ -98,9 +108,9 @@ class PostureProblem final : public sqp::Problem {
   double forceRegularization() const { return settings_.forceRegularization / forceSets_; }
   void addEquilibriumRows(const Eigen::Ref<const sqp::Vector>& x, int set, bool derivatives, sqp::Evaluation& out);
   void addTorqueRows(const Eigen::Ref<const sqp::Vector>& x, bool derivatives, sqp::Evaluation& out);
-  // The mean over the force sets of the force at vertex k of contact c, in units of
-  // the weight.
-  Vector3 meanVertexForce(const Eigen::Ref<const sqp::Vector>& x, const ContactLayout& c, int vertex) const;
+  // The mean over the force sets of the force at force point k of contact c, in units
+  // of the weight.
+  Vector3 meanPointForce(const Eigen::Ref<const sqp::Vector>& x, const ContactLayout& c, int point) const;
   void addCollisionRows(bool derivatives, sqp::Evaluation& out);
   void addCornerRows(bool derivatives, sqp::Evaluation& out);
 

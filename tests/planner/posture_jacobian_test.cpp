@@ -69,8 +69,9 @@ TEST_P(PostureJacobianTest, RowsMatchFiniteDifferences) {
     // The test point must exercise every family of rows (a vacuous check is no check).
     ASSERT_GT(analytic.equalityJacobian.cwiseAbs().sum(), 0.0);
     ASSERT_GT(analytic.inequalityJacobian.bottomRows(50).cwiseAbs().sum(), 0.0);
-    // The default settings bound the torques and balance with a margin (four force sets).
-    ASSERT_EQ(problem.forceSetCount(), 4);
+    // The default settings bound the torques and balance with a margin (inset force
+    // points on horizontal supports, four force sets on others).
+    ASSERT_EQ(problem.forceSetCount(), problem.usesSupportPolygon() ? 1 : 4);
     ASSERT_EQ(problem.torqueRowCount(), 2 * hrp2c().model.jointCount());
     const auto torqueRows = analytic.inequalityJacobian.middleRows(problem.torqueRow(), problem.torqueRowCount());
     ASSERT_GT(torqueRows.leftCols(d.variables - problem.forceVariableCount()).cwiseAbs().sum(), 0.0);

@@ -16,19 +16,21 @@
 // projection lying in the support polygon, and the generator uses that cheaper
 // form (one vertical generator per vertex, three equilibrium rows).
 //
-// Robust balance (PostureSettings::balanceMargin d > 0): the forces are four sets
-// instead of one, each balancing the robot with its centre of mass moved by
-// (+-d, +-d, 0): a square of half-side d about the CoM, hence the disk of radius d,
-// lies in the static-equilibrium CoM region of the contact set (that region is a
-// vertical prism with a convex cross-section, Bretl & Lall 2008), so the CoM can
-// drift or be mis-modelled by d in any horizontal direction and the contacts still
-// hold the robot. On one plane this is the CoM's projection d inside the support
-// polygon; on non-coplanar contacts it is the same statement about the region that
-// generalises the polygon. Chosen over eroding each contact polygon (which cannot
-// use small contacts such as a hand on a wall at all) and over an explicit region
-// (a polytope projection per evaluation, not smooth in q). The reported forces are
-// the four sets' mean, which balances the robot at the CoM itself. The forces also
-// stay inside cones of friction coefficient (1 - frictionMargin) mu.
+// Robust balance (PostureSettings::balanceMargin d > 0): the disk of radius d about
+// the CoM lies in the static-equilibrium CoM region of the contact set (a vertical
+// prism with a convex cross-section, Bretl & Lall 2008), so the CoM can drift or be
+// mis-modelled by d in any horizontal direction and the contacts still hold the robot.
+// On horizontal supports (the support-polygon model) the forces act at the contact
+// polygons inset by d: forces holding the CoM c hold c + delta, |delta| <= d, once
+// moved by delta, and those points stay inside the polygons; no extra variables, and
+// about exact (the region is the convex hull of the polygons, and the hull of the
+// inset polygons is the hull inset by d up to its corners). On other supports that
+// argument fails (moving a force off a tilted plane changes its moment), so four force
+// sets hold the CoM moved by (+-d, +-d, 0) each: the square of half-side d, hence the
+// disk, lies in the region, by convexity. Chosen over an explicit region (a polytope
+// projection per evaluation, not smooth in q). The reported forces are the sets' mean,
+// which balances the robot at the CoM itself, expressed at the polygon vertices. The
+// forces also stay inside cones of friction coefficient (1 - frictionMargin) mu.
 //
 // Joint torques (torqueLimitScale finite): the static torques of gravity and the
 // reported forces, tau = g(q) - sum J_c' f, lie within torqueLimitScale times the
