@@ -15,7 +15,9 @@
 #include <vector>
 
 #include "reproduce.hpp"
+#include "stance/planner/atomic_file.hpp"
 #include "stance/viewer/figures.hpp"
+#include "stance/viewer/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
@@ -31,11 +33,12 @@ int usage(const char* why) {
   std::cerr << "usage:\n"
                "  stance plan SCENARIO.yaml -o PLAN.json [--threads N] [--seed S] [--max-nodes N]\n"
                "                                         [--max-seconds T] [--no-body-fields] [--quiet]\n"
-               "                                         [--record-exploration]\n"
+               "                                         [--record-exploration] [--no-motion]\n"
                "  stance view PLAN.json -o PLAN.html [--robots DIR]\n"
                "  stance figures PLAN.json [MORE.json ...] -o DIR [--every K] [--columns C] [--format svg|png]\n"
                "                                                  [--robots DIR]\n"
                "  stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]\n"
+               "  stance export PLAN.json -o TRAJECTORY.csv   (the motion's joint trajectory: t, then q_names)\n"
                "--seed S > 0 starts each posture generation from its father's witness with the joints\n"
                "jittered (limits.start_jitter, drawn from S): another search, the same for any thread count.\n";
   return 2;
@@ -146,6 +149,53 @@ int plan(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The plan's motion as CSV: a header "t,<q_names>", then one row per sample.
+int exportTrajectory(const std::vector<std::string>& args) {
+  std::string planPath, output;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-o" || a == "--output") {
+      if (i + 1 >= args.size()) return usage("-o expects a file name");
+      output = args[++i];
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(("unknown option " + a).c_str());
+    } else if (planPath.empty()) {
+      planPath = a;
+    } else {
+      return usage("only one plan file may be given");
+    }
+  }
+  if (planPath.empty()) return usage("export needs a plan file");
+  if (output.empty()) return usage("export needs -o TRAJECTORY.csv");
+  const stance::viewer::PlanFile plan = stance::viewer::readPlanFile(planPath);
+  if (!plan.hasMotion) {
+    std::cerr << "stance: " << planPath << ": motion: missing (the plan was written with --no-motion); nothing written\n";
+    return 1;
+  }
+  if (!plan.motion.empty() && plan.motion.front().q.size() != static_cast<Eigen::Index>(plan.qNames.size())) {
+    std::cerr << "stance: " << planPath << ": motion: samples of " << plan.motion.front().q.size()
+              << " numbers for " << plan.qNames.size() << " q_names; nothing written\n";
+    return 1;
+  }
+  std::string csv = "t";
+  for (const std::string& name : plan.qNames) csv += "," + name;
+  csv += "\n";
+  char number[32];
+  for (const stance::viewer::PlanMotionSample& s : plan.motion) {
+    std::snprintf(number, sizeof number, "%.9g", s.time);
+    csv += number;
+    for (Eigen::Index i = 0; i < s.q.size(); ++i) {
+      std::snprintf(number, sizeof number, ",%.17g", s.q[i]);
+      csv += number;
+    }
+    csv += "\n";
+  }
+  writeFileAtomically(output, csv);
+  std::cerr << "trajectory of " << plan.motion.size() << " samples written to " << output
+            << (plan.motionComplete ? "" : " (the motion is incomplete: it stops where a transition failed)") << "\n";
+  return 0;
+}
+
 int view(const std::vector<std::string>& args) {
   std::string planPath, output;
   stance::viewer::ViewOptions options;
@@ -236,6 +286,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "plan") return plan(args);
     if (command == "view") return view(args);
+    if (command == "export") return exportTrajectory(args);
     if (command == "figures") return figures(args);
     if (command == "reproduce") return stance::app::reproduce(args);
     if (command == "--help" || command == "-h" || command == "help") {

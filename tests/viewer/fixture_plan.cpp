@@ -27,6 +27,22 @@ std::string writeGlassPlan(const std::string& path) {
     plan.exploration.push_back({node.q.head<3>(), true});
   }
   plan.exploration.push_back({kinematics::Vector3(0.1, 0.05, 0.64), false});
+  // A motion of three samples between the two nodes.
+  planner::Transition transition;
+  transition.ok = true;
+  transition.fromNode = 0;
+  transition.toNode = 1;
+  for (int k = 0; k < 3; ++k) {
+    planner::MotionSample sample;
+    sample.time = 0.5 * k;
+    sample.q = plan.nodes[0].q;
+    sample.q[0] += 0.15 * k;
+    sample.contacts = scenario.startContacts;
+    transition.samples.push_back(sample);
+  }
+  plan.motion.transitions.push_back(transition);
+  plan.motion.complete = true;
+  plan.motion.duration = 1.0;
   planner::writePlanJson(plan, scenario, path);
   return path;
 }

@@ -55,6 +55,22 @@ TEST(PlanFile, ReadsWhatThePlannerWrote) {
   EXPECT_EQ(plan.objects[1].name, "chair");
   EXPECT_NEAR(plan.objects[1].size.z(), 0.42, 1e-15);
   EXPECT_EQ(plan.surfaces.size(), 3u);  // floor, seat, table_top
+  ASSERT_TRUE(plan.hasMotion);
+  EXPECT_TRUE(plan.motionComplete);
+  ASSERT_EQ(plan.motion.size(), 3u);
+  EXPECT_DOUBLE_EQ(plan.motion[2].time, 1.0);
+  EXPECT_NEAR(plan.motion[2].q[0] - plan.motion[0].q[0], 0.3, 1e-15);
+}
+
+TEST(PlanFile, AMotionIsOptionalAndItsTimesMustNotGoBack) {
+  EXPECT_EQ(editedPlanError([](Json& p) { p.erase("motion"); }), "");
+  EXPECT_FALSE(parsePlanText(Json::parse(glassPlanText()).dump(), "x.json").motion.empty());
+  const std::string error = editedPlanError([](Json& p) { p["motion"]["transitions"][0]["samples"][2]["t"] = 0.1; });
+  EXPECT_NE(error.find("edited.json: motion.transitions[0].samples[2].t: expected a time not before the last"),
+            std::string::npos)
+      << error;
+  const std::string size = editedPlanError([](Json& p) { p["motion"]["transitions"][0]["samples"][1]["q"] = {1.0}; });
+  EXPECT_NE(size.find("motion.transitions[0].samples[1].q: expected 37 numbers"), std::string::npos) << size;
 }
 
 TEST(PlanFile, MissingFileNamesIt) {

@@ -2,6 +2,7 @@
 // error always names the file and the field's path (nodes[3].q[7]).
 #include "stance/viewer/plan_file.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -168,6 +169,28 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
       const Json& entry = (*exploration)[i];
       plan.exploration.push_back({r.vector3(r.member(entry, field, "waist"), Reader::join(field, "waist")),
                                   r.boolean(r.member(entry, field, "kept"), Reader::join(field, "kept"))});
+    }
+  }
+  if (const Json* motion = r.optional(root, "motion")) {
+    plan.hasMotion = true;
+    plan.motionComplete = r.boolean(r.member(*motion, "motion", "complete"), "motion.complete");
+    const Json& transitions = r.array(r.member(*motion, "motion", "transitions"), "motion.transitions");
+    double last = 0.0;
+    for (std::size_t i = 0; i < transitions.size(); ++i) {
+      const std::string field = Reader::at("motion.transitions", i);
+      const Json& samples = r.array(r.member(transitions[i], field, "samples"), Reader::join(field, "samples"));
+      for (std::size_t k = i == 0 ? 0 : 1; k < samples.size(); ++k) {
+        const std::string at = Reader::at(Reader::join(field, "samples"), k);
+        PlanMotionSample sample;
+        sample.transition = static_cast<int>(i);
+        sample.time = r.number(r.member(samples[k], at, "t"), Reader::join(at, "t"));
+        if (!std::isfinite(sample.time) || sample.time < last) r.fail(Reader::join(at, "t"), "expected a time not before the last");
+        last = sample.time;
+        // As long as the nodes' q (whether that fits the robot is the reader's caller's to say).
+        sample.q = r.numbers(r.member(samples[k], at, "q"), Reader::join(at, "q"),
+                             static_cast<int>(plan.nodes.front().q.size()));
+        plan.motion.push_back(std::move(sample));
+      }
     }
   }
   readEnvironment(r, r.member(root, "", "environment"), plan);

@@ -45,6 +45,13 @@ struct ExploredWaist {
   bool kept = true;
 };
 
+// One sample of the plan's motion.
+struct PlanMotionSample {
+  int transition = 0;  // index of its transition (between nodes transition and transition + 1)
+  double time = 0.0;   // s
+  Eigen::VectorXd q;
+};
+
 struct PlanFile {
   std::string path;
   std::string scenario;
@@ -56,6 +63,11 @@ struct PlanFile {
   double seconds = 0.0;
   std::vector<PlanFileNode> nodes;
   std::vector<ExploredWaist> exploration;
+  // The motion, when the plan has one: its samples in time order (a transition's first
+  // sample, equal to the previous one's last, left out), and whether it is complete.
+  bool hasMotion = false;
+  bool motionComplete = false;
+  std::vector<PlanMotionSample> motion;
   std::vector<PlanFileObject> objects;
   std::vector<PlanFileSurface> surfaces;
 };
