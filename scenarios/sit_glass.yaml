@@ -64,7 +64,8 @@ tasks:
   - keep_vertical: {tool: glass, min_up: 0.5}
 
 # The right hand holds the glass; the left hand may help anywhere, but never holds the
-# robot alone (the model has no joint torques to forbid it); the thighs and the
+# robot alone (the paper's model has no joint torques to forbid it; kept with the default
+# model's torque limits, which saves those sons' generations); the thighs and the
 # buttocks only on the seat (as in the paper's plan). On the floor or the table top they
 # were tried 3942 times in a 1234-node search and never held: half its time.
 candidates:

@@ -49,8 +49,9 @@ candidates:
   robot_surfaces: [r_sole, l_sole, r_knee, l_knee, r_palm, l_palm, r_forearm, l_forearm]
   environment_surfaces: [floor]
   # never on the arms alone: balancing on the palms or forearms is statically possible in
-  # the model (no joint torques) but not on the robot; without this rule the plans of 6
-  # of seeds 0-6 had such nodes (measured 2026-12-18)
+  # the paper's model (no joint torques) but not on the robot; without this rule the plans
+  # of 6 of seeds 0-6 had such nodes (measured 2026-12-18); kept with the default model's
+  # torque limits, which saves those sons' generations
   not_alone: [r_palm, l_palm, r_forearm, l_forearm]
 
 potential:

@@ -21,11 +21,11 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
   # ThreadSanitizer on what runs on several threads: the planner's job queue and worker
-  # pool, independent generations in bulk, and searches planned on one and on two
-  # threads (speculation included).
+  # pool, independent generations in bulk, searches planned on one and on two
+  # threads (speculation included), and a plan's motion on one and on two threads.
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_SANITIZE_THREAD=ON \
         -DSTANCE_BUILD_BENCHMARKS=OFF
   cmake --build build-tsan -j"$jobs" --target planner_tests
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/planner/planner_tests \
-    --gtest_filter='JobQueue.*:WorkerPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*'
+    --gtest_filter='JobQueue.*:WorkerPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*:Motion.IsTheSame*'
 fi

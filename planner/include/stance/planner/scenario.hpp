@@ -82,7 +82,8 @@ struct Scenario {
   std::vector<CandidateContact> candidates;
   // Robot surfaces (indices) that never hold the robot by themselves: a son whose
   // contacts are all among them is not tried (a humanoid on one palm is statically
-  // balanced in the model, which has no joint torques, but not on a real robot).
+  // balanced in the paper's model, which has no joint torques, but not on a real robot;
+  // the default model's torque limits bound that, at the cost of a generation).
   std::vector<int> notAlone;
   PotentialSettings potential;
   EndCondition end;
