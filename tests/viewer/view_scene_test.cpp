@@ -49,6 +49,26 @@ TEST(ViewScene, OnePosePerShapePerNode) {
   for (const ViewNode& node : glassScene().nodes) EXPECT_EQ(node.worldFromShape.size(), hrp2cCollision().robotShapes().size());
 }
 
+// The motion's frames: one per sample (the fixture has three), the root shape where
+// the sample's q puts it, times and transitions carried.
+TEST(ViewScene, OneFramePerMotionSample) {
+  const ViewScene& scene = glassScene();
+  ASSERT_EQ(scene.motion.size(), glassPlan().motion.size());
+  ASSERT_EQ(scene.motion.size(), 3u);
+  const int waist = shapeOn("BODY");
+  for (std::size_t k = 0; k < scene.motion.size(); ++k) {
+    const ViewFrame& frame = scene.motion[k];
+    EXPECT_EQ(frame.worldFromShape.size(), hrp2cCollision().robotShapes().size());
+    EXPECT_EQ(frame.transition, 0);
+    EXPECT_DOUBLE_EQ(frame.time, glassPlan().motion[k].time);
+    const Eigen::VectorXd& q = glassPlan().motion[k].q;
+    EXPECT_NEAR(frame.worldFromShape[waist].translation.x(),
+                q[0] + (Eigen::Quaterniond(q[6], q[3], q[4], q[5]) *
+                        hrp2cCollision().robotShapes()[waist].bodyFromShape.translation).x(),
+                1e-12);
+  }
+}
+
 TEST(ViewScene, RootShapeFollowsTheFreeFlyer) {
   // The waist box is on the root body: its pose is q's root pose times its offset.
   const int waist = shapeOn("BODY");

@@ -82,7 +82,7 @@ ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot, cons
     tools.push_back(&robot.tools[index]);
   }
 
-  ViewScene scene{&plan, &collision, {}};
+  ViewScene scene{&plan, &collision, {}, {}};
   kinematics::Data data(model);
   for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
     const PlanFileNode& source = plan.nodes[n];
@@ -111,6 +111,30 @@ ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot, cons
       node.tools.push_back({tool->name, world.translation, (world.rotation * tool->axis).normalized()});
     }
     scene.nodes.push_back(std::move(node));
+  }
+  const int samples = static_cast<int>(plan.motion.size());
+  const int stride = std::max(1, (samples + ViewScene::kMaxFrames - 1) / ViewScene::kMaxFrames);
+  std::vector<int> kept;
+  for (int k = 0; k < samples; k += stride) kept.push_back(k);
+  if (samples > 0 && kept.back() != samples - 1) kept.push_back(samples - 1);
+  for (const int i : kept) {
+    const PlanMotionSample& sample = plan.motion[static_cast<std::size_t>(i)];
+    if (sample.q.size() != model.nq) {
+      fail(plan, "motion", "samples of " + std::to_string(sample.q.size()) + " numbers, robot '" + robot.name +
+                               "' has nq = " + std::to_string(model.nq));
+    }
+    if (sample.transition < 0 || sample.transition + 1 >= static_cast<int>(plan.nodes.size())) {
+      fail(plan, "motion", "a transition beyond the plan's nodes");
+    }
+    kinematics::forwardKinematics(model, data, sample.q);
+    ViewFrame frame;
+    frame.time = sample.time;
+    frame.transition = sample.transition;
+    for (const collision::RobotShape& shape : collision.robotShapes()) {
+      frame.worldFromShape.push_back(data.worldFromBody[shape.body] * shape.bodyFromShape);
+    }
+    frame.centerOfMass = kinematics::centerOfMass(model, data);
+    scene.motion.push_back(std::move(frame));
   }
   return scene;
 }

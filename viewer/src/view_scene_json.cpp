@@ -100,6 +100,13 @@ std::string viewSceneJson(const ViewScene& scene) {
   for (const collision::RobotShape& shape : scene.collision->robotShapes()) shapes.push_back(shapeJson(shape));
   Json nodes = Json::array();
   for (const ViewNode& node : scene.nodes) nodes.push_back(nodeJson(node));
+  Json motion = Json::array();
+  for (const ViewFrame& frame : scene.motion) {
+    Json poses = Json::array();
+    for (const Transform& t : frame.worldFromShape) poses.push_back(pose(t));
+    motion.push_back({{"t", rounded(frame.time)}, {"transition", frame.transition}, {"poses", poses},
+                      {"com", numbers(frame.centerOfMass)}});
+  }
   const Json document{{"format", "stance-view"},
                       {"version", 1},
                       {"scenario", plan.scenario},
@@ -109,7 +116,8 @@ std::string viewSceneJson(const ViewScene& scene) {
                       {"seconds", rounded(plan.seconds)},
                       {"shapes", shapes},
                       {"environment", environmentJson(plan)},
-                      {"nodes", nodes}};
+                      {"nodes", nodes},
+                      {"motion", motion}};
   // error_handler::replace: names come from files; invalid UTF-8 must not throw here.
   return document.dump(-1, ' ', false, Json::error_handler_t::replace);
 }

@@ -36,6 +36,8 @@ function start() {
     resize();
     player.go(0);
     api.show = (index) => { player.go(index); return api.summary(); };
+    api.frameCount = (plan.motion || []).length;
+    api.showFrame = (index) => { player.goFrame(index); return api.summary(); };
     api.summary = () => ({
       node: view.index,
       robotMeshes: view.robot.meshes.length,
@@ -43,6 +45,9 @@ function start() {
       contacts: plan.nodes[view.index].contacts.length,
       tools: plan.nodes[view.index].tools.length,
       drawCalls: view.renderer.info.render.calls,
+      frame: player.frame,
+      // Where the first robot shape is drawn (a moving robot moves it).
+      firstShape: view.robot.meshes[0].position.toArray(),
     });
     api.coverage = () => coverage(view);
   }

@@ -21,6 +21,9 @@ function escape(text) {
   return String(text).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 }
 
+// Motion playback speed: the quasi-static motion is slow, so it plays faster than real time.
+export const motionSpeedUp = 4;
+
 export class Player {
   constructor(documentRef, view) {
     this.view = view;
@@ -28,10 +31,22 @@ export class Player {
     this.button = documentRef.getElementById('play');
     this.label = documentRef.getElementById('node-label');
     this.info = documentRef.getElementById('info');
+    this.time = documentRef.getElementById('time');
+    this.motionButton = documentRef.getElementById('play-motion');
+    this.timeLabel = documentRef.getElementById('time-label');
     this.timer = null;
+    this.motionTimer = null;
+    this.frame = -1;
     this.slider.max = String(view.plan.nodes.length - 1);
     this.slider.addEventListener('input', () => this.go(Number(this.slider.value)));
     this.button.addEventListener('click', () => this.toggle());
+    const motion = view.plan.motion || [];
+    if (motion.length > 0) {
+      documentRef.getElementById('motion-bar').hidden = false;
+      this.time.max = String(motion.length - 1);
+      this.time.addEventListener('input', () => this.goFrame(Number(this.time.value)));
+      this.motionButton.addEventListener('click', () => this.toggleMotion(motion));
+    }
     documentRef.addEventListener('keydown', (event) => {
       if (event.key === ' ') { this.toggle(); event.preventDefault(); }
       if (event.key === 'ArrowRight') this.go(Math.min(view.index + 1, view.plan.nodes.length - 1));
@@ -47,7 +62,22 @@ export class Player {
     this.info.innerHTML = describe(this.view.plan, index);
   }
 
+  // A frame of the motion: the robot as it moves, with the overlays of the node it leaves.
+  goFrame(index) {
+    const frame = this.view.plan.motion[index];
+    this.view.showFrame(frame);
+    this.view.render();
+    this.frame = index;
+    this.time.value = String(index);
+    this.slider.value = String(frame.transition);
+    const total = this.view.plan.motion[this.view.plan.motion.length - 1].t;
+    this.timeLabel.textContent = `t ${frame.t.toFixed(2)} / ${total.toFixed(2)} s`;
+    this.label.textContent = `node ${frame.transition} -> ${frame.transition + 1}`;
+    this.info.innerHTML = describe(this.view.plan, frame.transition);
+  }
+
   toggle() {
+    if (this.motionTimer !== null) this.toggleMotion(this.view.plan.motion);
     if (this.timer !== null) {
       clearInterval(this.timer);
       this.timer = null;
@@ -61,5 +91,26 @@ export class Player {
       if (next >= this.view.plan.nodes.length) this.toggle();
       else this.go(next);
     }, secondsPerNode * 1000);
+  }
+
+  // Plays the motion in time (motionSpeedUp times faster), from the frame shown.
+  toggleMotion(motion) {
+    if (this.motionTimer !== null) {
+      clearInterval(this.motionTimer);
+      this.motionTimer = null;
+      this.motionButton.textContent = 'Play motion';
+      return;
+    }
+    if (this.timer !== null) this.toggle();
+    if (this.frame < 0 || this.frame >= motion.length - 1) this.goFrame(0);
+    this.motionButton.textContent = 'Pause motion';
+    const started = performance.now() - (motion[this.frame].t / motionSpeedUp) * 1000;
+    this.motionTimer = setInterval(() => {
+      const t = ((performance.now() - started) / 1000) * motionSpeedUp;
+      let next = this.frame;
+      while (next + 1 < motion.length && motion[next + 1].t <= t) ++next;
+      if (next !== this.frame) this.goFrame(next);
+      if (next >= motion.length - 1) this.toggleMotion(motion);
+    }, 40);
   }
 }

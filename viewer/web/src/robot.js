@@ -28,6 +28,12 @@ export class RobotMeshes {
     this.group.updateMatrixWorld(true);
   }
 
+  // The shapes at other poses (a motion frame), colours unchanged.
+  showPoses(poses) {
+    poses.forEach((pose, i) => applyPose(this.meshes[i], pose));
+    this.group.updateMatrixWorld(true);
+  }
+
   // World bounding box of the robot at the node shown last.
   bounds() {
     return new THREE.Box3().setFromObject(this.group);

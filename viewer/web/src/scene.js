@@ -7,6 +7,8 @@
 //   nodes[n]: {id, potential, poses: [pose per shape], com, support: [[x, y]],
 //              support_height, contacts: [{robot_surface, environment_surface, created,
 //              polygon: [[x, y, z] world]}], tools: [{name, origin, axis}]}
+//   motion[k] (optional): {t (s), transition (between nodes transition and +1),
+//              poses: [pose per shape], com}
 //   pose = [x, y, z, qx, qy, qz, qw]: world from shape frame.
 export function readScene(documentRef) {
   const element = documentRef.getElementById('stance-scene');

@@ -87,6 +87,13 @@ export class PlanView {
     this.index = index;
   }
 
+  // A motion frame: the robot's shapes where the frame has them, coloured and overlaid
+  // as the node the transition leaves.
+  showFrame(frame) {
+    if (this.index !== frame.transition) this.show(frame.transition);
+    this.robot.showPoses(frame.poses);
+  }
+
   render(camera = this.camera) {
     this.renderer.render(this.scene, camera);
   }

@@ -83,6 +83,26 @@ try {
   check((await page.textContent('#node-label')).includes(`node ${last}`), 'the label names the node');
   await page.screenshot({ path: `${shotDir}/controls.png` });
 
+  // The motion's time slider, when the plan has a motion: frames move the robot, and
+  // Play runs through them.
+  const frames = await page.evaluate(() => window.stanceViewer.frameCount);
+  if (frames > 0) {
+    check(await page.isVisible('#time'), 'the time slider is shown for a plan with a motion');
+    const first = await page.evaluate(() => window.stanceViewer.showFrame(0));
+    const end = await page.evaluate((k) => window.stanceViewer.showFrame(k), frames - 1);
+    check(end.frame === frames - 1, `the last frame is shown (got ${end.frame})`);
+    check(first.firstShape.some((x, i) => Math.abs(x - end.firstShape[i]) > 1e-6), 'frames move the robot');
+    await page.locator('#time').fill('0');
+    check(await page.evaluate(() => window.stanceViewer.summary().frame) === 0, 'the time slider shows its frame');
+    await page.click('#play-motion');
+    await page.waitForFunction((k) => window.stanceViewer.summary().frame >= k, Math.min(1, frames - 1), { timeout: 10000 });
+    await page.click('#play-motion');
+    check((await page.textContent('#time-label')).startsWith('t '), 'the time label shows the time');
+    console.log(`motion: ${frames} frames played`);
+  } else {
+    check(!(await page.isVisible('#time')), 'no time slider without a motion');
+  }
+
   // The filmstrip mode draws every 2nd node into one canvas.
   await page.goto(`${url}#filmstrip=2&columns=4&tile_width=200&tile_height=250`);
   await page.reload();

@@ -39,10 +39,22 @@ struct ViewNode {
   std::vector<ToolAxis> tools;
 };
 
+// One frame of the plan's motion: the robot's shapes at a motion sample.
+struct ViewFrame {
+  double time = 0.0;
+  int transition = 0;  // between nodes transition and transition + 1
+  std::vector<Transform> worldFromShape;
+  Vector3 centerOfMass = Vector3::Zero();
+};
+
 struct ViewScene {
   const PlanFile* plan = nullptr;
   const collision::CollisionModel* collision = nullptr;
   std::vector<ViewNode> nodes;
+  // The motion, at most kMaxFrames samples of it (evenly thinned, the last kept):
+  // enough to watch, and the page stays a few megabytes.
+  std::vector<ViewFrame> motion;
+  static constexpr int kMaxFrames = 1500;
 };
 
 // Checks the plan against the robot (q names and sizes, surface and tool names) and
