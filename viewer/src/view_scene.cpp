@@ -55,6 +55,17 @@ ViewContact viewContact(const PlanFile& plan, const planner::Robot& robot, const
   return out;
 }
 
+// Forward kinematics of q: every collision shape's world pose, and the CoM.
+void placeShapes(const kinematics::Model& model, const collision::CollisionModel& collision, kinematics::Data& data,
+                 const Eigen::VectorXd& q, std::vector<Transform>& worldFromShape, Vector3& centerOfMass) {
+  kinematics::forwardKinematics(model, data, q);
+  worldFromShape.clear();
+  for (const collision::RobotShape& shape : collision.robotShapes()) {
+    worldFromShape.push_back(data.worldFromBody[shape.body] * shape.bodyFromShape);
+  }
+  centerOfMass = kinematics::centerOfMass(model, data);
+}
+
 void addSupportPolygon(ViewNode& node) {
   std::vector<Eigen::Vector2d> shadow;
   node.supportHeight = kinematics::kInfinity;
@@ -94,14 +105,10 @@ ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot, cons
     if (model.hasFreeFlyer() && std::abs(source.q.segment<4>(3).norm() - 1.0) > 1e-6) {
       fail(plan, field + ".q", "the root quaternion q[3..6] is not unit");
     }
-    kinematics::forwardKinematics(model, data, source.q);
     ViewNode node;
     node.id = source.id;
     node.potential = source.potential;
-    for (const collision::RobotShape& shape : collision.robotShapes()) {
-      node.worldFromShape.push_back(data.worldFromBody[shape.body] * shape.bodyFromShape);
-    }
-    node.centerOfMass = kinematics::centerOfMass(model, data);
+    placeShapes(model, collision, data, source.q, node.worldFromShape, node.centerOfMass);
     for (std::size_t c = 0; c < source.contacts.size(); ++c) {
       node.contacts.push_back(viewContact(plan, robot, collision, data, source.contacts[c], field + ".contacts[" + std::to_string(c) + "]"));
     }
@@ -126,14 +133,10 @@ ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot, cons
     if (sample.transition < 0 || sample.transition + 1 >= static_cast<int>(plan.nodes.size())) {
       fail(plan, "motion", "a transition beyond the plan's nodes");
     }
-    kinematics::forwardKinematics(model, data, sample.q);
     ViewFrame frame;
     frame.time = sample.time;
     frame.transition = sample.transition;
-    for (const collision::RobotShape& shape : collision.robotShapes()) {
-      frame.worldFromShape.push_back(data.worldFromBody[shape.body] * shape.bodyFromShape);
-    }
-    frame.centerOfMass = kinematics::centerOfMass(model, data);
+    placeShapes(model, collision, data, sample.q, frame.worldFromShape, frame.centerOfMass);
     scene.motion.push_back(std::move(frame));
   }
   return scene;
