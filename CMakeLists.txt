@@ -36,7 +36,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # One library per module folder, in dependency order; a folder that does not
 # exist yet is skipped so the tree builds at every stage of the project.
-set(STANCE_MODULES kinematics collision sqp planner viewer)
+set(STANCE_MODULES kinematics collision sqp planner viewer physics)
 set(STANCE_BUILT_MODULES "")
 foreach(module IN LISTS STANCE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -31,7 +31,7 @@ stance_add_module(planner
   PRIVATE_DEPS yaml-cpp)
 
 # The stance command (build/stance).
-add_executable(stance app/stance.cpp app/reproduce.cpp)
+add_executable(stance app/stance.cpp app/reproduce.cpp app/simulate.cpp)
 target_link_libraries(stance PRIVATE stance::planner)
 target_compile_definitions(stance PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(stance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "reproduce.hpp"
+#include "simulate.hpp"
 #include "stance/planner/atomic_file.hpp"
 #include "stance/viewer/figures.hpp"
 #include "stance/viewer/plan_file.hpp"
@@ -39,6 +40,8 @@ int usage(const char* why) {
                "                                                  [--robots DIR]\n"
                "  stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]\n"
                "  stance export PLAN.json -o TRAJECTORY.csv   (the motion's joint trajectory: t, then q_names)\n"
+               "  stance simulate PLAN.json [--push NEWTONS] [--threads N] [--robots DIR] [--no-motion] [--no-nodes]\n"
+               "                            [--save-model MODEL.xml]   (the plan in MuJoCo; --help for more)\n"
                "--seed S > 0 starts each posture generation from its father's witness with the joints\n"
                "jittered (limits.start_jitter, drawn from S): another search, the same for any thread count.\n";
   return 2;
@@ -289,6 +292,7 @@ int main(int argc, char** argv) {
     if (command == "export") return exportTrajectory(args);
     if (command == "figures") return figures(args);
     if (command == "reproduce") return stance::app::reproduce(args);
+    if (command == "simulate") return stance::app::simulate(args);
     if (command == "--help" || command == "-h" || command == "help") {
       usage(nullptr);
       return 0;

@@ -21,6 +21,7 @@ std::string MotionSettings::validate() const {
   if (!(waypointStep > 0.0) || !std::isfinite(waypointStep)) return "motion.waypoint_step must be a finite number > 0 (m)";
   if (!(speedFraction > 0.0 && speedFraction <= 1.0)) return "motion.speed_fraction must lie in (0, 1]";
   if (!(maxPointSpeed > 0.0) || !std::isfinite(maxPointSpeed)) return "motion.max_point_speed must be a finite number > 0 (m/s)";
+  if (!(maxComSpeed > 0.0) || !std::isfinite(maxComSpeed)) return "motion.max_com_speed must be a finite number > 0 (m/s)";
   if (maxSubdivisions < 0) return "motion.max_subdivisions must be >= 0";
   if (threads < 0) return "motion.threads must be >= 0 (0: every core)";
   return "";
@@ -357,7 +358,7 @@ double largestShapeMotion(const Scenario& scenario, const Eigen::VectorXd& qa, c
 }
 
 // Durations: every joint within its share of the velocity limit, every shape's centre
-// below the speed limit.
+// below the speed limit, the centre of mass below its own (quasi-static) limit.
 void time(const Scenario& scenario, const MotionSettings& settings, Motion& motion) {
   const kinematics::Model& model = scenario.robot->model;
   kinematics::Data data(model);
@@ -366,10 +367,13 @@ void time(const Scenario& scenario, const MotionSettings& settings, Motion& moti
   for (Transition& t : motion.transitions) {
     for (std::size_t k = 0; k < t.samples.size(); ++k) {
       MotionSample& s = t.samples[k];
+      kinematics::forwardKinematics(model, data, s.q);
+      s.centerOfMass = kinematics::centerOfMass(model, data);
       if (k > 0) {
-        const Eigen::VectorXd& before = t.samples[k - 1].q;
-        kinematics::difference(model, before, s.q, dv);
-        double seconds = largestShapeMotion(scenario, before, s.q) / settings.maxPointSpeed;
+        const MotionSample& before = t.samples[k - 1];
+        kinematics::difference(model, before.q, s.q, dv);
+        double seconds = std::max(largestShapeMotion(scenario, before.q, s.q) / settings.maxPointSpeed,
+                                  (s.centerOfMass - before.centerOfMass).norm() / settings.maxComSpeed);
         for (Index b = 1; b < model.bodyCount(); ++b) {
           const double limit = model.velocityLimit[model.vIndex[b]];
           if (std::isfinite(limit) && limit > 0.0) {
@@ -379,8 +383,6 @@ void time(const Scenario& scenario, const MotionSettings& settings, Motion& moti
         clock += seconds;
       }
       s.time = clock;
-      kinematics::forwardKinematics(model, data, s.q);
-      s.centerOfMass = kinematics::centerOfMass(model, data);
     }
   }
   motion.duration = clock;

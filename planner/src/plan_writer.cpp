@@ -119,6 +119,25 @@ void writeStatistics(Json& json, const PlanStatistics& s) {
   json.raw("\n  }");
 }
 
+// The static joint torques by joint name, as `"torques": {...}` after `separator`;
+// nothing when there are none (a plan made without them).
+void writeTorques(Json& json, const Eigen::VectorXd& torques, const Robot& robot, const std::string& name,
+                  const std::string& path, const char* separator) {
+  const kinematics::Model& model = robot.model;
+  if (torques.size() == 0) return;
+  if (torques.size() != model.nv) {
+    throw std::runtime_error(path + ": refusing to write the plan: " + name + ".torques has " +
+                             std::to_string(torques.size()) + " entries, robot '" + robot.name +
+                             "' has nv = " + std::to_string(model.nv));
+  }
+  json.raw(separator).key("torques").raw("{");
+  for (Index b = 1; b < model.bodyCount(); ++b) {
+    json.raw(b == 1 ? "" : ", ").key(model.jointNames[b].c_str());
+    json.number(torques[model.vIndex[b]], name + ".torques." + model.jointNames[b]);
+  }
+  json.raw("}");
+}
+
 void writeNode(Json& json, const PlanNode& node, std::size_t index, const Scenario& scenario, kinematics::Data& data,
                const std::string& path) {
   const Robot& robot = *scenario.robot;
@@ -179,19 +198,7 @@ void writeNode(Json& json, const PlanNode& node, std::size_t index, const Scenar
     json.raw("]");
   }
   json.raw("]");
-  if (node.torques.size() != 0) {
-    if (node.torques.size() != model.nv) {
-      throw std::runtime_error(path + ": refusing to write the plan: " + name + ".torques has " +
-                               std::to_string(node.torques.size()) + " entries, robot '" + robot.name +
-                               "' has nv = " + std::to_string(model.nv));
-    }
-    json.raw(",\n     ").key("torques").raw("{");
-    for (Index b = 1; b < model.bodyCount(); ++b) {
-      json.raw(b == 1 ? "" : ", ").key(model.jointNames[b].c_str());
-      json.number(node.torques[model.vIndex[b]], name + ".torques." + model.jointNames[b]);
-    }
-    json.raw("}");
-  }
+  writeTorques(json, node.torques, robot, name, path, ",\n     ");
   json.raw("}");
 }
 
@@ -243,7 +250,9 @@ void writeMotion(Json& json, const Motion& motion, const Scenario& scenario, con
         json.raw(", ").key("clearance").number(contact.clearance, what + ".contacts.clearance");
         json.raw("}");
       }
-      json.raw("]}");
+      json.raw("]");
+      writeTorques(json, s.torques, robot, what, path, ", ");
+      json.raw("}");
     }
     json.raw("]}");
   }

@@ -81,6 +81,21 @@ class Reader {
   std::string path_;
 };
 
+// "torques": {joint: value}, when present.
+JointTorques readTorques(const Reader& r, const Json& value, const std::string& field) {
+  JointTorques torques;
+  const Json* object = r.optional(value, "torques");
+  if (!object) return torques;
+  const std::string tf = Reader::join(field, "torques");
+  if (!object->is_object()) r.fail(tf, "expected an object of joint torques");
+  for (auto it = object->begin(); it != object->end(); ++it) {
+    const double tau = r.number(it.value(), tf + "." + it.key());
+    if (!std::isfinite(tau)) r.fail(tf + "." + it.key(), "expected a finite number");
+    torques.emplace_back(it.key(), tau);
+  }
+  return torques;
+}
+
 PlanFileNode readNode(const Reader& r, const Json& value, const std::string& field) {
   PlanFileNode node;
   node.id = r.integer(r.member(value, field, "id"), Reader::join(field, "id"));
@@ -97,6 +112,7 @@ PlanFileNode readNode(const Reader& r, const Json& value, const std::string& fie
     contact.fixed = r.boolean(r.member(contacts[c], cf, "fixed"), Reader::join(cf, "fixed"));
     node.contacts.push_back(std::move(contact));
   }
+  node.torques = readTorques(r, value, field);
   return node;
 }
 
@@ -123,6 +139,9 @@ void readEnvironment(const Reader& r, const Json& environment, PlanFile& plan) {
     const std::string pf = Reader::join(field, "polygon");
     const Json& polygon = r.array(r.member(surfaces[i], field, "polygon"), pf);
     for (std::size_t v = 0; v < polygon.size(); ++v) surface.polygon.push_back(r.numbers(polygon[v], Reader::at(pf, v), 2));
+    surface.friction = r.number(r.member(surfaces[i], field, "friction"), Reader::join(field, "friction"));
+    if (!std::isfinite(surface.friction) || surface.friction < 0.0)
+      r.fail(Reader::join(field, "friction"), "expected a coefficient >= 0");
     plan.surfaces.push_back(std::move(surface));
   }
 }
@@ -178,6 +197,7 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
     double last = 0.0;
     for (std::size_t i = 0; i < transitions.size(); ++i) {
       const std::string field = Reader::at("motion.transitions", i);
+      plan.transitionOk.push_back(r.boolean(r.member(transitions[i], field, "ok"), Reader::join(field, "ok")));
       const Json& samples = r.array(r.member(transitions[i], field, "samples"), Reader::join(field, "samples"));
       for (std::size_t k = i == 0 ? 0 : 1; k < samples.size(); ++k) {
         const std::string at = Reader::at(Reader::join(field, "samples"), k);
@@ -189,6 +209,21 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
         // As long as the nodes' q (whether that fits the robot is the reader's caller's to say).
         sample.q = r.numbers(r.member(samples[k], at, "q"), Reader::join(at, "q"),
                              static_cast<int>(plan.nodes.front().q.size()));
+        const std::string cf = Reader::join(at, "contacts");
+        const Json& contacts = r.array(r.member(samples[k], at, "contacts"), cf);
+        for (std::size_t c = 0; c < contacts.size(); ++c) {
+          const std::string f = Reader::at(cf, c);
+          PlanHeldContact held;
+          held.robotSurface = r.text(r.member(contacts[c], f, "robot_surface"), Reader::join(f, "robot_surface"));
+          held.environmentSurface =
+              r.text(r.member(contacts[c], f, "environment_surface"), Reader::join(f, "environment_surface"));
+          held.loaded = r.boolean(r.member(contacts[c], f, "loaded"), Reader::join(f, "loaded"));
+          held.clearance = r.number(r.member(contacts[c], f, "clearance"), Reader::join(f, "clearance"));
+          if (!std::isfinite(held.clearance) || held.clearance < 0.0)
+            r.fail(Reader::join(f, "clearance"), "expected a distance >= 0");
+          sample.contacts.push_back(std::move(held));
+        }
+        sample.torques = readTorques(r, samples[k], at);
         plan.motion.push_back(std::move(sample));
       }
     }

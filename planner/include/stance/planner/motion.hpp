@@ -20,7 +20,12 @@
 // ends and that bound, subdividing where needed, and where it cannot be a solved
 // waypoint is inserted: nothing passes through an obstacle between samples. Timing:
 // each segment lasts long enough for every joint to stay within `speedFraction` of its
-// URDF velocity limit and every collision shape's centre below `maxPointSpeed`.
+// URDF velocity limit, every collision shape's centre below `maxPointSpeed` and the
+// centre of mass below `maxComSpeed`. The last makes the motion quasi-static in fact:
+// a controller that rounds the corners of the sampled path over half a second (as a
+// trajectory generator does; stance simulate does so) accelerates the CoM by at most
+// 2 x 0.025 / 0.5 = 0.1 m/s^2, which moves the ZMP a h / g = 8 mm (at h = 0.75 m) off
+// the CoM's projection: less than half the default 2 cm balance margin.
 //
 // A transition that cannot be made (a waypoint without a solution, a segment that
 // cannot be proven clear) is reported with its reason; the plan's motion is then
@@ -39,6 +44,7 @@ struct MotionSettings {
   double waypointStep = 0.05;   // bound on any point's motion between solved waypoints (m)
   double speedFraction = 0.5;   // of each joint's URDF velocity limit
   double maxPointSpeed = 0.2;   // m/s, any point of the robot (quasi-static)
+  double maxComSpeed = 0.025;   // m/s, the centre of mass
   int maxSubdivisions = 12;     // bisections of a segment when proving it clear
   int threads = 0;              // transitions in parallel; 0: every core
   // "" when usable, else what is wrong, naming the field.

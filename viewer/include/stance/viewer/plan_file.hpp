@@ -2,6 +2,7 @@
 // A plan file (docs/plan-schema.md) as the viewer reads it back: only what the
 // viewer and the figures draw, with every field checked on the way in.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,11 +20,15 @@ struct PlanContact {
   bool fixed = true;  // false: the contact created at this node
 };
 
+// Static joint torques by joint name, in the file's order (empty: the plan has none).
+using JointTorques = std::vector<std::pair<std::string, double>>;
+
 struct PlanFileNode {
   int id = 0;
   double potential = 0.0;
   std::vector<PlanContact> contacts;
   Eigen::VectorXd q;
+  JointTorques torques;
 };
 
 struct PlanFileObject {
@@ -38,6 +43,7 @@ struct PlanFileSurface {
   std::string object;  // the environment object it lies on
   Transform worldFromSurface;
   std::vector<Eigen::Vector2d> polygon;  // in the surface frame
+  double friction = 0.0;  // Coulomb coefficient
 };
 
 struct ExploredWaist {
@@ -45,11 +51,22 @@ struct ExploredWaist {
   bool kept = true;
 };
 
+// A contact held at a motion sample: loaded ones carry the robot; unloaded ones touch
+// (clearance 0) or hover that far off.
+struct PlanHeldContact {
+  std::string robotSurface;
+  std::string environmentSurface;
+  bool loaded = true;
+  double clearance = 0.0;  // m
+};
+
 // One sample of the plan's motion.
 struct PlanMotionSample {
   int transition = 0;  // index of its transition (between nodes transition and transition + 1)
   double time = 0.0;   // s
   Eigen::VectorXd q;
+  std::vector<PlanHeldContact> contacts;
+  JointTorques torques;
 };
 
 struct PlanFile {
@@ -68,6 +85,7 @@ struct PlanFile {
   bool hasMotion = false;
   bool motionComplete = false;
   std::vector<PlanMotionSample> motion;
+  std::vector<bool> transitionOk;  // per transition: made (its samples reach the next node)
   std::vector<PlanFileObject> objects;
   std::vector<PlanFileSurface> surfaces;
 };
