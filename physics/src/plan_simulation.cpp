@@ -21,11 +21,13 @@ constexpr int kMeasureEvery = 10;  // steps between measurements
 
 Eigen::Quaterniond rootOrientation(const Eigen::VectorXd& q) { return {q[6], q[3], q[4], q[5]}; }
 
-// The joints' reference and feed-forward torques: the plan's piecewise-linear q(t) and
-// tau(t) averaged over a centred window of `width` s (held constant before the first and
-// after the last sample). The average is exact (from the running integral of a
-// piecewise-linear function), has no lag, and turns each velocity jump at a sample into
-// a ramp of `width`: what a robot's trajectory generator does with a sampled path.
+// The joints' reference and feed-forward torques along the plan's path, with its time
+// law smoothed: the progress along the samples (k at sample k's time, linear between)
+// is averaged over a centred window of `width` s (held before the first sample and
+// after the last), and the reference is the point of the piecewise-linear path at that
+// progress. The path stays the plan's own, whose segments are proven collision-free;
+// only the speed along it changes smoothly: each speed jump at a sample becomes a ramp
+// of `width`, with no lag (the average is exact, from the running integral).
 class SmoothedReference {
  public:
   SmoothedReference(const kinematics::Model& model, const std::vector<ReferenceSample>& samples, double width)
@@ -41,48 +43,57 @@ class SmoothedReference {
       times_.push_back(s.time);
       values_.push_back(std::move(x));
     }
-    integrals_.assign(values_.size(), Eigen::VectorXd::Zero(2 * n));
-    for (std::size_t k = 1; k < values_.size(); ++k)
-      integrals_[k] = integrals_[k - 1] + 0.5 * (times_[k] - times_[k - 1]) * (values_[k - 1] + values_[k]);
+    integrals_.assign(times_.size(), 0.0);
+    for (std::size_t k = 1; k < times_.size(); ++k)
+      integrals_[k] = integrals_[k - 1] + (times_[k] - times_[k - 1]) * (static_cast<double>(k) - 0.5);
   }
   int joints() const { return static_cast<int>(qIndex_.size()); }
 
-  // Writes the averaged joint positions, their rates and torques at reference time t.
+  // Writes the joint positions and torques (value) and the joint rates (rate, first
+  // joints() entries) at reference time t.
   void evaluate(double t, Eigen::VectorXd& value, Eigen::VectorXd& rate) const {
-    if (width_ <= 0.0) {
-      value = at(t);
+    double progress = this->progress(t), speed = 0.0;
+    if (width_ > 0.0) {
+      progress = (integral(t + 0.5 * width_) - integral(t - 0.5 * width_)) / width_;
+      speed = (this->progress(t + 0.5 * width_) - this->progress(t - 0.5 * width_)) / width_;
+    }
+    const std::size_t last = values_.size() - 1;
+    const std::size_t k = std::min(static_cast<std::size_t>(std::max(progress, 0.0)), last > 0 ? last - 1 : 0);
+    if (last == 0) {
+      value = values_.front();
       rate.setZero(value.size());
       return;
     }
-    value = (integral(t + 0.5 * width_) - integral(t - 0.5 * width_)) / width_;
-    rate = (at(t + 0.5 * width_) - at(t - 0.5 * width_)) / width_;
+    const double u = std::clamp(progress - static_cast<double>(k), 0.0, 1.0);
+    value = values_[k] + u * (values_[k + 1] - values_[k]);
+    rate = speed * (values_[k + 1] - values_[k]);
   }
 
  private:
+  // Progress along the samples at time t, and its running integral.
+  double progress(double t) const {
+    if (t <= times_.front()) return 0.0;
+    if (t >= times_.back()) return static_cast<double>(times_.size() - 1);
+    const std::size_t k = segment(t);
+    const double span = times_[k + 1] - times_[k];
+    return static_cast<double>(k) + (span > 0.0 ? (t - times_[k]) / span : 1.0);
+  }
+  double integral(double t) const {
+    if (t <= times_.front()) return 0.0;
+    if (t >= times_.back()) return integrals_.back() + (t - times_.back()) * static_cast<double>(times_.size() - 1);
+    const std::size_t k = segment(t);
+    return integrals_[k] + 0.5 * (t - times_[k]) * (static_cast<double>(k) + progress(t));
+  }
   std::size_t segment(double t) const {
     const auto it = std::upper_bound(times_.begin(), times_.end(), t);
     return it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
-  }
-  Eigen::VectorXd at(double t) const {
-    if (t <= times_.front()) return values_.front();
-    if (t >= times_.back()) return values_.back();
-    const std::size_t k = segment(t);
-    const double span = times_[k + 1] - times_[k];
-    const double u = span > 0.0 ? (t - times_[k]) / span : 1.0;
-    return values_[k] + u * (values_[k + 1] - values_[k]);
-  }
-  Eigen::VectorXd integral(double t) const {
-    if (t <= times_.front()) return (t - times_.front()) * values_.front();
-    if (t >= times_.back()) return integrals_.back() + (t - times_.back()) * values_.back();
-    const std::size_t k = segment(t);
-    const double dt = t - times_[k];
-    return integrals_[k] + 0.5 * dt * (values_[k] + at(t));
   }
 
   double width_;
   std::vector<Index> qIndex_, vIndex_;
   std::vector<double> times_;
-  std::vector<Eigen::VectorXd> values_, integrals_;
+  std::vector<Eigen::VectorXd> values_;
+  std::vector<double> integrals_;
 };
 
 // One simulated run following a reference, measured as it goes. Copyable, so that the
