@@ -335,7 +335,8 @@ bool withinTolerances(const RunReport& run, const SimulationSettings& settings) 
 }
 
 bool SimulationReport::passed() const {
-  return motionPlayed && motionComplete && motionFollowed && nodesHolding == static_cast<int>(nodes.size());
+  const bool motionPasses = !motionPlayed || (motionComplete && motionFollowed);
+  return (motionPlayed || !nodes.empty()) && motionPasses && nodesHolding == static_cast<int>(nodes.size());
 }
 
 namespace {
@@ -365,14 +366,16 @@ std::string describe(const RunReport& run, const SimulationSettings& settings) {
 std::string briefReport(const SimulationReport& report, const SimulationSettings& settings, int nodeLines) {
   char text[256];
   std::string out;
-  std::snprintf(text, sizeof text, "%s: motion %s, %d of %zu nodes hold under a %.1f N push (%.0f %% of the weight) "
-                                   "in four directions; %.1f s of wall time\n",
-                report.passed() ? "PASSED" : "NOT PASSED",
+  char nodes[160] = "nodes not checked";
+  if (!report.nodes.empty()) {
+    std::snprintf(nodes, sizeof nodes, "%d of %zu nodes hold under a %.1f N push (%.0f %% of the weight) in four directions",
+                  report.nodesHolding, report.nodes.size(), report.pushForce, 100.0 * report.pushForce / report.weight);
+  }
+  std::snprintf(text, sizeof text, "%s: motion %s, %s; %.1f s of wall time\n", report.passed() ? "PASSED" : "NOT PASSED",
                 !report.motionPlayed ? "not played"
                 : report.motionFollowed ? (report.motionComplete ? "followed" : "followed as far as the plan goes")
                                         : "not followed",
-                report.nodesHolding, report.nodes.size(), report.pushForce, 100.0 * report.pushForce / report.weight,
-                report.seconds);
+                nodes, report.seconds);
   out += text;
   if (report.motionPlayed) {
     std::snprintf(text, sizeof text, "  motion (%.1f s%s): ", report.motion.duration,

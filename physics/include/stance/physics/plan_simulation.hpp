@@ -90,7 +90,8 @@ struct SimulationReport {
   int nodesHolding = 0;
   double seconds = 0.0;      // wall time
 
-  // The plan is followed in full and every node holds.
+  // Everything checked passed: the motion (when played) followed in full, every node
+  // (when pushed) held.
   bool passed() const;
 };
 
