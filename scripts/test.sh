@@ -22,10 +22,13 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
   # ThreadSanitizer on what runs on several threads: the planner's job queue and worker
   # pool, independent generations in bulk, searches planned on one and on two
-  # threads (speculation included), and a plan's motion on one and on two threads.
+  # threads (speculation included), a plan's motion on one and on two threads, and a
+  # plan simulated in MuJoCo on two threads.
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_SANITIZE_THREAD=ON \
         -DSTANCE_BUILD_BENCHMARKS=OFF
-  cmake --build build-tsan -j"$jobs" --target planner_tests
+  cmake --build build-tsan -j"$jobs" --target planner_tests physics_tests
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/planner/planner_tests \
     --gtest_filter='JobQueue.*:WorkerPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*:Motion.IsTheSame*'
+  TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/physics/physics_tests \
+    --gtest_filter='PlanSimulation.TheDefault*:PlanSimulation.AHard*'
 fi
