@@ -1,5 +1,6 @@
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_check.hpp"
+#include "step_motion.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -18,7 +19,6 @@
 #include "job_queue.hpp"
 #include "nodes_by_surfaces.hpp"
 #include "son_candidates.hpp"
-#include "transition_posture.hpp"
 #include "worker_pool.hpp"
 
 namespace stance::planner {
@@ -133,7 +133,6 @@ struct Batch {
   std::vector<PostureRequest> requests;
   std::vector<PostureResult> results;
   std::vector<std::optional<TreeNode>> sons;
-  std::vector<char> refused;  // solved, but no transition posture from the father
   std::vector<int> tickets;
   int knownDuplicates = 0;  // sons not generated: their contact set is a node already
 };
@@ -243,29 +242,14 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
     batch->results.assign(batch->requests.size(), PostureResult{});
     batch->sons.resize(batch->requests.size());
-    batch->refused.assign(batch->requests.size(), 0);
     Batch* b = batch.get();
     for (std::size_t k = 0; k < b->requests.size(); ++k) {
       b->tickets.push_back(queue.submit(
-          [b, k, &generate, &potential, &scenario, &settings](int worker) {
+          [b, k, &generate, &potential](int worker) {
             try {
               b->results[k] = generate(b->requests[k], worker);
               if (b->results[k].status != PostureStatus::Solved) return;
               TreeNode son = nodeFrom(b->requests[k], b->results[k], potential);
-              // The son must be reachable: the contact made (or broken) with the robot
-              // balanced on the contacts of both (transition_posture.hpp).
-              if (settings.checkTransitions) {
-                const PostureResult& transition =
-                    generate(detail::transitionRequest(b->father.contacts, b->father.q, son.contacts, son.q,
-                                                       scenario.tasks, 0.0),
-                             worker);
-                if (transition.status != PostureStatus::Solved) {
-                  b->refused[k] = 1;
-                  b->results[k].status = PostureStatus::Failed;
-                  b->results[k].message = "no transition posture from the father: " + transition.message;
-                  return;
-                }
-              }
               b->sons[k] = std::move(son);
             } catch (const std::exception& e) {
               b->results[k].status = PostureStatus::Failed;
@@ -356,6 +340,26 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     return it != outcomes.end() && it->second.first == 0;
   };
 
+  // Whether the motion from node `from` to its son `to` can be made
+  // (PlannerSettings::checkTransitions; always true without), each step made once.
+  std::optional<detail::StepMotion> stepMotion;
+  if (settings.checkTransitions) stepMotion.emplace(scenario);
+  std::map<int, bool> stepChecked;
+  auto stepPossible = [&](int from, int to) {
+    if (!stepMotion) return true;
+    const auto known = stepChecked.find(to);
+    if (known != stepChecked.end()) return known->second;
+    auto planNode = [&](int id) {
+      PlanNode n;
+      n.id = id;
+      n.contacts = tree[id].contacts;
+      n.q = tree[id].q;
+      n.vertexForces = tree[id].forces;
+      return n;
+    };
+    return stepChecked[to] = stepMotion->possible(planNode(from), planNode(to));
+  };
+
   while (goal < 0) {
     if (open.empty()) {
       stats.stopReason = "tree exhausted";
@@ -372,6 +376,12 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     const int fatherId = open.top().second;
     open.pop();
     const TreeNode father = tree[fatherId];
+    // Checking transitions, a node is expanded only once the motion from its father to
+    // it is known to be possible: only the nodes the search leans on pay for a motion.
+    if (father.parent >= 0 && !stepPossible(father.parent, fatherId)) {
+      ++stats.transitionsRefused;
+      continue;
+    }
 
     std::unique_ptr<Batch> batch;
     const auto hit = std::find_if(ahead.begin(), ahead.end(),
@@ -435,7 +445,6 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
       if (skipped[k]) continue;
       recordOutcome(requests[k].contacts, batch->sons[k].has_value());
-      stats.transitionsRefused += batch->refused[k];
       if (!batch->sons[k]) continue;  // not solved, or not reachable
       ++stats.postureSuccesses;
       TreeNode son = std::move(*batch->sons[k]);
@@ -452,7 +461,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       nodesBySurfaces.add(tree[id].contacts, id);
       stats.bestPotential = std::min(stats.bestPotential, tree[id].potential);
       open.push({tree[id].potential, id});
-      if (reachesGoal(tree[id])) goal = id;
+      if (reachesGoal(tree[id]) && stepPossible(fatherId, id)) goal = id;
     }
     if (progress) {
       progress({stats.nodesGenerated, static_cast<int>(tree.size()), stats.postureGenerations, stats.bestPotential,

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "job_queue.hpp"
+#include "step_motion.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/posture_check.hpp"
 #include "stance/planner/posture_generator.hpp"
@@ -71,9 +72,7 @@ class TransitionMaker {
                   const detail::SweptClearance& swept)
       : scenario_(scenario), settings_(settings), generator_(generator), swept_(swept) {}
 
-  Transition make(const Plan& plan, int index) {
-    const PlanNode& from = plan.nodes[static_cast<std::size_t>(index)];
-    const PlanNode& to = plan.nodes[static_cast<std::size_t>(index) + 1];
+  Transition make(const PlanNode& from, const PlanNode& to, int index) {
     Transition t;
     t.fromNode = index;
     t.toNode = index + 1;
@@ -390,6 +389,40 @@ void time(const Scenario& scenario, const MotionSettings& settings, Motion& moti
 
 }  // namespace
 
+namespace detail {
+
+PostureSettings waypointPostureSettings(const Scenario& scenario) {
+  // The scenario's posture model, with the general solver effort: a waypoint is a
+  // local solve, but one that must push a limb round an obstacle may need more
+  // iterations than the planner grants a son.
+  PostureSettings posture = scenario.posture;
+  posture.solver.maxIterations = PostureSettings{}.solver.maxIterations;
+  posture.iterationBudget = PostureSettings{}.iterationBudget;
+  return posture;
+}
+
+StepMotion::StepMotion(const Scenario& scenario, const MotionSettings& settings)
+    : scenario_(scenario),
+      settings_(settings),
+      generator_(std::make_unique<PostureGenerator>(scenario.scene, waypointPostureSettings(scenario))),
+      swept_(std::make_unique<SweptClearance>(scenario.scene, scenario.posture.environmentMargin,
+                                              scenario.posture.selfMargin)) {
+  if (const std::string wrong = settings.validate(); !wrong.empty()) throw std::invalid_argument(wrong);
+}
+
+StepMotion::~StepMotion() = default;
+
+bool StepMotion::possible(const PlanNode& from, const PlanNode& to) {
+  TransitionMaker maker(scenario_, settings_, *generator_, *swept_);
+  try {
+    return maker.make(from, to, 0).ok;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace detail
+
 Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings) {
   if (const std::string wrong = settings.validate(); !wrong.empty()) throw std::invalid_argument(wrong);
   const auto begin = std::chrono::steady_clock::now();
@@ -401,13 +434,7 @@ Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettin
     const int workers = std::min(detail::threadCount(settings.threads), count);
     std::vector<PostureGenerator> generators;
     generators.reserve(static_cast<std::size_t>(workers));  // never moved
-    // The scenario's posture model, with the general solver effort: a waypoint is a
-    // local solve, but one that must push a limb round an obstacle may need more
-    // iterations than the planner grants a son.
-    PostureSettings posture = scenario.posture;
-    posture.solver.maxIterations = PostureSettings{}.solver.maxIterations;
-    posture.iterationBudget = PostureSettings{}.iterationBudget;
-    for (int w = 0; w < workers; ++w) generators.emplace_back(scenario.scene, posture);
+    for (int w = 0; w < workers; ++w) generators.emplace_back(scenario.scene, detail::waypointPostureSettings(scenario));
     detail::JobQueue queue(workers);
     std::vector<int> tickets;
     for (int i = 0; i < count; ++i) {
@@ -415,7 +442,8 @@ Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettin
           [&, i](int worker) {
             TransitionMaker maker(scenario, settings, generators[static_cast<std::size_t>(worker)], swept);
             try {
-              motion.transitions[static_cast<std::size_t>(i)] = maker.make(plan, i);
+              motion.transitions[static_cast<std::size_t>(i)] =
+                  maker.make(plan.nodes[static_cast<std::size_t>(i)], plan.nodes[static_cast<std::size_t>(i) + 1], i);
             } catch (const std::exception& e) {
               Transition& t = motion.transitions[static_cast<std::size_t>(i)];
               t = Transition{};

@@ -10,6 +10,7 @@
 #include "stance/planner/balance_margin.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_check.hpp"
+#include "../../planner/src/step_motion.hpp"
 #include "../../planner/src/transition_posture.hpp"
 
 namespace stance::planner {
@@ -107,16 +108,18 @@ TEST(ContactPlanner, ThePaperModelStandsOnOneKneeAtTheEdgeAndTheMarginCheckRefus
   EXPECT_GT(refused, singleKnee);
 }
 
-// With transitions checked, a son whose transition posture does not exist is refused
-// (the stairs have two), and every step of the plan has its transition posture.
-TEST(ContactPlanner, CheckedTransitionsRefuseUnreachableSonsAndEveryStepHasOne) {
+// With transitions checked, the search expands a node (or takes it as the goal) only
+// once the motion from its father to it is made: the plan's motion is complete, and
+// every step has its transition posture.
+TEST(ContactPlanner, CheckedTransitionsGiveAPlanWhoseMotionIsComplete) {
   Scenario s = scenario("stairs");
   s.planner.checkTransitions = true;
   s.planner.maxSeconds = 1e6;
   const Plan plan = planContacts(s);
   verifyPlan(s, plan);
   if (HasFatalFailure()) return;
-  EXPECT_GT(plan.statistics.transitionsRefused, 0);
+  const Motion motion = planMotion(s, plan);
+  EXPECT_TRUE(motion.complete);
   PostureGenerator generator(s.scene, s.posture);
   for (std::size_t i = 1; i < plan.nodes.size(); ++i) {
     const PlanNode& father = plan.nodes[i - 1];
@@ -125,6 +128,11 @@ TEST(ContactPlanner, CheckedTransitionsRefuseUnreachableSonsAndEveryStepHasOne) 
         detail::transitionRequest(father.contacts, father.q, son.contacts, son.q, s.tasks, 0.0));
     EXPECT_EQ(r.status, PostureStatus::Solved) << "node " << i << ": " << r.message;
   }
+  // Two nodes that differ by two contacts are no step.
+  ASSERT_GE(plan.nodes.size(), 3u);
+  detail::StepMotion step(s);
+  EXPECT_TRUE(step.possible(plan.nodes[0], plan.nodes[1]));
+  EXPECT_FALSE(step.possible(plan.nodes[0], plan.nodes[2]));
 }
 
 // Every shipped scenario that plans today, re-verified node by node.

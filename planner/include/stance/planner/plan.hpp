@@ -34,8 +34,8 @@ struct PlanStatistics {
   int nodesGenerated = 0;   // successful posture generations that became tree nodes
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
-  // Sons whose posture was solved but whose transition posture from the father was
-  // not (PlannerSettings::checkTransitions): refused.
+  // Nodes neither expanded nor taken as the goal because the motion from their father
+  // cannot be made (PlannerSettings::checkTransitions).
   int transitionsRefused = 0;
   int discardedTooClose = 0;
   // Sons that remove a contact from a set whose remainder is a node already: known

@@ -51,13 +51,10 @@ struct PlannerSettings {
   int threads = 0;               // 0: all cores
   double minNodeDistance = 0.05; // sons closer than this (config distance) to a node are discarded
   bool recordExploration = false;  // keep every generated waist position (Fig. 6)
-  // True: a son is kept only when its transition posture exists (transition_posture.hpp:
-  // the new contact touching down, or the old one given up, with the robot balanced
-  // on the contacts both sets share), so that each step can be made quasi-statically.
-  // One more posture generation per solved son, and the searches that lean on
-  // contacts (under the table, sitting) need many more nodes: measured 10-20 times
-  // slower there, so it is off by default and the motion (motion.hpp) reports the
-  // transitions it cannot make instead.
+  // True: a node is expanded, or taken as the goal, only once the motion from its
+  // father to it (motion.hpp: the key postures, the waypoints, every segment proven
+  // clear) has been made, so that every step of the plan can be made. Only the nodes
+  // the search leans on pay for a motion, one step each.
   bool checkTransitions = false;
 };
 
