@@ -7,14 +7,17 @@ if(NOT STANCE_MUJOCO_LIBRARY OR NOT STANCE_MUJOCO_INCLUDE_DIR)
   message(FATAL_ERROR "stance physics: MuJoCo not found. Run scripts/install-deps.sh (apt-get install libmujoco-dev).")
 endif()
 
+find_package(nlohmann_json 3.10 REQUIRED)
+
 stance_add_module(physics
   SOURCES
     src/mjcf_writer.cpp
     src/mujoco_model.cpp
     src/plan_reference.cpp
     src/plan_simulation.cpp
+    src/report_json.cpp
   PUBLIC_DEPS stance::planner stance::viewer
-  PRIVATE_DEPS ${STANCE_MUJOCO_LIBRARY})
+  PRIVATE_DEPS ${STANCE_MUJOCO_LIBRARY} nlohmann_json::nlohmann_json)
 target_include_directories(stance_physics PRIVATE ${STANCE_MUJOCO_INCLUDE_DIR})
 
 # `stance simulate` lives in the stance command (planner/app).

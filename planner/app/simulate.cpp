@@ -1,5 +1,5 @@
-// stance simulate PLAN.json [--push NEWTONS] [--threads N] [--robots DIR] [--no-motion]
-//                           [--no-nodes] [--save-model MODEL.xml]
+// stance simulate PLAN.json [-o REPORT.json] [--push NEWTONS] [--threads N] [--robots DIR]
+//                           [--no-motion] [--no-nodes] [--save-model MODEL.xml]
 // Exit status: 0 when the motion is followed and every node holds, 3 when the
 // simulation ran and found otherwise, 1 on an error, 2 on a usage error.
 #include "simulate.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 int usage(const std::string& why) {
   if (!why.empty()) std::cerr << "stance simulate: " << why << "\n";
-  std::cerr << "usage: stance simulate PLAN.json [--push NEWTONS] [--threads N] [--robots DIR]\n"
+  std::cerr << "usage: stance simulate PLAN.json [-o REPORT.json] [--push NEWTONS] [--threads N] [--robots DIR]\n"
                "                                 [--no-motion] [--no-nodes] [--save-model MODEL.xml]\n"
                "Plays the plan's motion in MuJoCo (joint PD servos with the plan's torques as feed-forward,\n"
                "limited to the effort limits), then holds every node and pushes its waist for 0.2 s in\n"
@@ -37,7 +37,7 @@ bool number(const std::string& text, double& out) {
 }  // namespace
 
 int simulate(const std::vector<std::string>& args) {
-  std::string planPath, modelPath;
+  std::string planPath, modelPath, reportPath;
   std::string robots = std::string(STANCE_SOURCE_DIR) + "/robots";
   physics::SimulationSettings settings;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -56,9 +56,9 @@ int simulate(const std::vector<std::string>& args) {
           return usage("--threads expects a count >= 0 (0: all cores)");
         settings.threads = static_cast<int>(value);
       }
-    } else if (a == "--robots" || a == "--save-model") {
+    } else if (a == "--robots" || a == "--save-model" || a == "-o" || a == "--output") {
       if (i + 1 >= args.size()) return usage(a + " expects a path");
-      (a == "--robots" ? robots : modelPath) = args[++i];
+      (a == "--robots" ? robots : a == "--save-model" ? modelPath : reportPath) = args[++i];
     } else if (a == "--no-motion") {
       settings.motion = false;
     } else if (a == "--no-nodes") {
@@ -84,6 +84,10 @@ int simulate(const std::vector<std::string>& args) {
   }
   const physics::SimulationReport report = physics::simulatePlan(model, reference, settings);
   std::cout << plan.scenario << " (" << planPath << ") in MuJoCo: " << physics::briefReport(report, settings);
+  if (!reportPath.empty()) {
+    planner::writeFileAtomically(reportPath, physics::reportJson(report, settings));
+    std::cerr << "report written to " << reportPath << "\n";
+  }
   return report.passed() ? 0 : 3;
 }
 

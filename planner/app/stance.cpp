@@ -40,8 +40,8 @@ int usage(const char* why) {
                "                                                  [--robots DIR]\n"
                "  stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]\n"
                "  stance export PLAN.json -o TRAJECTORY.csv   (the motion's joint trajectory: t, then q_names)\n"
-               "  stance simulate PLAN.json [--push NEWTONS] [--threads N] [--robots DIR] [--no-motion] [--no-nodes]\n"
-               "                            [--save-model MODEL.xml]   (the plan in MuJoCo; --help for more)\n"
+               "  stance simulate PLAN.json [-o REPORT.json] [--push NEWTONS] [--threads N] [--robots DIR] [--no-motion]\n"
+               "                            [--no-nodes] [--save-model MODEL.xml]   (the plan in MuJoCo; --help for more)\n"
                "--seed S > 0 starts each posture generation from its father's witness with the joints\n"
                "jittered (limits.start_jitter, drawn from S): another search, the same for any thread count.\n";
   return 2;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # stance simulate from the command line: --help answers, a plan written without its
 # motion is refused with the file and field named and exit status 1, a real plan
-# passes (exit 0) and its MuJoCo model is saved on request.
+# passes (exit 0), its MuJoCo model and its JSON report are saved on request.
 set -euo pipefail
 stance=$1
 source_dir=$2
@@ -26,7 +26,10 @@ set -e
 [[ $status == 2 ]] || { echo "expected exit 2 for --threads 2.5, got $status"; exit 1; }
 
 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/plan.json" --quiet 2> /dev/null
-"$stance" simulate "$work/plan.json" --no-nodes --save-model "$work/model.xml" > "$work/out.txt" 2> /dev/null
+"$stance" simulate "$work/plan.json" --no-nodes --save-model "$work/model.xml" -o "$work/report.json" \
+  > "$work/out.txt" 2> /dev/null
 grep -q "PASSED: motion followed" "$work/out.txt" || { cat "$work/out.txt"; exit 1; }
+grep -q '"format": "stance-simulation"' "$work/report.json"
+grep -q '"passed": true' "$work/report.json" || { cat "$work/report.json"; exit 1; }
 grep -q "<mujoco model=\"stance\">" "$work/model.xml"
 echo "stance simulate CLI: ok"

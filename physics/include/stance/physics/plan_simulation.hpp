@@ -102,6 +102,10 @@ SimulationReport simulatePlan(const MujocoModel& model, const PlanReference& ref
 // do not hold and why (at most `nodeLines` of them).
 std::string briefReport(const SimulationReport& report, const SimulationSettings& settings, int nodeLines = 20);
 
+// The report as JSON ("format": "stance-simulation"): the verdict, the tolerances,
+// the motion's run and every node's settle and push runs (SI units, radians).
+std::string reportJson(const SimulationReport& report, const SimulationSettings& settings);
+
 // True when the run meets the settings' tolerances (no fall, waist, slip, unplanned).
 bool withinTolerances(const RunReport& run, const SimulationSettings& settings);
 
