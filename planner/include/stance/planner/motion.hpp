@@ -41,7 +41,8 @@ namespace stance::planner {
 // The motion's data (MotionSample, Transition, Motion) are in plan.hpp.
 struct MotionSettings {
   double clearance = 0.03;      // lift-off and landing height along the normal (m)
-  double waypointStep = 0.05;   // bound on any point's motion between solved waypoints (m)
+  double waypointStep = 0.1;    // bound on any point's motion between solved waypoints (m); the
+                                // clearance proof inserts more where it needs them
   double speedFraction = 0.5;   // of each joint's URDF velocity limit
   double maxPointSpeed = 0.2;   // m/s, any point of the robot (quasi-static)
   double maxComSpeed = 0.025;   // m/s, the centre of mass
