@@ -46,6 +46,7 @@ stance_add_module(viewer
     src/view_scene.cpp
     src/view_scene_json.cpp
     src/viewer.cpp
+    src/markup.cpp
     src/run_program.cpp
     src/temporary_directory.cpp
     src/figures.cpp

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "stance/physics/mujoco_model.hpp"
+#include "stance/viewer/markup.hpp"
 
 namespace stance::physics {
 namespace {
@@ -29,20 +30,6 @@ std::string quaternion(const kinematics::Matrix3& rotation) {
 
 std::string placement(const Transform& pose) {
   return "pos=\"" + numbers(pose.translation) + "\" quat=\"" + quaternion(pose.rotation) + "\"";
-}
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 std::string robotGeomName(std::size_t shape) { return "robot_shape_" + std::to_string(shape); }
@@ -86,7 +73,8 @@ void writeBody(const kinematics::Model& model, const collision::CollisionModel& 
                Index body, int depth, std::string& out, std::string& assets, std::string& actuators) {
   const std::string indent(static_cast<std::size_t>(2 * depth + 4), ' ');
   const Transform placementInParent = body == 0 ? Transform{} : model.parentFromJointFrame[body];
-  out += indent + "<body name=\"" + escaped(model.bodyNames[body]) + "\" " + placement(placementInParent) + ">\n";
+  out += indent + "<body name=\"" + viewer::escapeMarkup(model.bodyNames[body]) + "\" " + placement(placementInParent) +
+         ">\n";
   if (body == 0) {
     if (model.hasFreeFlyer()) out += indent + "  <freejoint name=\"root\"/>\n";
   } else {
@@ -96,12 +84,13 @@ void writeBody(const kinematics::Model& model, const collision::CollisionModel& 
     const bool limited = std::isfinite(lower) && std::isfinite(upper);
     const double limit = model.effortLimit[v];
     const double effort = std::isfinite(limit) && limit > 0.0 ? limit : settings.defaultEffort;
-    out += indent + "  <joint name=\"" + escaped(model.jointNames[body]) + "\" type=\"" +
+    const std::string joint = viewer::escapeMarkup(model.jointNames[body]);
+    out += indent + "  <joint name=\"" + joint + "\" type=\"" +
            (prismatic ? "slide" : "hinge") + "\" axis=\"" + numbers(model.jointAxis[body]) + "\" armature=\"" +
            number(settings.armaturePerEffort * effort) + "\"" +
            (limited ? " limited=\"true\" range=\"" + number(lower) + " " + number(upper) + "\"" : "") + "/>\n";
-    actuators += "    <motor name=\"" + escaped(model.jointNames[body]) + "\" joint=\"" + escaped(model.jointNames[body]) +
-                 "\" ctrllimited=\"true\" ctrlrange=\"" + number(-effort) + " " + number(effort) + "\"/>\n";
+    actuators += "    <motor name=\"" + joint + "\" joint=\"" + joint + "\" ctrllimited=\"true\" ctrlrange=\"" +
+                 number(-effort) + " " + number(effort) + "\"/>\n";
   }
   out += indent + "  " + inertial(model.inertia[body]) + "\n";
   const auto& robotShapes = shapes.robotShapes();

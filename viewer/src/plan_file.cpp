@@ -49,6 +49,10 @@ class Reader {
     if (!value.is_boolean()) fail(field, "expected true or false");
     return value.get<bool>();
   }
+  // The string member `key` of an object.
+  std::string textOf(const Json& object, const std::string& field, const char* key) const {
+    return text(member(object, field, key), join(field, key));
+  }
   const Json& array(const Json& value, const std::string& field) const {
     if (!value.is_array()) fail(field, "expected an array");
     return value;
@@ -106,9 +110,8 @@ PlanFileNode readNode(const Reader& r, const Json& value, const std::string& fie
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const std::string cf = Reader::at(contactsField, c);
     PlanContact contact;
-    contact.robotSurface = r.text(r.member(contacts[c], cf, "robot_surface"), Reader::join(cf, "robot_surface"));
-    contact.environmentSurface =
-        r.text(r.member(contacts[c], cf, "environment_surface"), Reader::join(cf, "environment_surface"));
+    contact.robotSurface = r.textOf(contacts[c], cf, "robot_surface");
+    contact.environmentSurface = r.textOf(contacts[c], cf, "environment_surface");
     contact.fixed = r.boolean(r.member(contacts[c], cf, "fixed"), Reader::join(cf, "fixed"));
     node.contacts.push_back(std::move(contact));
   }
@@ -214,9 +217,8 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
         for (std::size_t c = 0; c < contacts.size(); ++c) {
           const std::string f = Reader::at(cf, c);
           PlanHeldContact held;
-          held.robotSurface = r.text(r.member(contacts[c], f, "robot_surface"), Reader::join(f, "robot_surface"));
-          held.environmentSurface =
-              r.text(r.member(contacts[c], f, "environment_surface"), Reader::join(f, "environment_surface"));
+          held.robotSurface = r.textOf(contacts[c], f, "robot_surface");
+          held.environmentSurface = r.textOf(contacts[c], f, "environment_surface");
           held.loaded = r.boolean(r.member(contacts[c], f, "loaded"), Reader::join(f, "loaded"));
           held.clearance = r.number(r.member(contacts[c], f, "clearance"), Reader::join(f, "clearance"));
           if (!std::isfinite(held.clearance) || held.clearance < 0.0)

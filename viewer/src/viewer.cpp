@@ -8,27 +8,15 @@
 #include <vector>
 
 #include "stance/planner/atomic_file.hpp"
+#include "stance/viewer/markup.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/planner/robot.hpp"
 #include "stance/viewer/view_scene.hpp"
 #include "web_assets.hpp"
 
 namespace stance::viewer {
-namespace {
 
-std::string escapeHtml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+namespace {
 
 // Inside <script type="application/json"> a "</script" or "<!--" would end or
 // confuse the element; '<' occurs only inside JSON strings, where \u003c is valid.
@@ -72,7 +60,7 @@ std::string robotSidecarPath(const std::string& robotsDirectory, const std::stri
 }
 
 std::string viewerPage(const std::string& sceneJson, const std::string& title) {
-  return fillTemplate(pageTemplate(), {{"@STANCE_TITLE@", escapeHtml(title)},
+  return fillTemplate(pageTemplate(), {{"@STANCE_TITLE@", escapeMarkup(title)},
                                        {"@STANCE_SCENE@", escapeScriptData(sceneJson)},
                                        {"@STANCE_SCRIPT@", std::string(viewerScript())}});
 }

@@ -1,0 +1,19 @@
+#include "stance/viewer/markup.hpp"
+
+namespace stance::viewer {
+
+std::string escapeMarkup(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace stance::viewer
