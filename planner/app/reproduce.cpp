@@ -128,7 +128,7 @@ int reproduce(const std::vector<std::string>& args) {
       scenario.potential.useBodyFields = e.bodyFields;
       if (paperModel) {
         scenario.posture.withPaperModel();
-        scenario.planner.checkTransitions = false;
+        scenario.planner.transitions = planner::TransitionCheck::None;  // the paper's search
       }
       char model[128];
       if (paperModel) {

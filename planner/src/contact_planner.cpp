@@ -1,6 +1,7 @@
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_check.hpp"
 #include "step_motion.hpp"
+#include "transition_posture.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +23,16 @@
 #include "worker_pool.hpp"
 
 namespace stance::planner {
+
+const char* toString(TransitionCheck check) {
+  switch (check) {
+    case TransitionCheck::None: return "none";
+    case TransitionCheck::KeyPostures: return "key_postures";
+    case TransitionCheck::Motion: return "motion";
+  }
+  return "?";
+}
+
 namespace {
 
 struct TreeNode {
@@ -133,6 +144,7 @@ struct Batch {
   std::vector<PostureRequest> requests;
   std::vector<PostureResult> results;
   std::vector<std::optional<TreeNode>> sons;
+  std::vector<char> refused;  // solved, but no transition posture from the father
   std::vector<int> tickets;
   int knownDuplicates = 0;  // sons not generated: their contact set is a node already
 };
@@ -222,6 +234,17 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     kinematics::forwardKinematics(model, data, node.q);
     return reachedGoal(scenario, node, data);
   };
+  // The son's transition posture from its father (PlannerSettings::transitions): the
+  // moving contact touching, the robot on the contacts it keeps; from the witness of
+  // the larger set, else from the other's (as the motion looks for it).
+  auto keyPostureExists = [&](const TreeNode& father, const TreeNode& son, int worker) {
+    if (settings.transitions == TransitionCheck::None) return true;
+    PostureRequest request =
+        detail::transitionRequest(father.contacts, father.q, son.contacts, son.q, scenario.tasks, 0.0);
+    if (generate(request, worker).status == PostureStatus::Solved) return true;
+    request.start = son.contacts.size() > father.contacts.size() ? father.q : son.q;
+    return generate(request, worker).status == PostureStatus::Solved;
+  };
   // One job per son (son_candidates.hpp). A son that removes a contact keeps the
   // others where they are: when that set is a node already (typically the
   // grandfather, after the contact just added is taken away again), it is not
@@ -242,14 +265,19 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     }
     batch->results.assign(batch->requests.size(), PostureResult{});
     batch->sons.resize(batch->requests.size());
+    batch->refused.assign(batch->requests.size(), 0);
     Batch* b = batch.get();
     for (std::size_t k = 0; k < b->requests.size(); ++k) {
       b->tickets.push_back(queue.submit(
-          [b, k, &generate, &potential](int worker) {
+          [b, k, &generate, &potential, &keyPostureExists](int worker) {
             try {
               b->results[k] = generate(b->requests[k], worker);
               if (b->results[k].status != PostureStatus::Solved) return;
               TreeNode son = nodeFrom(b->requests[k], b->results[k], potential);
+              if (!keyPostureExists(b->father, son, worker)) {
+                b->refused[k] = 1;
+                return;
+              }
               b->sons[k] = std::move(son);
             } catch (const std::exception& e) {
               b->results[k].status = PostureStatus::Failed;
@@ -341,9 +369,9 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   };
 
   // Whether the motion from node `from` to its son `to` can be made
-  // (PlannerSettings::checkTransitions; always true without), each step made once.
+  // (TransitionCheck::Motion; always true without), each step made once.
   std::optional<detail::StepMotion> stepMotion;
-  if (settings.checkTransitions) stepMotion.emplace(scenario);
+  if (settings.transitions == TransitionCheck::Motion) stepMotion.emplace(scenario);
   std::map<int, bool> stepChecked;
   auto stepPossible = [&](int from, int to) {
     if (!stepMotion) return true;
@@ -445,6 +473,11 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
       if (skipped[k]) continue;
       recordOutcome(requests[k].contacts, batch->sons[k].has_value());
+      if (batch->refused[k]) {  // solved, with no transition posture
+        ++stats.postureSuccesses;
+        ++stats.transitionsRefused;
+        continue;
+      }
       if (!batch->sons[k]) continue;  // not solved, or not reachable
       ++stats.postureSuccesses;
       TreeNode son = std::move(*batch->sons[k]);

@@ -55,6 +55,12 @@ struct Phase {
 
 constexpr double kSwingShare = 0.25;
 
+// How a moving contact hovers off its surface (Contact::clearance, Contact::onlyAbove).
+struct Hover {
+  double clearance = 0.0;
+  bool onlyAbove = false;
+};
+
 MotionSample sampleOf(const Eigen::VectorXd& q, const ContactSet& contacts,
                       const std::vector<std::vector<Vector3>>& forces, const Eigen::VectorXd& torques) {
   MotionSample s;
@@ -85,39 +91,79 @@ class TransitionMaker {
                   " do not differ by exactly one contact (the others kept where they are)";
       return t;
     }
-    std::vector<Phase> phases;
-    double h = settings_.clearance;  // lowered where the full clearance cannot be had
-    // The transition posture's contacts at a clearance: the smaller set loaded, the
-    // moving contact (last) unloaded.
-    auto with = [&](double clearance) {
-      return detail::transitionRequest(from.contacts, from.q, to.contacts, to.q, scenario_.tasks, clearance).contacts;
+    // The transition posture's contacts: the smaller set loaded, the moving contact
+    // (last) unloaded, touching at clearance 0; off it, lifted straight along the
+    // normal, or held only above the surface in any pose (a body that cannot rise
+    // straight tilts off instead).
+    auto with = [&](const Hover& hover, double share) {
+      ContactSet contacts =
+          detail::transitionRequest(from.contacts, from.q, to.contacts, to.q, scenario_.tasks, hover.clearance * share)
+              .contacts;
+      contacts.back().fixed = !hover.onlyAbove;
+      return contacts;
     };
-    ContactSet loaded = with(0.0);
+    const Hover touching{0.0, false};
+    ContactSet loaded = with(touching, 0.0);
     const int moving = loaded.back().robotSurface;
     loaded.pop_back();
-    if (to.contacts.size() > from.contacts.size()) {
-      // Added: travel above the new place, come down on the old contacts, take weight.
-      MotionSample touch, above;
-      if (!solveKey(with(0.0), to.q, from.q, t, "touching down", touch)) return t;
-      if (!solveHover(with, touch.q, from.q, t, "above the new contact", above, h)) return t;
-      phases.push_back({from.q, [loaded](double) { return loaded; }, above, moving});
-      phases.push_back({above.q, [with, h](double s) { return with(h * (1.0 - s)); }, touch});
-      const ContactSet all = allHeld(to.contacts);
-      phases.push_back({touch.q, [all](double) { return all; }, last});
-    } else {
-      // Removed: give the weight up with every contact held, lift off, travel.
-      MotionSample release, lifted;
-      if (!solveKey(with(0.0), from.q, to.q, t, "with the weight off the contact", release)) return t;
-      if (!solveHover(with, release.q, to.q, t, "lifted off", lifted, h)) return t;
-      const ContactSet all = allHeld(from.contacts);
-      phases.push_back({from.q, [all](double) { return all; }, release});
-      phases.push_back({release.q, [with, h](double s) { return with(h * s); }, lifted});
-      phases.push_back({lifted.q, [loaded](double) { return loaded; }, last, moving});
+    const bool adding = to.contacts.size() > from.contacts.size();
+    // The key posture where the contact is made or broken (touching, the weight on the
+    // others), then the hover above it: lifted straight off by the clearance, else by a
+    // third of it (a limb in a tight space), else held only above the surface by those
+    // heights. The first hover from which the whole motion can be made is kept.
+    MotionSample key;
+    if (adding ? !solveKey(with(touching, 0.0), to.q, from.q, t, "touching down", key)
+               : !solveKey(with(touching, 0.0), from.q, to.q, t, "with the weight off the contact", key)) {
+      return t;
     }
-    for (const Phase& phase : phases) {
-      if (!follow(phase, t)) return t;
+    const std::vector<MotionSample> first = t.samples;
+    std::string failure;
+    for (const bool onlyAbove : {false, true}) {
+      for (const double share : {1.0, 1.0 / 3.0}) {
+        const Hover hover{settings_.clearance * share, onlyAbove};
+        t.samples = first;
+        t.failure.clear();
+        t.provenClearance = std::numeric_limits<double>::infinity();
+        t.contactDrift = 0.0;
+        MotionSample hovering;
+        std::vector<Phase> phases;
+        if (adding) {
+          // Added: travel above the new place, come down on the old contacts, take weight.
+          if (!solveKey(with(hover, 1.0), key.q, from.q, t, "above the new contact", hovering)) {
+            if (failure.empty()) failure = t.failure;
+            continue;
+          }
+          phases.push_back({from.q, [loaded](double) { return loaded; }, hovering, moving});
+          phases.push_back({hovering.q, [with, hover](double s) { return with(hover, 1.0 - s); }, key});
+          const ContactSet all = allHeld(to.contacts);
+          phases.push_back({key.q, [all](double) { return all; }, last});
+        } else {
+          // Removed: give the weight up with every contact held, lift off, travel.
+          if (!solveKey(with(hover, 1.0), key.q, to.q, t, "lifted off", hovering)) {
+            if (failure.empty()) failure = t.failure;
+            continue;
+          }
+          const ContactSet all = allHeld(from.contacts);
+          phases.push_back({from.q, [all](double) { return all; }, key});
+          phases.push_back({key.q, [with, hover](double s) { return with(hover, s); }, hovering});
+          phases.push_back({hovering.q, [loaded](double) { return loaded; }, last, moving});
+        }
+        // The phases in order; another hover is tried only where the lift or the
+        // descent failed (the travel and the proof do not depend on how it hovers).
+        constexpr std::size_t hoverPhase = 1;  // the descent, or the lift
+        std::size_t failed = phases.size();
+        for (std::size_t p = 0; p < phases.size() && failed == phases.size(); ++p) {
+          if (!follow(phases[p], t)) failed = p;
+        }
+        if (failed == phases.size() && prove(t)) {
+          t.ok = true;
+          return t;
+        }
+        if (failure.empty()) failure = t.failure;
+        if (failed != hoverPhase) return t;
+      }
     }
-    t.ok = prove(t);
+    t.failure = failure;  // the straight lift's
     return t;
   }
 
@@ -150,21 +196,6 @@ class TransitionMaker {
     ++t.waypointSolves;
     const PostureResult& r = generator_.generate(request);
     return r.status == PostureStatus::Solved ? &r : nullptr;
-  }
-
-  // The key posture with the moving contact hovering at the clearance, else at a third
-  // of it (a limb in a tight space); `clearance` receives the one used.
-  template <class With>
-  bool solveHover(const With& with, const Eigen::VectorXd& near, const Eigen::VectorXd& other, Transition& t,
-                  const char* what, MotionSample& out, double& clearance) {
-    for (const double share : {1.0, 1.0 / 3.0}) {
-      if (solveKey(with(settings_.clearance * share), near, other, t, what, out)) {
-        clearance = settings_.clearance * share;
-        t.failure.clear();
-        return true;
-      }
-    }
-    return false;
   }
 
   // A key posture of the transition near `near` (from there, else from `other`), as a
@@ -260,17 +291,19 @@ class TransitionMaker {
         if (!c.sameSurfaces(d)) continue;
         Contact between = c;
         between.loaded = c.loaded && d.loaded;
+        between.fixed = between.loaded || (c.fixed && d.fixed);  // the weaker hold
         between.clearance = between.loaded ? 0.0 : 0.5 * (c.clearance + d.clearance);
         contacts.push_back(between);
       }
     }
-    // Within a swing, the lower of the two floors.
-    int swing = -1;
+    // Within a swing, the lower of the two floors; at a swing's end (a key posture or
+    // the next node, which has no floor of its own), its moving surface's height there.
+    const int swing = a.swingSurface >= 0 ? a.swingSurface : b.swingSurface;
     double floor = std::numeric_limits<double>::infinity();
-    for (const MotionSample* s : {&a, &b}) {
-      if (s->swingSurface < 0) continue;
-      swing = s->swingSurface;
-      floor = std::min(floor, s->swingFloor);
+    if (swing >= 0) {
+      for (const MotionSample* s : {&a, &b}) {
+        floor = std::min(floor, s->swingSurface >= 0 ? s->swingFloor : lowestVertex(s->q, swing) - 1e-3);
+      }
     }
     Eigen::VectorXd reference(model.nq);
     kinematics::interpolate(model, a.q, b.q, 0.5, reference);
@@ -321,7 +354,7 @@ class TransitionMaker {
       kinematics::forwardKinematics(model, data, mid);
       for (const Contact& c : a.contacts) {
         for (const Contact& d : b.contacts) {
-          if (!c.sameSurfaces(d)) continue;
+          if (!c.sameSurfaces(d) || c.onlyAbove() || d.onlyAbove()) continue;  // held in no pose
           const RobotSurface& rs = robot.surfaces[c.robotSurface];
           Contact between = c;
           between.clearance = 0.5 * (c.clearance + d.clearance);

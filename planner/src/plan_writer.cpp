@@ -248,6 +248,7 @@ void writeMotion(Json& json, const Motion& motion, const Scenario& scenario, con
         json.raw(", ").key("environment_surface").string(environment.surfaces()[contact.environmentSurface].name);
         json.raw(", ").key("loaded").boolean(contact.loaded);
         json.raw(", ").key("clearance").number(contact.clearance, what + ".contacts.clearance");
+        json.raw(", ").key("fixed").boolean(contact.fixed);
         json.raw("}");
       }
       json.raw("]");

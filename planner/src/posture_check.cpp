@@ -82,6 +82,14 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     const EnvironmentSurface& es = environment.surfaces()[c.environmentSurface];
     const Transform placed = kinematics::frameTransform(model, data, rs.frame);
     const std::string name = "contact " + rs.name + " on " + es.name;
+    if (c.onlyAbove()) {
+      for (const Vector2& vertex : rs.polygon) {
+        const Vector3 local = es.worldFromSurface.actInverse(placed.act(Vector3(vertex.x(), vertex.y(), 0.0)));
+        raise(v, v.contact, c.clearance - local.z(), name + ": vertex below its clearance");
+      }
+      touching.emplace_back(model.frames[rs.frame].body, es.object);
+      continue;
+    }
     raise(v, v.contact, (placed.rotation.col(2) + es.normal()).norm(), name + ": normals not opposed");
     for (const Vector2& vertex : rs.polygon) {
       const Vector3 world = placed.act(Vector3(vertex.x(), vertex.y(), 0.0));

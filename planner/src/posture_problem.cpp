@@ -103,10 +103,6 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     }
     // Unloaded contacts carry no force: they do not decide the stability model.
     if (c.loaded) allHorizontal = allHorizontal && isHorizontalUp(environment.surfaces()[c.environmentSurface]);
-    if (!c.loaded && !c.fixed) {
-      message = "an unloaded contact must be fixed (held where it is)";
-      return false;
-    }
     if (!(c.clearance >= 0.0) || !std::isfinite(c.clearance) || (c.clearance > 0.0 && c.loaded)) {
       message = "a contact's clearance must be finite, >= 0, and 0 unless the contact is unloaded";
       return false;
@@ -146,6 +142,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     layout.surfaceFrame = layout.robot->frame;
     layout.body = model.frames[layout.robot->frame].body;
     layout.fixed = c.fixed;
+    layout.onlyAbove = c.onlyAbove();
+    layout.clearance = c.clearance;
     layout.target = c.heldPlacement();
     layout.generators.clear();
     if (c.loaded) {
@@ -196,6 +194,8 @@ bool PostureProblem::configure(const PostureRequest& request, std::string& messa
     layout.inequalityRow = inequalities;
     if (c.fixed) {
       equalities += 6;
+    } else if (c.onlyAbove()) {
+      inequalities += static_cast<int>(layout.robot->polygon.size());
     } else {
       equalities += 3;
       inequalities += 1 + static_cast<int>(layout.robot->polygon.size() * layout.edgeNormals.size());
@@ -449,11 +449,22 @@ void PostureProblem::addContactRows(const ContactLayout& c, bool derivatives, sq
     }
     return;
   }
+  const Transform& env = c.environment->worldFromSurface;
+  const Vector3 envNormal = env.rotation.col(2);
+  if (c.onlyAbove) {
+    // clearance - n_e . (p_k - o_e) <= 0 for every robot vertex p_k.
+    int r = c.inequalityRow;
+    for (const Vector2& vertex : c.robot->polygon) {
+      const Vector3 point = surface.act(onSurface(vertex));
+      out.inequalities[r] = c.clearance - envNormal.dot(point - env.translation);
+      if (derivatives) kinematics::addPointJacobianProjection(model, data_, c.body, point, envNormal, -1.0, inRow(r));
+      ++r;
+    }
+    return;
+  }
   // Free contact: normals opposed (stereographic.hpp: from the pole +n_e), the
   // reference point on the plane, every robot vertex inside the surface polygon.
-  const Transform& env = c.environment->worldFromSurface;
   const Vector3 centre = surface.act(onSurface(c.robot->centre));
-  const Vector3 envNormal = env.rotation.col(2);
   const double along = normal.dot(envNormal);
   for (int k = 0; k < 2; ++k) {
     const detail::StereographicRow row = detail::stereographicRow(normal, envNormal, env.rotation.col(k));

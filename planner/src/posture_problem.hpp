@@ -18,7 +18,8 @@
 // four force sets hold the CoM moved to the corners of the square of half-side d
 // (the convex region then holds the whole square). See posture_generator.hpp.
 //   inequalities free contacts (1 + vertices x edges each: away from the pole, robot
-//                vertices inside the surface polygon), tasks, joint torques (two per
+//                vertices inside the surface polygon), contacts held only above their
+//                surface (one per robot vertex), tasks, joint torques (two per
 //                actuated joint: tau / limit - 1 and -tau / limit - 1, with the mean
 //                forces), collision pairs (one per
 //                pair of the collision model within the reach distance at the start
@@ -88,6 +89,8 @@ class PostureProblem final : public sqp::Problem {
     const RobotSurface* robot = nullptr;
     const EnvironmentSurface* environment = nullptr;
     bool fixed = false;
+    bool onlyAbove = false;            // unloaded, kept `clearance` above the plane in any pose
+    double clearance = 0.0;
     Transform target;                  // fixed placement
     std::vector<Vector3> edgeNormals;  // world, outward, of the environment polygon
     std::vector<Vector3> edgePoints;

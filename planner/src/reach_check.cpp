@@ -51,7 +51,9 @@ std::string reachConflict(const Scene& scene, const ContactSet& contacts, double
   const Robot& robot = *scene.robot;
   const kinematics::Model& model = robot.model;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (contacts[i].onlyAbove()) continue;  // anywhere above its surface, in any pose
     for (std::size_t j = i + 1; j < contacts.size(); ++j) {
+      if (contacts[j].onlyAbove()) continue;
       const RobotSurface& si = robot.surfaces[contacts[i].robotSurface];
       const RobotSurface& sj = robot.surfaces[contacts[j].robotSurface];
       const kinematics::Frame& fi = model.frames[si.frame];

@@ -500,7 +500,17 @@ class ScenarioReader {
     if (node["threads"]) p.threads = integerAtLeast(node["threads"], "limits.threads", 0);
     if (node["min_node_distance"]) p.minNodeDistance = nonNegative(node["min_node_distance"], "limits.min_node_distance");
     if (node["record_exploration"]) p.recordExploration = in_.boolean(node["record_exploration"], "limits.record_exploration");
-    if (node["check_transitions"]) p.checkTransitions = in_.boolean(node["check_transitions"], "limits.check_transitions");
+    if (const YAML::Node check = node["check_transitions"]) {
+      const std::string value = in_.text(check, "limits.check_transitions");
+      bool known = false;
+      for (const TransitionCheck c : {TransitionCheck::None, TransitionCheck::KeyPostures, TransitionCheck::Motion}) {
+        if (value == toString(c)) {
+          p.transitions = c;
+          known = true;
+        }
+      }
+      if (!known) in_.fail(check, "limits.check_transitions", "one of none, key_postures, motion, got '" + value + "'");
+    }
     return p;
   }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The motion of one step of a plan, alone: whether a son can be reached from its
 // father by the motion planMotion would make (motion.hpp), for the search to refuse
-// the steps it cannot make (PlannerSettings::checkTransitions).
+// the steps it cannot make (TransitionCheck::Motion).
 #include <memory>
 
 #include "stance/planner/motion.hpp"

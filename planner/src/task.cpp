@@ -75,7 +75,7 @@ class GazeAtPoint final : public Task {
     if (followContact_) {
       int newest = -1;
       for (int i = static_cast<int>(context.contacts->size()) - 1; i >= 0; --i) {
-        if (!(*context.contacts)[i].fixed) {
+        if (!(*context.contacts)[i].fixed && (*context.contacts)[i].loaded) {
           newest = i;
           break;
         }

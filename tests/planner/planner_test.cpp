@@ -108,12 +108,37 @@ TEST(ContactPlanner, ThePaperModelStandsOnOneKneeAtTheEdgeAndTheMarginCheckRefus
   EXPECT_GT(refused, singleKnee);
 }
 
+// By default every son shows its transition posture before it joins the tree: every
+// step of the plan has one, found again here by a generator of its own.
+TEST(ContactPlanner, EveryStepOfADefaultPlanHasItsTransitionPosture) {
+  if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
+  Scenario s = scenario("sit_glass");
+  ASSERT_EQ(s.planner.transitions, TransitionCheck::KeyPostures);
+  s.planner.maxSeconds = 1e6;
+  const Plan plan = planContacts(s);
+  ASSERT_TRUE(plan.statistics.success);
+  EXPECT_GT(plan.statistics.transitionsRefused, 0);  // the check refuses sons here
+  PostureSettings settings = s.posture;
+  settings.iterationBudget = PostureSettings{}.iterationBudget;
+  settings.solver.maxIterations = PostureSettings{}.solver.maxIterations;
+  PostureGenerator generator(s.scene, settings);
+  for (std::size_t i = 1; i < plan.nodes.size(); ++i) {
+    const PlanNode& father = plan.nodes[i - 1];
+    const PlanNode& son = plan.nodes[i];
+    PostureRequest request = detail::transitionRequest(father.contacts, father.q, son.contacts, son.q, s.tasks, 0.0);
+    bool solved = generator.generate(request).status == PostureStatus::Solved;
+    request.start = son.contacts.size() > father.contacts.size() ? father.q : son.q;
+    solved = solved || generator.generate(request).status == PostureStatus::Solved;
+    EXPECT_TRUE(solved) << "node " << i << ": " << generator.result().message;
+  }
+}
+
 // With transitions checked, the search expands a node (or takes it as the goal) only
 // once the motion from its father to it is made: the plan's motion is complete, and
 // every step has its transition posture.
 TEST(ContactPlanner, CheckedTransitionsGiveAPlanWhoseMotionIsComplete) {
   Scenario s = scenario("stairs");
-  s.planner.checkTransitions = true;
+  s.planner.transitions = TransitionCheck::Motion;
   s.planner.maxSeconds = 1e6;
   const Plan plan = planContacts(s);
   verifyPlan(s, plan);

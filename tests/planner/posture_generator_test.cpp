@@ -6,6 +6,7 @@
 #include <random>
 
 #include "posture_fixture.hpp"
+#include "stance/planner/posture_check.hpp"
 
 namespace stance::testing {
 namespace {
@@ -25,6 +26,39 @@ TEST(PostureGenerator, StandsOnBothFeet) {
     EXPECT_NEAR(placement.translation.z(), 0.0, 1e-6);
     EXPECT_NEAR(placement.rotation.col(2).z(), -1.0, 1e-6);
   }
+}
+
+// A contact held only above its surface (unloaded, not fixed): every vertex of the
+// robot polygon at least its clearance above the plane, the pose free; the re-check
+// refuses a posture with a vertex below it.
+TEST(PostureGenerator, HoldsAContactOnlyAboveItsSurface) {
+  const Scene scene = makeScene(hrp2c(), catalogueEnvironment());
+  PostureGenerator generator(scene);
+  PostureRequest request;
+  request.contacts = {contact(scene, "l_sole", "floor"), contact(scene, "r_sole", "floor")};
+  request.contacts[1].loaded = false;
+  request.contacts[1].fixed = false;
+  request.contacts[1].clearance = 0.05;
+  request.start = hrp2c().postures.at("half_sitting");
+  const PostureResult& result = generator.generate(request);
+  ASSERT_EQ(result.status, PostureStatus::Solved) << result.message;
+  const kinematics::Model& model = hrp2c().model;
+  kinematics::Data data(model);
+  kinematics::forwardKinematics(model, data, result.q);
+  const RobotSurface& sole = hrp2c().surfaces[request.contacts[1].robotSurface];
+  const Transform placed = kinematics::frameTransform(model, data, sole.frame);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Vector2& v : sole.polygon) lowest = std::min(lowest, placed.act(Vector3(v.x(), v.y(), 0.0)).z());
+  EXPECT_GE(lowest, 0.05 - 1e-6);
+  EXPECT_LT(lowest, 0.2);  // drawn to the start, not flung away
+  // All of the weight on the left sole.
+  for (const Vector3& f : result.vertexForces[1]) EXPECT_EQ(f.norm(), 0.0);
+  PostureCheckInput check{&scene, &generator.settings(), request.contacts, result.vertexForces, request.tasks,
+                          result.q};
+  check.contacts[1].clearance = lowest + 0.1;
+  const PostureViolations v = checkPosture(check);
+  EXPECT_NEAR(v.contact, 0.1, 1e-9);
+  EXPECT_NE(v.worst.find("below its clearance"), std::string::npos) << v.worst;
 }
 
 TEST(PostureGenerator, RejectsInvalidRequests) {

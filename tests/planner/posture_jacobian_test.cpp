@@ -48,6 +48,13 @@ TEST_P(PostureJacobianTest, RowsMatchFiniteDifferences) {
     request.contacts.front().worldFromRobotSurface =
         kinematics::frameTransform(hrp2c().model, data, hrp2c().surfaces[request.contacts.front().robotSurface].frame);
   }
+  // With three contacts or more, the last held only above its surface (a body tilting
+  // off), to cover those rows as well.
+  if (request.contacts.size() >= 3) {
+    request.contacts.back().loaded = false;
+    request.contacts.back().fixed = false;
+    request.contacts.back().clearance = 0.02;
+  }
   Potential potential;
   request.criterion = &potential;
   request.start = entry.start;

@@ -223,6 +223,8 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
           held.clearance = r.number(r.member(contacts[c], f, "clearance"), Reader::join(f, "clearance"));
           if (!std::isfinite(held.clearance) || held.clearance < 0.0)
             r.fail(Reader::join(f, "clearance"), "expected a distance >= 0");
+          held.fixed = r.boolean(r.member(contacts[c], f, "fixed"), Reader::join(f, "fixed"));
+          if (held.loaded && !held.fixed) r.fail(Reader::join(f, "fixed"), "expected true for a loaded contact");
           sample.contacts.push_back(std::move(held));
         }
         sample.torques = readTorques(r, samples[k], at);

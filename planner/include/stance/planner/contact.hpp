@@ -13,13 +13,20 @@ struct Contact {
   // lets the posture generator choose where on the surface and with which yaw.
   bool fixed = false;
   kinematics::Transform worldFromRobotSurface;  // the placement, when fixed
-  // An unloaded contact (fixed) is held in place but carries no force: a body that
-  // touches down, or is about to lift off, while the others hold the robot.
+  // An unloaded contact carries no force: a body that touches down, or is about to
+  // lift off, while the others hold the robot. Fixed, it is held at its placement;
+  // not fixed, only above its surface (see `clearance`), in any pose.
   bool loaded = true;
-  // For an unloaded contact: the robot surface held this far (m) off the environment
-  // surface, along its normal (a body lifting off or landing); 0: touching.
+  // For an unloaded contact: how far (m) the robot surface is off the environment
+  // surface. Fixed: held that far along its normal from the placement (a body lifting
+  // straight off or landing); 0: touching. Not fixed: every vertex of the robot
+  // polygon at least that far above the environment surface's plane, the pose free (a
+  // body that cannot rise straight, as a knee pad whose shank is folded against its
+  // thigh, tilts off instead).
   double clearance = 0.0;
 
+  // Held only above its surface (unloaded, not fixed).
+  bool onlyAbove() const { return !loaded && !fixed; }
   bool sameSurfaces(const Contact& other) const {
     return robotSurface == other.robotSurface && environmentSurface == other.environmentSurface;
   }

@@ -34,8 +34,9 @@ struct PlanStatistics {
   int nodesGenerated = 0;   // successful posture generations that became tree nodes
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
-  // Nodes neither expanded nor taken as the goal because the motion from their father
-  // cannot be made (PlannerSettings::checkTransitions).
+  // Solved sons refused for want of a transition posture from their father, and
+  // nodes neither expanded nor taken as the goal because the motion from their father
+  // cannot be made (PlannerSettings::transitions).
   int transitionsRefused = 0;
   int discardedTooClose = 0;
   // Sons that remove a contact from a set whose remainder is a node already: known

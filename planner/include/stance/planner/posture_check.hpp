@@ -19,7 +19,9 @@ struct PostureCheckInput {
   std::vector<std::shared_ptr<const Task>> tasks;
   Eigen::VectorXd q;
   // Placements of free contacts are checked against the surface (on the plane,
-  // inside the polygon, normals opposed); fixed ones must also equal their placement.
+  // inside the polygon, normals opposed); fixed ones must also equal their placement;
+  // those held only above their surface (Contact::onlyAbove) must have every vertex
+  // at least their clearance above its plane.
 };
 
 PostureViolations checkPosture(const PostureCheckInput& input);

@@ -38,6 +38,9 @@ struct EndCondition {
   Vector3 regionMax = Vector3::Constant(kinematics::kInfinity);
 };
 
+enum class TransitionCheck { None, KeyPostures, Motion };
+const char* toString(TransitionCheck check);  // "none", "key_postures", "motion"
+
 struct PlannerSettings {
   int maxNodes = 5000;           // nodes generated (successful posture generations)
   double maxSeconds = 120.0;
@@ -51,11 +54,17 @@ struct PlannerSettings {
   int threads = 0;               // 0: all cores
   double minNodeDistance = 0.05; // sons closer than this (config distance) to a node are discarded
   bool recordExploration = false;  // keep every generated waist position (Fig. 6)
-  // True: a node is expanded, or taken as the goal, only once the motion from its
-  // father to it (motion.hpp: the key postures, the waypoints, every segment proven
-  // clear) has been made, so that every step of the plan can be made. Only the nodes
-  // the search leans on pay for a motion, one step each.
-  bool checkTransitions = false;
+  // What a son must show of the step from its father before it joins the tree
+  // (limits.check_transitions). KeyPostures, the default: its transition posture
+  // (transition_posture.hpp; the moving contact touching, the robot balanced on the
+  // contacts it keeps) exists, one more solve per solved son; a plan is then made of
+  // steps a robot can start and finish, and its motion (motion.hpp) fails only where a
+  // waypoint between the key postures cannot be found. Motion: besides, a node is
+  // expanded, or taken as the goal, only once the whole motion from its father to it
+  // (the waypoints, every segment proven clear) has been made, so the plan's motion is
+  // complete; only the nodes the search leans on pay for it, one step each. None: the
+  // paper's search (the sons' witnesses alone).
+  TransitionCheck transitions = TransitionCheck::KeyPostures;
 };
 
 // A contact the planner may add: this robot surface on this environment surface.

@@ -52,12 +52,14 @@ struct ExploredWaist {
 };
 
 // A contact held at a motion sample: loaded ones carry the robot; unloaded ones touch
-// (clearance 0) or hover that far off.
+// (clearance 0) or hover that far off: straight off the node's placement (fixed), or
+// only above the surface, in any pose (not fixed).
 struct PlanHeldContact {
   std::string robotSurface;
   std::string environmentSurface;
   bool loaded = true;
   double clearance = 0.0;  // m
+  bool fixed = true;
 };
 
 // One sample of the plan's motion.
