@@ -153,9 +153,9 @@ class TransitionMaker {
         constexpr std::size_t hoverPhase = 1;  // the descent, or the lift
         std::size_t failed = phases.size();
         for (std::size_t p = 0; p < phases.size() && failed == phases.size(); ++p) {
-          if (!follow(phases[p], t)) failed = p;
+          if (!followAndProve(phases[p], t)) failed = p;
         }
-        if (failed == phases.size() && prove(t)) {
+        if (failed == phases.size()) {
           t.ok = true;
           return t;
         }
@@ -316,15 +316,54 @@ class TransitionMaker {
     return true;
   }
 
-  // Every segment proven clear (solved waypoints inserted where it is not); the
-  // contact drift between samples measured.
-  bool prove(Transition& t) {
+  // A phase's waypoints, its segments proven clear. A travel that fails goes again
+  // through a posture on the way with the free limbs drawn to the start posture's
+  // joint angles (a hand that cannot slide round a table's edge is drawn in first).
+  bool followAndProve(const Phase& phase, Transition& t) {
+    const std::size_t start = t.samples.size() - 1;  // the phase's first sample
+    if (follow(phase, t) && prove(t, start)) return true;
+    if (phase.movingSurface < 0) return false;
+    const std::string failure = t.failure;
+    t.samples.resize(start + 1);
+    const kinematics::Model& model = scenario_.robot->model;
+    Eigen::VectorXd reference(model.nq);
+    kinematics::interpolate(model, phase.from, phase.end.q, 0.5, reference);
+    const int firstJoint = model.hasFreeFlyer() ? 7 : 0;
+    reference.tail(model.nq - firstJoint) = scenario_.startPosture.tail(model.nq - firstJoint);
+    const ContactSet contacts = phase.contactsAt(0.5);
+    const double floor = std::max(lowestVertex(phase.from, phase.movingSurface),
+                                  lowestVertex(phase.end.q, phase.movingSurface)) +
+                         settings_.clearance - 1e-3;
+    const PostureResult* r = solve(contacts, phase.from, reference, t, swingTask(phase.movingSurface, floor));
+    if (!r) {
+      t.failure = failure;
+      return false;
+    }
+    MotionSample via = sampleOf(r->q, contacts, r->vertexForces, r->torques);
+    via.swingSurface = phase.movingSurface;
+    via.swingFloor = floor;
+    // Each half rises (or comes down) over its own length: the floor's ramps as a
+    // whole swing's (Phase::movingSurface), the via posture at the top.
+    Phase first = phase, second = phase;
+    first.end = via;
+    second.from = via.q;
+    if (follow(first, t) && prove(t, start)) {
+      const std::size_t middle = t.samples.size() - 1;
+      if (follow(second, t) && prove(t, middle)) return true;
+    }
+    t.failure = failure + " (and through a posture with the free limbs drawn in: " + t.failure + ")";
+    return false;
+  }
+
+  // Every segment from sample `first` on proven clear (solved waypoints inserted
+  // where it is not); the contact drift between samples measured.
+  bool prove(Transition& t, std::size_t first) {
     const kinematics::Model& model = scenario_.robot->model;
     const Robot& robot = *scenario_.robot;
     kinematics::Data data(model);
     Eigen::VectorXd mid(model.nq);
     int insertions = 0;
-    for (std::size_t k = 0; k + 1 < t.samples.size(); ++k) {
+    for (std::size_t k = first; k + 1 < t.samples.size(); ++k) {
       std::vector<std::pair<Index, int>> resting;  // bodies on contacts both ends hold
       for (const Contact& c : t.samples[k].contacts) {
         for (const Contact& d : t.samples[k + 1].contacts) {
