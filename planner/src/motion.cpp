@@ -121,6 +121,7 @@ class TransitionMaker {
     for (const bool onlyAbove : {false, true}) {
       for (const double share : {1.0, 1.0 / 3.0}) {
         const Hover hover{settings_.clearance * share, onlyAbove};
+        insertionsLeft_ = kMaxInsertions;
         t.samples = first;
         t.failure.clear();
         t.provenClearance = std::numeric_limits<double>::infinity();
@@ -277,7 +278,8 @@ class TransitionMaker {
   }
 
   static constexpr int kMaxHalvings = 3;
-  static constexpr int kMaxInsertions = 64;  // solved waypoints added where a segment is not proven clear
+  static constexpr double kLeastInsertionTravel = 1e-3;  // m, of any point
+  static constexpr int kMaxInsertions = 64;  // solved waypoints added, per attempt, where a segment is not proven clear
 
   // A solved waypoint between samples k and k + 1 (the midpoint's reference, the
   // contacts both hold), inserted after k; false when there is none.
@@ -308,7 +310,9 @@ class TransitionMaker {
     Eigen::VectorXd reference(model.nq);
     kinematics::interpolate(model, a.q, b.q, 0.5, reference);
     const PostureResult* r = solve(contacts, a.q, reference, t, swingTask(swing, floor));
-    if (!r) return false;
+    // None, or one that does not get on (the solver slides to a wall of the feasible
+    // set and further insertions would only creep towards it).
+    if (!r || swept_.maxTravel(a.q, r->q) < kLeastInsertionTravel) return false;
     MotionSample sample = sampleOf(r->q, contacts, r->vertexForces, r->torques);
     sample.swingSurface = swing;
     sample.swingFloor = swing >= 0 ? floor : 0.0;
@@ -325,6 +329,7 @@ class TransitionMaker {
     if (phase.movingSurface < 0) return false;
     const std::string failure = t.failure;
     t.samples.resize(start + 1);
+    insertionsLeft_ = kMaxInsertions;  // the second way's own
     const kinematics::Model& model = scenario_.robot->model;
     Eigen::VectorXd reference(model.nq);
     kinematics::interpolate(model, phase.from, phase.end.q, 0.5, reference);
@@ -362,7 +367,6 @@ class TransitionMaker {
     const Robot& robot = *scenario_.robot;
     kinematics::Data data(model);
     Eigen::VectorXd mid(model.nq);
-    int insertions = 0;
     for (std::size_t k = first; k + 1 < t.samples.size(); ++k) {
       std::vector<std::pair<Index, int>> resting;  // bodies on contacts both ends hold
       for (const Contact& c : t.samples[k].contacts) {
@@ -374,8 +378,8 @@ class TransitionMaker {
       }
       const detail::SweptClearance::Proof proof =
           swept_.provenClearance(t.samples[k].q, t.samples[k + 1].q, resting, settings_.maxSubdivisions);
-      if (!proof.proven && insertions < kMaxInsertions && insertBetween(t, k)) {
-        ++insertions;
+      if (!proof.proven && insertionsLeft_ > 0 && insertBetween(t, k)) {
+        --insertionsLeft_;
         --k;  // check the first half now (unsigned wrap-around, undone by ++k)
         continue;
       }
@@ -411,6 +415,7 @@ class TransitionMaker {
   const MotionSettings& settings_;
   PostureGenerator& generator_;
   const detail::SweptClearance& swept_;
+  int insertionsLeft_ = 0;  // of the attempt under way
 };
 
 // How far the farthest-moving collision shape's centre moves from qa to qb (a point's
