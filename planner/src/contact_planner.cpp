@@ -234,16 +234,27 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     kinematics::forwardKinematics(model, data, node.q);
     return reachedGoal(scenario, node, data);
   };
-  // The son's transition posture from its father (PlannerSettings::transitions): the
-  // moving contact touching, the robot on the contacts it keeps; from the witness of
-  // the larger set, else from the other's (as the motion looks for it).
-  auto keyPostureExists = [&](const TreeNode& father, const TreeNode& son, int worker) {
+  // The transition posture of a son that adds a contact (PlannerSettings::transitions):
+  // touching down where the son puts it, the robot on its father's contacts; from the
+  // son's witness, else from the father's (as the motion looks for it).
+  auto touchDownExists = [&](const TreeNode& father, const TreeNode& son, int worker) {
     if (settings.transitions == TransitionCheck::None) return true;
     PostureRequest request =
         detail::transitionRequest(father.contacts, father.q, son.contacts, son.q, scenario.tasks, 0.0);
     if (generate(request, worker).status == PostureStatus::Solved) return true;
-    request.start = son.contacts.size() > father.contacts.size() ? father.q : son.q;
+    request.start = father.q;
     return generate(request, worker).status == PostureStatus::Solved;
+  };
+  // The transition posture of a son that removes a contact (the others fixed where
+  // the father holds them): the father's witness with the weight off that contact.
+  // Empty when transitions are not checked; nullopt when there is none.
+  auto releasePosture = [&](const TreeNode& father, const ContactSet& son,
+                            int worker) -> std::optional<Eigen::VectorXd> {
+    if (settings.transitions == TransitionCheck::None) return Eigen::VectorXd();
+    const PostureRequest request = detail::transitionRequest(father.contacts, father.q, son, father.q, scenario.tasks, 0.0);
+    const PostureResult result = generate(request, worker);
+    if (result.status != PostureStatus::Solved) return std::nullopt;
+    return result.q;
   };
   // One job per son (son_candidates.hpp). A son that removes a contact keeps the
   // others where they are: when that set is a node already (typically the
@@ -269,12 +280,26 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     Batch* b = batch.get();
     for (std::size_t k = 0; k < b->requests.size(); ++k) {
       b->tickets.push_back(queue.submit(
-          [b, k, &generate, &potential, &keyPostureExists](int worker) {
+          [b, k, &generate, &potential, &touchDownExists, &releasePosture](int worker) {
             try {
-              b->results[k] = generate(b->requests[k], worker);
+              PostureRequest& request = b->requests[k];
+              // A son that removes a contact: its transition posture first, from the
+              // father's witness (it needs no son witness); without one the son is not
+              // generated, with one its generation starts there, so that its witness
+              // lies near the motion that reaches it.
+              const bool removing = request.contacts.size() < b->father.contacts.size();
+              if (removing) {
+                const std::optional<Eigen::VectorXd> release = releasePosture(b->father, request.contacts, worker);
+                if (!release) {
+                  b->refused[k] = 1;
+                  return;
+                }
+                if (release->size() > 0) request.start = *release;
+              }
+              b->results[k] = generate(request, worker);
               if (b->results[k].status != PostureStatus::Solved) return;
-              TreeNode son = nodeFrom(b->requests[k], b->results[k], potential);
-              if (!keyPostureExists(b->father, son, worker)) {
+              TreeNode son = nodeFrom(request, b->results[k], potential);
+              if (!removing && !touchDownExists(b->father, son, worker)) {
                 b->refused[k] = 1;
                 return;
               }
@@ -473,8 +498,8 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
       if (skipped[k]) continue;
       recordOutcome(requests[k].contacts, batch->sons[k].has_value());
-      if (batch->refused[k]) {  // solved, with no transition posture
-        ++stats.postureSuccesses;
+      if (batch->refused[k]) {  // no transition posture
+        if (batch->results[k].status == PostureStatus::Solved) ++stats.postureSuccesses;
         ++stats.transitionsRefused;
         continue;
       }
