@@ -39,7 +39,8 @@ struct Setup {
     std::filesystem::remove(path);
     reference = physics::planReference(file, *scenario.robot);
     reference.nodes.resize(1);
-    model = std::make_unique<physics::MujocoModel>(scenario.robot->model, shapes, reference.obstacles);
+    model = std::make_unique<physics::MujocoModel>(scenario.robot->model, shapes, reference.obstacles,
+                                                   physics::contactPads(*scenario.robot));
   }
 };
 

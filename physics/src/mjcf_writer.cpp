@@ -69,8 +69,9 @@ std::string robotGeom(const collision::RobotShape& shape, std::size_t index, std
   throw std::runtime_error("MuJoCo model: robot shape on link " + shape.link + " is a half-space, which cannot move");
 }
 
-void writeBody(const kinematics::Model& model, const collision::CollisionModel& shapes, const ModelSettings& settings,
-               Index body, int depth, std::string& out, std::string& assets, std::string& actuators) {
+void writeBody(const kinematics::Model& model, const collision::CollisionModel& shapes,
+               const std::vector<ContactPad>& pads, const ModelSettings& settings, Index body, int depth,
+               std::string& out, std::string& assets, std::string& actuators) {
   const std::string indent(static_cast<std::size_t>(2 * depth + 4), ' ');
   const Transform placementInParent = body == 0 ? Transform{} : model.parentFromJointFrame[body];
   out += indent + "<body name=\"" + viewer::escapeMarkup(model.bodyNames[body]) + "\" " + placement(placementInParent) +
@@ -97,8 +98,16 @@ void writeBody(const kinematics::Model& model, const collision::CollisionModel& 
   for (std::size_t s = 0; s < robotShapes.size(); ++s) {
     if (robotShapes[s].body == body) out += indent + "  " + robotGeom(robotShapes[s], s, assets) + "\n";
   }
+  for (std::size_t p = 0; p < pads.size(); ++p) {
+    if (pads[p].body != body) continue;
+    const Vector3& h = pads[p].halfExtents;
+    if (!(h.allFinite() && (h.array() > 0.0).all()))
+      throw std::runtime_error("MuJoCo model: contact pad " + pads[p].name + ": expected positive half-extents");
+    out += indent + "  <geom name=\"pad_" + std::to_string(p) + "\" " + placement(pads[p].bodyFromPad) +
+           " contype=\"1\" conaffinity=\"0\" type=\"box\" size=\"" + numbers(h) + "\"/>\n";
+  }
   for (Index child = body + 1; child < model.bodyCount(); ++child) {
-    if (model.parent[child] == body) writeBody(model, shapes, settings, child, depth + 1, out, assets, actuators);
+    if (model.parent[child] == body) writeBody(model, shapes, pads, settings, child, depth + 1, out, assets, actuators);
   }
   out += indent + "</body>\n";
 }
@@ -117,10 +126,11 @@ void ModelSettings::validate() const {
 }
 
 std::string writeMjcf(const kinematics::Model& model, const collision::CollisionModel& robotShapes,
-                      const std::vector<Obstacle>& obstacles, const ModelSettings& settings) {
+                      const std::vector<Obstacle>& obstacles, const std::vector<ContactPad>& pads,
+                      const ModelSettings& settings) {
   settings.validate();
   std::string bodies, assets, actuators;
-  writeBody(model, robotShapes, settings, 0, 0, bodies, assets, actuators);
+  writeBody(model, robotShapes, pads, settings, 0, 0, bodies, assets, actuators);
 
   std::string scene;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {

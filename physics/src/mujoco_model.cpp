@@ -37,8 +37,9 @@ int idOf(const mjModel* model, int type, const std::string& name, const char* wh
 }  // namespace
 
 MujocoModel::MujocoModel(const kinematics::Model& model, const collision::CollisionModel& robotShapes,
-                         const std::vector<Obstacle>& obstacles, const ModelSettings& settings)
-    : kinematics_(&model), mjcf_(writeMjcf(model, robotShapes, obstacles, settings)) {
+                         const std::vector<Obstacle>& obstacles, const std::vector<ContactPad>& pads,
+                         const ModelSettings& settings)
+    : kinematics_(&model), mjcf_(writeMjcf(model, robotShapes, obstacles, pads, settings)) {
   model_ = compile(mjcf_);
   const int bodies = model.bodyCount();
   mujocoBody_.resize(bodies);
@@ -57,6 +58,8 @@ MujocoModel::MujocoModel(const kinematics::Model& model, const collision::Collis
   obstacleOfGeom_.assign(model_->ngeom, -1);
   for (std::size_t s = 0; s < robotShapes.robotShapes().size(); ++s)
     robotBodyOfGeom_[idOf(model_, mjOBJ_GEOM, "robot_shape_" + std::to_string(s), "geom")] = robotShapes.robotShapes()[s].body;
+  for (std::size_t p = 0; p < pads.size(); ++p)
+    robotBodyOfGeom_[idOf(model_, mjOBJ_GEOM, "pad_" + std::to_string(p), "geom")] = pads[p].body;
   for (std::size_t o = 0; o < obstacles.size(); ++o)
     obstacleOfGeom_[idOf(model_, mjOBJ_GEOM, "obstacle_" + std::to_string(o), "geom")] = static_cast<int>(o);
   effort_.assign(bodies, 0.0);

@@ -151,4 +151,27 @@ PlanReference planReference(const viewer::PlanFile& plan, const planner::Robot& 
   return out;
 }
 
+std::vector<ContactPad> contactPads(const planner::Robot& robot) {
+  constexpr double kThickness = 0.004;  // m
+  std::vector<ContactPad> pads;
+  for (const planner::RobotSurface& surface : robot.surfaces) {
+    if (surface.polygon.empty()) continue;
+    planner::Vector2 lower = surface.polygon.front(), upper = lower;
+    for (const planner::Vector2& v : surface.polygon) {
+      lower = lower.cwiseMin(v);
+      upper = upper.cwiseMax(v);
+    }
+    const kinematics::Frame& frame = robot.model.frames[surface.frame];
+    ContactPad pad;
+    pad.name = surface.name;
+    pad.body = frame.body;
+    Transform frameFromPad;
+    frameFromPad.translation = Vector3(0.5 * (lower.x() + upper.x()), 0.5 * (lower.y() + upper.y()), -0.5 * kThickness);
+    pad.bodyFromPad = frame.bodyFromFrame * frameFromPad;
+    pad.halfExtents = Vector3(0.5 * (upper.x() - lower.x()), 0.5 * (upper.y() - lower.y()), 0.5 * kThickness);
+    pads.push_back(pad);
+  }
+  return pads;
+}
+
 }  // namespace stance::physics

@@ -77,7 +77,7 @@ int simulate(const std::vector<std::string>& args) {
   const planner::Robot robot = planner::loadRobot(viewer::robotSidecarPath(robots, plan.robot, planPath));
   const collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, robot.sidecarPath);
   const physics::PlanReference reference = physics::planReference(plan, robot);
-  const physics::MujocoModel model(robot.model, shapes, reference.obstacles, settings.model);
+  const physics::MujocoModel model(robot.model, shapes, reference.obstacles, physics::contactPads(robot), settings.model);
   if (!modelPath.empty()) {
     planner::writeFileAtomically(modelPath, model.mjcf());
     std::cerr << "MuJoCo model written to " << modelPath << "\n";

@@ -55,7 +55,18 @@ const PlannedDefault& plannedDefault() {
 TEST(MujocoModel, PlacesEveryBodyWhereStanceDoesAndWeighsTheSame) {
   const planner::Robot robot = planner::loadRobot(sidecar());
   const collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, sidecar());
-  const MujocoModel model(robot.model, shapes, {});
+  const std::vector<ContactPad> pads = contactPads(robot);
+  const MujocoModel model(robot.model, shapes, {}, pads);
+  // Every contact surface has its pad, on its body, outer face on the surface's plane.
+  ASSERT_EQ(pads.size(), robot.surfaces.size());
+  for (std::size_t p = 0; p < pads.size(); ++p) {
+    const int geom = mj_name2id(model.get(), mjOBJ_GEOM, ("pad_" + std::to_string(p)).c_str());
+    ASSERT_GE(geom, 0);
+    EXPECT_EQ(model.robotBodyOfGeom(geom), static_cast<int>(robot.model.frames[robot.surfaces[p].frame].body));
+    const kinematics::Frame& frame = robot.model.frames[robot.surfaces[p].frame];
+    const Vector3 outer = frame.bodyFromFrame.actInverse(pads[p].bodyFromPad.act(Vector3(0, 0, pads[p].halfExtents.z())));
+    EXPECT_NEAR(outer.z(), 0.0, 1e-12) << robot.surfaces[p].name;
+  }
   const kinematics::Model& km = robot.model;
   const mjModel* m = model.get();
   double mass = 0.0;
@@ -114,7 +125,7 @@ TEST(MujocoModel, GravityTorquesMatchStanceStaticTorques) {
 
 TEST(PlanSimulation, TheDefaultPlanIsFollowedAndEveryNodeHoldsUnderPushes) {
   const PlannedDefault& p = plannedDefault();
-  const MujocoModel model(p.robot.model, p.shapes, p.reference.obstacles);
+  const MujocoModel model(p.robot.model, p.shapes, p.reference.obstacles, contactPads(p.robot));
   const SimulationReport report = simulatePlan(model, p.reference);
   SimulationSettings settings;
   EXPECT_TRUE(report.passed()) << briefReport(report, settings);
@@ -133,7 +144,7 @@ TEST(PlanSimulation, TheDefaultPlanIsFollowedAndEveryNodeHoldsUnderPushes) {
 // The check can fail. A push of 60 % of the weight topples a standing node.
 TEST(PlanSimulation, AHardPushToppplesANode) {
   const PlannedDefault& p = plannedDefault();
-  const MujocoModel model(p.robot.model, p.shapes, p.reference.obstacles);
+  const MujocoModel model(p.robot.model, p.shapes, p.reference.obstacles, contactPads(p.robot));
   PlanReference one = p.reference;
   one.nodes.resize(1);
   SimulationSettings settings;
@@ -152,7 +163,7 @@ TEST(PlanSimulation, AHardPushToppplesANode) {
 // A node whose plan forgets one of its feet: that foot's contact is unplanned.
 TEST(PlanSimulation, AContactThePlanDoesNotHoldIsReportedUnplanned) {
   const PlannedDefault& p = plannedDefault();
-  const MujocoModel model(p.robot.model, p.shapes, p.reference.obstacles);
+  const MujocoModel model(p.robot.model, p.shapes, p.reference.obstacles, contactPads(p.robot));
   PlanReference one = p.reference;
   one.nodes.resize(1);
   ASSERT_EQ(one.nodes[0].contacts.size(), 2u);
@@ -172,7 +183,7 @@ TEST(PlanSimulation, OnIceThePushedFeetSlip) {
   PlanReference one = p.reference;
   one.nodes.resize(1);
   for (Obstacle& o : one.obstacles) o.friction = 0.01;
-  const MujocoModel model(p.robot.model, p.shapes, one.obstacles);
+  const MujocoModel model(p.robot.model, p.shapes, one.obstacles, contactPads(p.robot));
   SimulationSettings settings;
   settings.motion = false;
   const SimulationReport report = simulatePlan(model, one, settings);
@@ -221,6 +232,14 @@ TEST(MujocoModel, AModelMujocoCannotBuildIsAClearError) {
   collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, sidecar());
   shapes.addRobotConvexHull(robot.model, "BODY", kinematics::Transform{},
                             {Vector3(0, 0, 0), Vector3(0.1, 0, 0), Vector3(0, 0.1, 0)});
+  std::vector<ContactPad> flat = contactPads(robot);
+  flat.front().halfExtents.z() = 0.0;
+  try {
+    const MujocoModel model(robot.model, collision::loadCollisionModel(robot.model, sidecar()), {}, flat);
+    FAIL() << "a pad without thickness was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("contact pad " + robot.surfaces.front().name), std::string::npos) << e.what();
+  }
   try {
     const MujocoModel model(robot.model, shapes, {});
     FAIL() << "MuJoCo built a model with a flat mesh";

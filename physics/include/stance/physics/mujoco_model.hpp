@@ -11,6 +11,7 @@
 //    estimated as armaturePerEffort x its effort limit (HRP-2's harmonic drives
 //    reflect 0.1-0.4 kg m^2 at 100-300 N m joints); it is what keeps a stiff position
 //    servo on a light link stable at a millisecond step, as on the real robot;
+//  - the robot's contact surfaces as pads (ContactPad) beside its collision shapes;
 //  - contacts: robot against scene through the geoms' type masks, robot against
 //    itself only for the pairs the collision model checks (so MuJoCo sees the same
 //    self-collision filter as the planner); friction per scene object from its
@@ -45,6 +46,16 @@ struct Obstacle {
   double friction = 0.7;            // Coulomb coefficient
 };
 
+// A robot contact surface as a thin box on its body: the support a real robot's soles
+// and knee or forearm pads give, which the collision shapes (capsules round a shank)
+// do not. Its outer face is the surface's polygon's bounding rectangle.
+struct ContactPad {
+  std::string name;
+  Index body = 0;
+  Transform bodyFromPad;                 // the box's centre and axes
+  Vector3 halfExtents = Vector3::Zero();
+};
+
 struct ModelSettings {
   double timestep = 0.001;             // s
   double contactTimeConstant = 0.005;  // s, MuJoCo solref[0]; at least twice the step
@@ -59,7 +70,8 @@ class MujocoModel {
  public:
   // Throws std::runtime_error with MuJoCo's message when the model does not compile.
   MujocoModel(const kinematics::Model& model, const collision::CollisionModel& robotShapes,
-              const std::vector<Obstacle>& obstacles, const ModelSettings& settings = {});
+              const std::vector<Obstacle>& obstacles, const std::vector<ContactPad>& pads = {},
+              const ModelSettings& settings = {});
   ~MujocoModel();
   MujocoModel(const MujocoModel&) = delete;
   MujocoModel& operator=(const MujocoModel&) = delete;
@@ -100,6 +112,7 @@ class MujocoModel {
 
 // The MJCF text MujocoModel compiles (exposed for `stance simulate --save-model`).
 std::string writeMjcf(const kinematics::Model& model, const collision::CollisionModel& robotShapes,
-                      const std::vector<Obstacle>& obstacles, const ModelSettings& settings);
+                      const std::vector<Obstacle>& obstacles, const std::vector<ContactPad>& pads,
+                      const ModelSettings& settings);
 
 }  // namespace stance::physics

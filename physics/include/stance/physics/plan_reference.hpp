@@ -44,4 +44,7 @@ struct PlanReference {
 // does not fit the robot.
 PlanReference planReference(const viewer::PlanFile& plan, const planner::Robot& robot);
 
+// The robot's contact surfaces as pads 4 mm thick, their outer faces on the surfaces.
+std::vector<ContactPad> contactPads(const planner::Robot& robot);
+
 }  // namespace stance::physics

@@ -5,6 +5,17 @@
 // existing node are discarded; every son is checked by the posture generator with
 // the potential as its criterion, which also chooses the new contact's placement.
 //
+// Beyond the paper, a son joins the tree only once the step to it can be started and
+// finished (PlannerSettings::transitions): its transition posture exists, the moving
+// contact touching while the robot stands on the contacts it keeps (transition_posture.hpp).
+// A son that removes a contact has it solved first, from its father's witness (it
+// needs no son witness); none, and the son is not generated; one, and the son's
+// generation starts there, so that its witness lies near the motion that reaches it
+// (which also leaves the search fewer and better sons than generating it from the
+// father and checking it after). A son that adds a
+// contact has its touch-down posture solved after it, where its witness put the
+// contact.
+//
 // Posture generations of one expansion run on a pool of threads; their results are merged in a fixed order, so the plan does not depend
 // on the number of threads.
 #include <functional>

@@ -7,7 +7,15 @@
 // the surface normal with the robot balanced on the contacts it already had, and only
 // then takes weight (the robot shifts its CoM with every contact held). A contact
 // that is removed first gives its weight up (every contact held), then lifts off along
-// the normal by `clearance` and travels to where the next node has it. Each phase is
+// the normal by `clearance` and travels to where the next node has it. Where the body
+// cannot rise straight by `clearance`, it does by a third of it; where it cannot rise
+// straight at all (a knee pad whose shank is folded against the thigh, the foot's end
+// of the shank on the floor), it tilts off: every vertex of its polygon at least that
+// high above the surface, in any pose (Contact::onlyAbove). The first of these from
+// which the whole transition can be made is kept. A travel that cannot be made
+// straight (a hand that would have to slide round a table's edge) goes again through
+// a posture on the way with the free limbs drawn to the start posture's joint angles.
+// Each phase is
 // a string of waypoints, each a posture-generator solve warm-started from the last
 // and drawn to the phase's straight line in configuration space, so every waypoint
 // keeps the held contacts, robust balance (the scenario's margins) on the contacts
@@ -27,9 +35,12 @@
 // 2 x 0.025 / 0.5 = 0.1 m/s^2, which moves the ZMP a h / g = 8 mm (at h = 0.75 m) off
 // the CoM's projection: less than half the default 2 cm balance margin.
 //
-// A transition that cannot be made (a waypoint without a solution, a segment that
-// cannot be proven clear) is reported with its reason; the plan's motion is then
-// incomplete and says which transition failed.
+// A transition that cannot be made (no key posture, a waypoint without a solution, a
+// segment that cannot be proven clear) is reported with its reason; the plan's motion
+// is then incomplete and says which transition failed. The planner keeps out the sons
+// without a key posture (PlannerSettings::transitions, by default), or, when asked,
+// every son whose whole motion cannot be made; what is left is a limb that must go
+// round an obstacle, which these local solves, drawn to a straight line, cannot find.
 #include <string>
 #include <vector>
 
