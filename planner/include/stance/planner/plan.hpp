@@ -34,7 +34,8 @@ struct PlanStatistics {
   int nodesGenerated = 0;   // successful posture generations that became tree nodes
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
-  // Solved sons refused for want of a transition posture from their father, and
+  // Sons refused for want of a transition posture from their father (one that removes
+  // a contact before it is generated, one that adds a contact after), and
   // nodes neither expanded nor taken as the goal because the motion from their father
   // cannot be made (PlannerSettings::transitions).
   int transitionsRefused = 0;
