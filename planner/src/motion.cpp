@@ -150,7 +150,9 @@ class TransitionMaker {
           phases.push_back({hovering.q, [loaded](double) { return loaded; }, last, moving});
         }
         // The phases in order; another hover is tried only where the lift or the
-        // descent failed (the travel and the proof do not depend on how it hovers).
+        // descent failed. A travel that failed has had its second way already (through
+        // a posture with the free limbs drawn in), and trying every hover after it
+        // multiplied the cost of the failing transitions for none made.
         constexpr std::size_t hoverPhase = 1;  // the descent, or the lift
         std::size_t failed = phases.size();
         for (std::size_t p = 0; p < phases.size() && failed == phases.size(); ++p) {
