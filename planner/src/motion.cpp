@@ -152,7 +152,7 @@ class TransitionMaker {
         // The phases in order; another hover is tried only where the lift or the
         // descent failed. A travel that failed has had its second way already (through
         // a posture with the free limbs drawn in), and trying every hover after it
-        // multiplied the cost of the failing transitions for none made.
+        // multiplied the cost of the failing transitions for little gain.
         constexpr std::size_t hoverPhase = 1;  // the descent, or the lift
         std::size_t failed = phases.size();
         for (std::size_t p = 0; p < phases.size() && failed == phases.size(); ++p) {
