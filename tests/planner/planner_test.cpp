@@ -203,6 +203,7 @@ PlanStatistics expectTheSameSearchOnOneAndTwoThreads(const std::string& name, in
   EXPECT_EQ(a.statistics.postureSuccesses, b.statistics.postureSuccesses);
   EXPECT_EQ(a.statistics.duplicatesSkipped, b.statistics.duplicatesSkipped);
   EXPECT_EQ(a.statistics.discardedTooClose, b.statistics.discardedTooClose);
+  EXPECT_EQ(a.statistics.transitionsRefused, b.statistics.transitionsRefused);
   EXPECT_EQ(a.statistics.bestPotential, b.statistics.bestPotential);
   for (std::size_t i = 0; i < std::min(a.nodes.size(), b.nodes.size()); ++i) {
     EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
