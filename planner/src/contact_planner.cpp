@@ -144,7 +144,7 @@ struct Batch {
   std::vector<PostureRequest> requests;
   std::vector<PostureResult> results;
   std::vector<std::optional<TreeNode>> sons;
-  std::vector<char> refused;  // solved, but no transition posture from the father
+  std::vector<char> refused;  // no transition posture from the father (before or after the solve)
   std::vector<int> tickets;
   int knownDuplicates = 0;  // sons not generated: their contact set is a node already
 };
