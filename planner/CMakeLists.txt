@@ -26,6 +26,7 @@ stance_add_module(planner
     src/plan_writer.cpp
     src/transition_posture.cpp
     src/swept_clearance.cpp
+    src/constrained_connect.cpp
     src/motion.cpp
   PUBLIC_DEPS stance::kinematics stance::collision stance::sqp Threads::Threads
   PRIVATE_DEPS yaml-cpp)

@@ -72,6 +72,10 @@ void printSummary(const Plan& plan) {
                plan.scenario.c_str(), s.stopReason.c_str(), s.nodesGenerated, s.postureGenerations, s.postureSuccesses,
                s.transitionsRefused, s.discardedTooClose, s.duplicatesSkipped, s.treeSize, s.seconds, s.threads,
                s.threads == 1 ? "" : "s", plan.nodes.size());
+  if (s.motionSteps > 0) {
+    std::fprintf(stderr, "the search made the motion of %d steps (%d nodes given another witness for it)\n",
+                 s.motionSteps, s.witnessesRepaired);
+  }
 }
 
 void printMotionSummary(const Motion& motion) {
@@ -135,6 +139,10 @@ int plan(const std::vector<std::string>& args) {
   if (maxSeconds > 0) scenario.planner.maxSeconds = maxSeconds;
   if (noBodyFields) scenario.potential.useBodyFields = false;
   if (recordExploration) scenario.planner.recordExploration = true;
+  // No motion wanted: the search need not make one either.
+  if (noMotion && scenario.planner.transitions == TransitionCheck::Motion) {
+    scenario.planner.transitions = TransitionCheck::KeyPostures;
+  }
   Plan result = planContacts(scenario, quiet ? ProgressCallback{} : ProgressCallback(printProgress));
   printSummary(result);
   if (!result.statistics.success) {
@@ -142,9 +150,12 @@ int plan(const std::vector<std::string>& args) {
     return 1;
   }
   if (!noMotion) {
-    MotionSettings motionSettings;
-    motionSettings.threads = scenario.planner.threads;
-    result.motion = planMotion(scenario, result, motionSettings);
+    // check_transitions: motion made it in the search already.
+    if (scenario.planner.transitions != TransitionCheck::Motion) {
+      MotionSettings motionSettings;
+      motionSettings.threads = scenario.planner.threads;
+      result.motion = planMotion(scenario, result, motionSettings);
+    }
     printMotionSummary(result.motion);
   }
   writePlanJson(result, scenario, output);

@@ -41,6 +41,9 @@ struct TreeNode {
   std::vector<std::vector<Vector3>> forces;
   double potential = 0.0;
   int parent = -1;
+  // Out of the search: the motion to it, or to one of its ancestors, could not be made
+  // (TransitionCheck::Motion).
+  bool dead = false;
 };
 
 bool sameSurfaceSet(const ContactSet& a, const ContactSet& b) {
@@ -220,7 +223,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   auto isDuplicate = [&](const ContactSet& contacts, double slack) {
     const std::vector<int>& sameSurfaces = nodesBySurfaces.find(contacts);
     return std::any_of(sameSurfaces.begin(), sameSurfaces.end(), [&](int id) {
-      return tooClose(tree[id].contacts, contacts, settings.minNodeDistance, slack);
+      return !tree[id].dead && tooClose(tree[id].contacts, contacts, settings.minNodeDistance, slack);
     });
   };
   // A son whose contacts are all fixed (one removed from its father) and whose set
@@ -344,6 +347,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     while (!guessOpen.empty() && path.size() < kGuessDepth) {
       const auto id = static_cast<std::size_t>(guessOpen.top().second);
       guessOpen.pop();
+      if (id < tree.size() && tree[id].dead) continue;
       const TreeNode& father = id < tree.size() ? tree[id] : *guessed[id - tree.size()];
       const auto known = std::find_if(ahead.begin(), ahead.end(),
                                       [&](const std::unique_ptr<Batch>& b) { return sameNode(b->father, father); });
@@ -393,24 +397,146 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     return it != outcomes.end() && it->second.first == 0;
   };
 
-  // Whether the motion from node `from` to its son `to` can be made
-  // (TransitionCheck::Motion; always true without), each step made once.
-  std::optional<detail::StepMotion> stepMotion;
-  if (settings.transitions == TransitionCheck::Motion) stepMotion.emplace(scenario);
-  std::map<int, bool> stepChecked;
-  auto stepPossible = [&](int from, int to) {
-    if (!stepMotion) return true;
-    const auto known = stepChecked.find(to);
-    if (known != stepChecked.end()) return known->second;
-    auto planNode = [&](int id) {
-      PlanNode n;
-      n.id = id;
-      n.contacts = tree[id].contacts;
-      n.q = tree[id].q;
-      n.vertexForces = tree[id].forces;
-      return n;
-    };
-    return stepChecked[to] = stepMotion->possible(planNode(from), planNode(to));
+  // A node as the plan holds it.
+  auto planNode = [&](int id) {
+    const TreeNode& node = tree[static_cast<std::size_t>(id)];
+    PlanNode out;
+    out.id = id;
+    out.parent = node.parent;
+    out.contacts = node.contacts;
+    out.q = node.q;
+    kinematics::forwardKinematics(model, data, node.q);
+    out.centerOfMass = kinematics::centerOfMass(model, data);
+    out.vertexForces = node.forces;
+    out.torques = staticTorques(scenario.scene, node.contacts, node.forces, node.q);
+    out.potential = node.potential;
+    return out;
+  };
+  // TransitionCheck::Motion, lazily (as Lazy PRM checks edges): a node that reaches the
+  // goal is taken only once the motion of every step on its path is made. The steps
+  // not made yet run in parallel, each once (a step's motion depends on its two nodes
+  // alone). A step that cannot be made is repaired where it can be: the son's stance
+  // (its contacts where they are) is given another witness, solved from the step's
+  // transition posture and drawn to it, and the step is made to that one instead.
+  // The son's witness is one posture of its stance among many, and the one its
+  // generation found may lie across an obstacle from the father's (a free hand that
+  // the solver moved through the table's edge); the one near the transition posture
+  // does not. The son's subtree stays (its contacts are unchanged); the steps from it
+  // are made again from the new witness. A step that cannot be repaired takes its son
+  // and the son's subtree out of the search, which goes on. The search pays for the
+  // motion of the paths it proposes only, and that motion is the plan's.
+  std::vector<std::unique_ptr<detail::StepMotion>> stepMotions;
+  if (settings.transitions == TransitionCheck::Motion) {
+    for (int w = 0; w < queue.size(); ++w) stepMotions.push_back(std::make_unique<detail::StepMotion>(scenario));
+  }
+  struct Step {
+    PlanNode from, to;
+    Transition made;
+    std::optional<PlanNode> witness;  // the son's new witness, when the step was repaired
+  };
+  // The step from `step.from` to `step.to`, repaired if need be (on one worker).
+  auto makeStep = [&](Step& step, int worker) {
+    detail::StepMotion& motion = *stepMotions[static_cast<std::size_t>(worker)];
+    step.made = motion.make(step.from, step.to, 0);
+    if (step.made.ok) return;
+    const bool adding = step.to.contacts.size() > step.from.contacts.size();
+    PostureRequest key = detail::transitionRequest(step.from.contacts, step.from.q, step.to.contacts, step.to.q,
+                                                   scenario.tasks, 0.0);
+    // From the father's side of whatever the son's witness went across.
+    key.start = step.from.q;
+    key.reference = step.from.q;
+    PostureResult touching = generate(key, worker);
+    if (touching.status != PostureStatus::Solved && adding) {
+      key.start = step.to.q;
+      key.reference = step.to.q;
+      touching = generate(key, worker);
+    }
+    if (touching.status != PostureStatus::Solved) return;
+    PostureRequest again;
+    again.contacts = step.to.contacts;
+    again.tasks = scenario.tasks;
+    again.start = touching.q;
+    again.reference = touching.q;
+    const PostureResult& r = generate(again, worker);
+    if (r.status != PostureStatus::Solved) return;
+    PlanNode witness = step.to;
+    witness.q = r.q;
+    witness.vertexForces = r.vertexForces;
+    witness.torques = r.torques;
+    Transition made = motion.make(step.from, witness, 0);
+    if (!made.ok) return;
+    step.made = std::move(made);
+    step.witness = std::move(witness);
+  };
+  std::map<int, Transition> steps;  // by the id of the step's son: made, or failed
+  double motionSeconds = 0.0;       // wall time spent making them
+  // Takes `id` and its subtree out of the search (a son's id is larger than its father's).
+  auto kill = [&](int id) {
+    tree[static_cast<std::size_t>(id)].dead = true;
+    for (std::size_t i = static_cast<std::size_t>(id) + 1; i < tree.size(); ++i) {
+      if (tree[i].parent >= 0 && tree[static_cast<std::size_t>(tree[i].parent)].dead) tree[i].dead = true;
+    }
+  };
+  auto pathTo = [&](int id) {
+    std::vector<int> path;
+    for (; id >= 0; id = tree[static_cast<std::size_t>(id)].parent) path.push_back(id);
+    std::reverse(path.begin(), path.end());
+    return path;
+  };
+  // True when every step to `id` can be made (repairs included); else the first that
+  // cannot is killed.
+  auto pathMotionMade = [&](int id) {
+    if (stepMotions.empty()) return true;
+    const auto begin = Clock::now();
+    const std::vector<int> path = pathTo(id);
+    for (;;) {
+      std::vector<Step> jobs;
+      jobs.reserve(path.size());  // never moved while the jobs run
+      std::vector<std::size_t> at;  // each job's place on the path
+      for (std::size_t i = 1; i < path.size(); ++i) {
+        if (steps.count(path[i])) continue;
+        jobs.push_back({planNode(path[i - 1]), planNode(path[i]), {}, {}});
+        at.push_back(i);
+      }
+      std::vector<int> tickets;
+      for (Step& step : jobs) {
+        tickets.push_back(queue.submit([&makeStep, &step](int worker) { makeStep(step, worker); }, false));
+      }
+      queue.wait(tickets, nullptr);
+      stats.motionSteps += static_cast<int>(jobs.size());
+      // In path order: a step whose father got a new witness in this round was made
+      // from the old one, and is made again in the next.
+      std::vector<char> rewitnessed(path.size(), 0);
+      for (std::size_t j = 0; j < jobs.size(); ++j) {
+        if (rewitnessed[at[j] - 1]) continue;
+        steps[path[at[j]]] = std::move(jobs[j].made);
+        if (!jobs[j].witness) continue;
+        TreeNode& son = tree[static_cast<std::size_t>(path[at[j]])];
+        son.q = jobs[j].witness->q;
+        son.forces = jobs[j].witness->vertexForces;
+        son.potential = potential.value(son.q);
+        rewitnessed[at[j]] = 1;
+        ++stats.witnessesRepaired;
+        for (auto it = steps.begin(); it != steps.end();) {  // the steps from it, made from the old witness
+          it = tree[static_cast<std::size_t>(it->first)].parent == path[at[j]] ? steps.erase(it) : std::next(it);
+        }
+      }
+      bool missing = false;
+      for (std::size_t i = 1; i < path.size() && !missing; ++i) {
+        const auto made = steps.find(path[i]);
+        if (made == steps.end()) {
+          missing = true;
+        } else if (!made->second.ok) {
+          ++stats.transitionsRefused;
+          kill(path[i]);
+          motionSeconds += std::chrono::duration<double>(Clock::now() - begin).count();
+          return false;
+        }
+      }
+      if (!missing) break;
+    }
+    motionSeconds += std::chrono::duration<double>(Clock::now() - begin).count();
+    return true;
   };
 
   while (goal < 0) {
@@ -429,12 +555,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     const int fatherId = open.top().second;
     open.pop();
     const TreeNode father = tree[fatherId];
-    // Checking transitions, a node is expanded only once the motion from its father to
-    // it is known to be possible: only the nodes the search leans on pay for a motion.
-    if (father.parent >= 0 && !stepPossible(father.parent, fatherId)) {
-      ++stats.transitionsRefused;
-      continue;
-    }
+    if (father.dead) continue;
 
     std::unique_ptr<Batch> batch;
     const auto hit = std::find_if(ahead.begin(), ahead.end(),
@@ -495,7 +616,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     stats.postureGenerations += static_cast<int>(requests.size()) - skips;
 
     // Merge in request order: identical for any number of threads.
-    for (std::size_t k = 0; k < requests.size() && goal < 0; ++k) {
+    for (std::size_t k = 0; k < requests.size() && goal < 0 && !tree[fatherId].dead; ++k) {
       if (skipped[k]) continue;
       recordOutcome(requests[k].contacts, batch->sons[k].has_value());
       if (batch->refused[k]) {  // no transition posture
@@ -519,7 +640,8 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       nodesBySurfaces.add(tree[id].contacts, id);
       stats.bestPotential = std::min(stats.bestPotential, tree[id].potential);
       open.push({tree[id].potential, id});
-      if (reachesGoal(tree[id]) && stepPossible(fatherId, id)) goal = id;
+      // (A repair may give the goal node another witness: the goal is tested again.)
+      if (reachesGoal(tree[id]) && pathMotionMade(id) && reachesGoal(tree[id])) goal = id;
     }
     if (progress) {
       progress({stats.nodesGenerated, static_cast<int>(tree.size()), stats.postureGenerations, stats.bestPotential,
@@ -533,22 +655,17 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   if (goal >= 0) {
     stats.success = true;
     stats.stopReason = "goal reached";
-    std::vector<int> path;
-    for (int id = goal; id >= 0; id = tree[id].parent) path.push_back(id);
-    std::reverse(path.begin(), path.end());
-    for (int id : path) {
-      const TreeNode& node = tree[id];
-      PlanNode out;
-      out.id = id;
-      out.parent = node.parent;
-      out.contacts = node.contacts;
-      out.q = node.q;
-      kinematics::forwardKinematics(model, data, node.q);
-      out.centerOfMass = kinematics::centerOfMass(model, data);
-      out.vertexForces = node.forces;
-      out.torques = staticTorques(scenario.scene, node.contacts, node.forces, node.q);
-      out.potential = node.potential;
-      plan.nodes.push_back(std::move(out));
+    const std::vector<int> path = pathTo(goal);
+    for (int id : path) plan.nodes.push_back(planNode(id));
+    if (!stepMotions.empty()) {
+      std::vector<Transition> transitions;
+      for (std::size_t i = 1; i < path.size(); ++i) {
+        transitions.push_back(std::move(steps.at(path[i])));
+        transitions.back().fromNode = static_cast<int>(i - 1);
+        transitions.back().toNode = static_cast<int>(i);
+      }
+      plan.motion = detail::motionOf(scenario, MotionSettings{}, std::move(transitions));
+      plan.motion.seconds = motionSeconds;
     }
   }
   return plan;

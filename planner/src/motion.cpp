@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "constrained_connect.hpp"
 #include "job_queue.hpp"
 #include "step_motion.hpp"
 #include "stance/kinematics/kinematics.hpp"
@@ -51,6 +54,7 @@ struct Phase {
   // above the higher of its two end heights in the first quarter and stays there until
   // the last quarter, so that a foot climbing a step goes up before it goes over.
   int movingSurface = -1;
+  bool constantContacts = true;  // false: a lift or a descent (the hover height changes)
 };
 
 constexpr double kSwingShare = 0.25;
@@ -135,7 +139,7 @@ class TransitionMaker {
             continue;
           }
           phases.push_back({from.q, [loaded](double) { return loaded; }, hovering, moving});
-          phases.push_back({hovering.q, [with, hover](double s) { return with(hover, 1.0 - s); }, key});
+          phases.push_back({hovering.q, [with, hover](double s) { return with(hover, 1.0 - s); }, key, -1, false});
           const ContactSet all = allHeld(to.contacts);
           phases.push_back({key.q, [all](double) { return all; }, last});
         } else {
@@ -146,7 +150,7 @@ class TransitionMaker {
           }
           const ContactSet all = allHeld(from.contacts);
           phases.push_back({from.q, [all](double) { return all; }, key});
-          phases.push_back({key.q, [with, hover](double s) { return with(hover, s); }, hovering});
+          phases.push_back({key.q, [with, hover](double s) { return with(hover, s); }, hovering, -1, false});
           phases.push_back({hovering.q, [loaded](double) { return loaded; }, last, moving});
         }
         // The phases in order; another hover is tried only where the lift or the
@@ -311,7 +315,10 @@ class TransitionMaker {
     }
     Eigen::VectorXd reference(model.nq);
     kinematics::interpolate(model, a.q, b.q, 0.5, reference);
-    const PostureResult* r = solve(contacts, a.q, reference, t, swingTask(swing, floor));
+    // From the midpoint itself (the solver pushes it out of the margin it cuts into, as
+    // near as it can), else from the first end.
+    const PostureResult* r = solve(contacts, reference, reference, t, swingTask(swing, floor));
+    if (!r || swept_.maxTravel(a.q, r->q) < kLeastInsertionTravel) r = solve(contacts, a.q, reference, t, swingTask(swing, floor));
     // None, or one that does not get on (the solver slides to a wall of the feasible
     // set and further insertions would only creep towards it).
     if (!r || swept_.maxTravel(a.q, r->q) < kLeastInsertionTravel) return false;
@@ -328,7 +335,7 @@ class TransitionMaker {
   bool followAndProve(const Phase& phase, Transition& t) {
     const std::size_t start = t.samples.size() - 1;  // the phase's first sample
     if (follow(phase, t) && prove(t, start)) return true;
-    if (phase.movingSurface < 0) return false;
+    if (phase.movingSurface < 0) return connect(phase, t, start, t.failure);
     const std::string failure = t.failure;
     t.samples.resize(start + 1);
     insertionsLeft_ = kMaxInsertions;  // the second way's own
@@ -358,7 +365,48 @@ class TransitionMaker {
       const std::size_t middle = t.samples.size() - 1;
       if (follow(second, t) && prove(t, middle)) return true;
     }
-    t.failure = failure + " (and through a posture with the free limbs drawn in: " + t.failure + ")";
+    return connect(phase, t, start, failure + " (and through a posture with the free limbs drawn in: " + t.failure + ")");
+  }
+
+  // The last way of a phase with constant contacts: a path round the obstacles
+  // (constrained_connect.hpp), every joint drawn at random. `failure` is kept when
+  // there is none.
+  bool connect(const Phase& phase, Transition& t, std::size_t start, std::string failure) {
+    t.failure = failure;
+    if (!phase.constantContacts) return false;
+    const kinematics::Model& model = scenario_.robot->model;
+    const Robot& robot = *scenario_.robot;
+    std::vector<int> sampled;
+    for (int i = model.hasFreeFlyer() ? 7 : 0; i < model.nq; ++i) sampled.push_back(i);
+    const ContactSet contacts = phase.contactsAt(0.5);
+    std::vector<std::pair<Index, int>> resting;
+    for (const Contact& c : contacts) {
+      resting.emplace_back(model.frames[robot.surfaces[c.robotSurface].frame].body,
+                           scenario_.scene.environment.surfaces()[c.environmentSurface].object);
+    }
+    detail::ConnectSettings settings;
+    settings.maxTravel = settings_.waypointStep;
+    settings.maxSubdivisions = settings_.maxSubdivisions;
+    const Eigen::VectorXd from = t.samples[start].q;
+    const std::optional<detail::ConnectResult> path =
+        detail::connectPostures(scenario_, generator_, swept_, contacts, from, phase.end.q, sampled, resting, settings);
+    if (!path) {
+      t.failure = failure + " (nor round the obstacles)";
+      return false;
+    }
+    t.waypointSolves += path->solves;
+    t.samples.resize(start + 1);
+    t.samples.insert(t.samples.end(), path->samples.begin(), path->samples.end());
+    t.samples.push_back(phase.end);
+    const int insertions = insertionsLeft_;
+    insertionsLeft_ = 0;  // every segment is proven already; prove() measures the drift
+    const bool proven = prove(t, start);
+    insertionsLeft_ = insertions;
+    if (proven) {
+      t.failure.clear();
+      return true;
+    }
+    t.failure = failure + " (round the obstacles: " + t.failure + ")";
     return false;
   }
 
@@ -491,13 +539,28 @@ StepMotion::StepMotion(const Scenario& scenario, const MotionSettings& settings)
 
 StepMotion::~StepMotion() = default;
 
-bool StepMotion::possible(const PlanNode& from, const PlanNode& to) {
+Transition StepMotion::make(const PlanNode& from, const PlanNode& to, int index) {
   TransitionMaker maker(scenario_, settings_, *generator_, *swept_);
   try {
-    return maker.make(from, to, 0).ok;
-  } catch (const std::exception&) {
-    return false;
+    return maker.make(from, to, index);
+  } catch (const std::exception& e) {
+    Transition t;
+    t.fromNode = index;
+    t.toNode = index + 1;
+    t.failure = e.what();
+    return t;
   }
+}
+
+bool StepMotion::possible(const PlanNode& from, const PlanNode& to) { return make(from, to, 0).ok; }
+
+Motion motionOf(const Scenario& scenario, const MotionSettings& settings, std::vector<Transition> transitions) {
+  Motion motion;
+  motion.transitions = std::move(transitions);
+  motion.complete = std::all_of(motion.transitions.begin(), motion.transitions.end(),
+                                [](const Transition& t) { return t.ok; });
+  time(scenario, settings, motion);
+  return motion;
 }
 
 }  // namespace detail
@@ -505,39 +568,25 @@ bool StepMotion::possible(const PlanNode& from, const PlanNode& to) {
 Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings) {
   if (const std::string wrong = settings.validate(); !wrong.empty()) throw std::invalid_argument(wrong);
   const auto begin = std::chrono::steady_clock::now();
-  Motion motion;
   const int count = std::max(0, static_cast<int>(plan.nodes.size()) - 1);
-  motion.transitions.resize(static_cast<std::size_t>(count));
-  const detail::SweptClearance swept(scenario.scene, scenario.posture.environmentMargin, scenario.posture.selfMargin);
+  std::vector<Transition> transitions(static_cast<std::size_t>(count));
   if (count > 0) {
     const int workers = std::min(detail::threadCount(settings.threads), count);
-    std::vector<PostureGenerator> generators;
-    generators.reserve(static_cast<std::size_t>(workers));  // never moved
-    for (int w = 0; w < workers; ++w) generators.emplace_back(scenario.scene, detail::waypointPostureSettings(scenario));
+    std::vector<std::unique_ptr<detail::StepMotion>> steps;
+    for (int w = 0; w < workers; ++w) steps.push_back(std::make_unique<detail::StepMotion>(scenario, settings));
     detail::JobQueue queue(workers);
     std::vector<int> tickets;
     for (int i = 0; i < count; ++i) {
       tickets.push_back(queue.submit(
           [&, i](int worker) {
-            TransitionMaker maker(scenario, settings, generators[static_cast<std::size_t>(worker)], swept);
-            try {
-              motion.transitions[static_cast<std::size_t>(i)] =
-                  maker.make(plan.nodes[static_cast<std::size_t>(i)], plan.nodes[static_cast<std::size_t>(i) + 1], i);
-            } catch (const std::exception& e) {
-              Transition& t = motion.transitions[static_cast<std::size_t>(i)];
-              t = Transition{};
-              t.fromNode = i;
-              t.toNode = i + 1;
-              t.failure = e.what();
-            }
+            const auto at = static_cast<std::size_t>(i);
+            transitions[at] = steps[static_cast<std::size_t>(worker)]->make(plan.nodes[at], plan.nodes[at + 1], i);
           },
           false));
     }
     queue.wait(tickets, nullptr);
   }
-  motion.complete = std::all_of(motion.transitions.begin(), motion.transitions.end(),
-                                [](const Transition& t) { return t.ok; });
-  time(scenario, settings, motion);
+  Motion motion = detail::motionOf(scenario, settings, std::move(transitions));
   motion.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return motion;
 }

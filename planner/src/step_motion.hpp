@@ -1,8 +1,9 @@
 #pragma once
-// The motion of one step of a plan, alone: whether a son can be reached from its
-// father by the motion planMotion would make (motion.hpp), for the search to refuse
-// the steps it cannot make (TransitionCheck::Motion).
+// The motion of one step of a plan, alone: the transition planMotion makes (motion.hpp)
+// from a node to the next, for the search to make the steps of the plans it finds and
+// refuse those it cannot make (TransitionCheck::Motion).
 #include <memory>
+#include <vector>
 
 #include "stance/planner/motion.hpp"
 #include "stance/planner/posture_generator.hpp"
@@ -22,8 +23,10 @@ class StepMotion {
   StepMotion(const StepMotion&) = delete;
   StepMotion& operator=(const StepMotion&) = delete;
 
-  // True when the motion from `from` to `to` (one contact more or less) can be made.
-  bool possible(const PlanNode& from, const PlanNode& to);
+  // The transition from `from` to `to` (one contact more or less), untimed; `index`
+  // numbers its nodes (index, index + 1). Never throws: a failure is its reason.
+  Transition make(const PlanNode& from, const PlanNode& to, int index);
+  bool possible(const PlanNode& from, const PlanNode& to);  // make(...).ok
 
  private:
   const Scenario& scenario_;
@@ -31,5 +34,9 @@ class StepMotion {
   std::unique_ptr<PostureGenerator> generator_;
   std::unique_ptr<SweptClearance> swept_;
 };
+
+// The motion made of these transitions (one per consecutive pair of plan nodes): complete
+// when every one is ok, timed (MotionSettings' speed limits); `seconds` left 0.
+Motion motionOf(const Scenario& scenario, const MotionSettings& settings, std::vector<Transition> transitions);
 
 }  // namespace stance::planner::detail

@@ -133,18 +133,35 @@ TEST(ContactPlanner, EveryStepOfADefaultPlanHasItsTransitionPosture) {
   }
 }
 
-// With transitions checked, the search expands a node (or takes it as the goal) only
-// once the motion from its father to it is made: the plan's motion is complete, and
-// every step has its transition posture.
-TEST(ContactPlanner, CheckedTransitionsGiveAPlanWhoseMotionIsComplete) {
+// With the motion checked, the search takes a goal only once the motion of every step
+// to it is made: the plan comes with its motion, complete, the one planMotion makes
+// from the plan alone (a step's motion depends on its two nodes only), and every step
+// has its transition posture.
+TEST(ContactPlanner, CheckedMotionGivesAPlanWithItsWholeMotion) {
   Scenario s = scenario("stairs");
   s.planner.transitions = TransitionCheck::Motion;
   s.planner.maxSeconds = 1e6;
   const Plan plan = planContacts(s);
   verifyPlan(s, plan);
   if (HasFatalFailure()) return;
-  const Motion motion = planMotion(s, plan);
-  EXPECT_TRUE(motion.complete);
+  ASSERT_EQ(plan.motion.transitions.size(), plan.nodes.size() - 1);
+  EXPECT_TRUE(plan.motion.complete);
+  EXPECT_GE(plan.statistics.motionSteps, static_cast<int>(plan.nodes.size()) - 1);
+  EXPECT_GT(plan.motion.duration, 0.0);
+  const Motion again = planMotion(s, plan);
+  EXPECT_TRUE(again.complete);
+  ASSERT_EQ(again.transitions.size(), plan.motion.transitions.size());
+  for (std::size_t i = 0; i < again.transitions.size(); ++i) {
+    const Transition& a = plan.motion.transitions[i];
+    const Transition& b = again.transitions[i];
+    EXPECT_EQ(a.fromNode, b.fromNode);
+    EXPECT_EQ(a.toNode, b.toNode);
+    ASSERT_EQ(a.samples.size(), b.samples.size()) << "transition " << i;
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+      EXPECT_EQ((a.samples[k].q - b.samples[k].q).cwiseAbs().maxCoeff(), 0.0) << i << "/" << k;
+      EXPECT_EQ(a.samples[k].time, b.samples[k].time) << i << "/" << k;
+    }
+  }
   PostureGenerator generator(s.scene, s.posture);
   for (std::size_t i = 1; i < plan.nodes.size(); ++i) {
     const PlanNode& father = plan.nodes[i - 1];

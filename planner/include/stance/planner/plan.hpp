@@ -35,10 +35,12 @@ struct PlanStatistics {
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
   // Sons refused for want of a transition posture from their father (one that removes
-  // a contact before it is generated, one that adds a contact after), and
-  // nodes neither expanded nor taken as the goal because the motion from their father
+  // a contact before it is generated, one that adds a contact after), and nodes taken
+  // out of the search, with their subtrees, because the motion from their father
   // cannot be made (PlannerSettings::transitions).
   int transitionsRefused = 0;
+  int motionSteps = 0;  // steps whose motion the search made, failed ones included
+  int witnessesRepaired = 0;  // nodes given another witness for the motion to them
   int discardedTooClose = 0;
   // Sons that remove a contact from a set whose remainder is a node already: known
   // to be too close before any generation, so none is run for them.
