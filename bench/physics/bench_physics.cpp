@@ -31,7 +31,7 @@ struct Setup {
 
   Setup() {
     planner::Plan plan = planner::planContacts(scenario);
-    plan.motion = planner::planMotion(scenario, plan);
+    if (plan.motion.transitions.empty()) plan.motion = planner::planMotion(scenario, plan);
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("stance_bench_physics_" + std::to_string(::getpid()) + ".json")).string();
     planner::writePlanJson(plan, scenario, path);

@@ -37,7 +37,7 @@ struct PlannedDefault {
   PlannedDefault() {
     planner::Plan plan = planner::planContacts(scenario);
     EXPECT_TRUE(plan.statistics.success);
-    plan.motion = planner::planMotion(scenario, plan);
+    if (plan.motion.transitions.empty()) plan.motion = planner::planMotion(scenario, plan);
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("stance_physics_test_" + std::to_string(::getpid()) + ".json")).string();
     planner::writePlanJson(plan, scenario, path);

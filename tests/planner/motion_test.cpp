@@ -123,20 +123,53 @@ void verifyMotion(const Scenario& s, const Plan& plan, const Motion& motion, con
   EXPECT_NEAR(motion.duration, lastTime, 1e-9);
 }
 
+// The sanitizer builds run about ten times slower: sitting with the glass in Release only.
+bool releaseBuildOnly(const std::string& name) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return name == "sit_glass";
+#else
+  (void)name;
+  return false;
+#endif
+}
+
+// The shipped scenarios that check the motion in the search (the default): the plan's
+// own motion, re-checked sample by sample.
 class ShippedMotion : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedMotion, EverySampleIsReCheckedAndEverySegmentIsClear) {
+  if (releaseBuildOnly(GetParam())) GTEST_SKIP() << "Release-build only";
   Scenario s = scenario(GetParam());
+  ASSERT_EQ(s.planner.transitions, TransitionCheck::Motion);
   s.planner.maxSeconds = 1e6;
   const Plan plan = planContacts(s);
   ASSERT_TRUE(plan.statistics.success);
-  const MotionSettings settings;
-  const Motion motion = planMotion(s, plan, settings);
-  for (const Transition& t : motion.transitions) EXPECT_TRUE(t.ok) << t.fromNode << ": " << t.failure;
-  verifyMotion(s, plan, motion, settings);
+  for (const Transition& t : plan.motion.transitions) EXPECT_TRUE(t.ok) << t.fromNode << ": " << t.failure;
+  verifyMotion(s, plan, plan.motion, MotionSettings{});
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedMotion, ::testing::Values("default", "walk_flat", "stairs"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedMotion, ::testing::Values("default", "walk_flat", "stairs", "sit_glass"));
+
+// A step whose motion cannot be made from the son's first witness is repaired with
+// another witness of the same stance (sitting with the glass, seed 2, has one): the
+// repaired node passes every check of a witness, its contacts stay where the search
+// placed them, and the whole motion passes the re-check.
+TEST(Motion, ARepairedWitnessPassesTheReCheck) {
+  if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
+  Scenario s = scenario("sit_glass");
+  s.planner.seed = 2;
+  s.planner.maxSeconds = 1e6;
+  const Plan plan = planContacts(s);
+  ASSERT_TRUE(plan.statistics.success);
+  EXPECT_GE(plan.statistics.witnessesRepaired, 1);
+  EXPECT_GT(plan.statistics.motionSteps, static_cast<int>(plan.nodes.size()) - 1);
+  for (const PlanNode& node : plan.nodes) {
+    PostureCheckInput input{&s.scene, &s.posture, node.contacts, node.vertexForces, s.tasks, node.q};
+    const PostureViolations v = checkPosture(input);
+    EXPECT_LE(v.maximum(), s.posture.checkTolerance) << "node " << node.id << ": " << v.worst;
+  }
+  verifyMotion(s, plan, plan.motion, MotionSettings{});
+}
 
 TEST(Motion, IsTheSameOnOneAndTwoThreads) {
   const Scenario s = scenario("stairs");

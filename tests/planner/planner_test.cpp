@@ -108,15 +108,17 @@ TEST(ContactPlanner, ThePaperModelStandsOnOneKneeAtTheEdgeAndTheMarginCheckRefus
   EXPECT_GT(refused, singleKnee);
 }
 
-// By default every son shows its transition posture before it joins the tree: every
-// step of the plan has one, found again here by a generator of its own.
+// By default every son shows its transition posture before it joins the tree, and the
+// plan comes with its whole motion: every step has a transition posture, found again
+// here by a generator of its own.
 TEST(ContactPlanner, EveryStepOfADefaultPlanHasItsTransitionPosture) {
   if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
   Scenario s = scenario("sit_glass");
-  ASSERT_EQ(s.planner.transitions, TransitionCheck::KeyPostures);
+  ASSERT_EQ(s.planner.transitions, TransitionCheck::Motion);
   s.planner.maxSeconds = 1e6;
   const Plan plan = planContacts(s);
   ASSERT_TRUE(plan.statistics.success);
+  EXPECT_TRUE(plan.motion.complete);
   EXPECT_GT(plan.statistics.transitionsRefused, 0);  // the check refuses sons here
   PostureSettings settings = s.posture;
   settings.iterationBudget = PostureSettings{}.iterationBudget;

@@ -54,17 +54,22 @@ struct PlannerSettings {
   int threads = 0;               // 0: all cores
   double minNodeDistance = 0.05; // sons closer than this (config distance) to a node are discarded
   bool recordExploration = false;  // keep every generated waist position (Fig. 6)
-  // What a son must show of the step from its father before it joins the tree
-  // (limits.check_transitions). KeyPostures, the default: its transition posture
+  // What the search must show of each step (limits.check_transitions).
+  // KeyPostures: a son joins the tree only with its transition posture
   // (transition_posture.hpp; the moving contact touching, the robot balanced on the
-  // contacts it keeps) exists, one more solve per solved son; a plan is then made of
-  // steps a robot can start and finish, and its motion (motion.hpp) fails only where a
-  // waypoint between the key postures cannot be found. Motion: besides, a node is
-  // expanded, or taken as the goal, only once the whole motion from its father to it
-  // (the waypoints, every segment proven clear) has been made, so the plan's motion is
-  // complete; only the nodes the search leans on pay for it, one step each. None: the
-  // paper's search (the sons' witnesses alone).
-  TransitionCheck transitions = TransitionCheck::KeyPostures;
+  // contacts it keeps), one more solve per solved son; a plan is then made of steps a
+  // robot can start and finish, and its motion (motion.hpp) fails only where no path
+  // between the key postures is found. Motion, the default: besides, a node is taken
+  // as the goal only once the whole motion of every step to it (motion.hpp: waypoints,
+  // every segment proven clear) is made, lazily, as Lazy PRM checks edges: the steps of
+  // the path proposed, each made once; a step that cannot be made is repaired by
+  // another witness of the son's stance near the transition posture, else the son and
+  // its subtree leave the search, which goes on. The plan comes with its motion,
+  // complete, at the cost of the motion alone where no step fails (which `stance plan`
+  // computes anyway); where steps fail early in a long plan, their subtrees are lost
+  // and the search grows them again (KeyPostures then plans faster, the motion left
+  // incomplete where it fails). None: the paper's search (the sons' witnesses alone).
+  TransitionCheck transitions = TransitionCheck::Motion;
 };
 
 // A contact the planner may add: this robot surface on this environment surface.
