@@ -50,7 +50,7 @@ class Connector {
     trees_[1].push_back({endSample(to), -1});
     if (proven(from, to)) return ConnectResult{{}, solves_};
     for (int side = 0; solves_ < settings_.maxSolves; side = 1 - side) {
-      const int added = extend(side, randomConfiguration(side));
+      const int added = extend(side, randomConfiguration());
       if (added < 0) continue;
       // The other tree grown greedily towards the new node until they meet.
       const Eigen::VectorXd& target = trees_[side][static_cast<std::size_t>(added)].sample.q;
@@ -74,15 +74,23 @@ class Connector {
     return s;
   }
 
-  // The sampled coordinates uniform within their limits; the others the tree root's.
-  Eigen::VectorXd randomConfiguration(int side) {
-    Eigen::VectorXd q = trees_[side].front().sample.q;
+  // Near the straight line between the ends: a point of it drawn uniformly, each
+  // sampled coordinate moved by a normal offset of `spread` (clamped to its limits).
+  // A detour round an obstacle lies near that line; configurations drawn over the
+  // whole joint ranges (30 and more dimensions) leave the trees wandering apart.
+  Eigen::VectorXd randomConfiguration() {
+    Eigen::VectorXd q(model_.nq);
+    kinematics::interpolate(model_, trees_[0].front().sample.q, trees_[1].front().sample.q, unit(), q);
     for (int i : sampled_) {
-      const double unit = static_cast<double>(random_() >> 11) * 0x1.0p-53;  // [0, 1), the same everywhere
-      q[i] = model_.lowerLimit[i] + unit * (model_.upperLimit[i] - model_.lowerLimit[i]);
+      // Box-Muller from two draws of the stream (the same on every platform).
+      const double u1 = 1.0 - unit(), u2 = unit();
+      const double normal = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);
+      q[i] = std::clamp(q[i] + settings_.spread * normal, model_.lowerLimit[i], model_.upperLimit[i]);
     }
     return q;
   }
+
+  double unit() { return static_cast<double>(random_() >> 11) * 0x1.0p-53; }  // [0, 1)
 
   double distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
     double d = 0.0;
@@ -115,7 +123,7 @@ class Connector {
     if (largest < 1e-9) return -1;
     double share = std::min(1.0, settings_.jointStep / largest);
     for (int halvings = 0;; ++halvings) {
-      for (int i : sampled_) step[i] = near[i] + share * (towards[i] - near[i]);
+      kinematics::interpolate(model_, near, towards, share, step);  // the root too: the trees must meet in it
       if (swept_.maxTravel(near, step) <= settings_.maxTravel || halvings == 6) break;
       share *= 0.5;
     }
@@ -128,10 +136,8 @@ class Connector {
     const PostureResult& r = generator_.generate(request);
     if (r.status != PostureStatus::Solved) return -1;
     // A projection that does not get on, or one whose segment is not clear.
-    if (swept_.maxTravel(near, r.q) < kLeastTravel || swept_.maxTravel(near, r.q) > 2.0 * settings_.maxTravel ||
-        !proven(near, r.q)) {
-      return -1;
-    }
+    const double travel = swept_.maxTravel(near, r.q);
+    if (travel < kLeastTravel || travel > 2.0 * settings_.maxTravel || !proven(near, r.q)) return -1;
     MotionSample s = endSample(r.q);
     s.vertexForces = r.vertexForces;
     s.torques = r.torques;

@@ -37,6 +37,7 @@ class SweptClearance;
 struct ConnectSettings {
   int maxSolves = 160;          // posture-generator solves in all
   double jointStep = 0.35;      // rad (or m), the largest change of a sampled coordinate per extension
+  double spread = 0.5;          // rad (or m), standard deviation of the samples about the straight line
   double maxTravel = 0.1;       // m, the largest motion of any point per extension
   int maxSubdivisions = 12;     // bisections when proving a segment clear
 };

@@ -349,10 +349,7 @@ class TransitionMaker {
                                   lowestVertex(phase.end.q, phase.movingSurface)) +
                          settings_.clearance - 1e-3;
     const PostureResult* r = solve(contacts, phase.from, reference, t, swingTask(phase.movingSurface, floor));
-    if (!r) {
-      t.failure = failure;
-      return false;
-    }
+    if (!r) return connect(phase, t, start, failure + " (and no posture on the way with the free limbs drawn in)");
     MotionSample via = sampleOf(r->q, contacts, r->vertexForces, r->torques);
     via.swingSurface = phase.movingSurface;
     via.swingFloor = floor;
