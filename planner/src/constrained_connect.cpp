@@ -48,7 +48,7 @@ class Connector {
     random_.seed(hashOf(from, to));
     trees_[0].push_back({endSample(from), -1});
     trees_[1].push_back({endSample(to), -1});
-    if (proven(from, to)) return ConnectResult{{}, solves_};
+    if (swept_.maxTravel(from, to) <= settings_.maxTravel && proven(from, to)) return ConnectResult{{}, solves_};
     for (int side = 0; solves_ < settings_.maxSolves; side = 1 - side) {
       const int added = extend(side, randomConfiguration());
       if (added < 0) continue;

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <random>
 
+#include "../../planner/src/constrained_connect.hpp"
+#include "../../planner/src/step_motion.hpp"
 #include "../../planner/src/swept_clearance.hpp"
 #include "stance/collision/distance.hpp"
 #include "stance/kinematics/kinematics.hpp"
@@ -169,6 +171,66 @@ TEST(Motion, ARepairedWitnessPassesTheReCheck) {
     EXPECT_LE(v.maximum(), s.posture.checkTolerance) << "node " << node.id << ": " << v.worst;
   }
   verifyMotion(s, plan, plan.motion, MotionSettings{});
+}
+
+// Two postures of one stance far apart (both arms swung forward and up from beside the
+// hips, the elbows bent): joined by samples that each pass every check of a witness on
+// that stance, with short segments that never penetrate between them (sampled densely),
+// and the same path on a second run.
+TEST(ConnectPostures, JoinsTwoPosturesOfOneStanceByCheckedSamples) {
+  const Scenario s = scenario("default");
+  const Plan plan = planContacts(s);
+  ASSERT_TRUE(plan.statistics.success);
+  const kinematics::Model& model = s.robot->model;
+  const ContactSet& contacts = plan.nodes.front().contacts;
+  const Eigen::VectorXd& from = plan.nodes.front().q;
+  PostureGenerator generator(s.scene, detail::waypointPostureSettings(s));
+  PostureRequest request;
+  request.contacts = contacts;
+  request.tasks = s.tasks;
+  request.start = from;
+  request.reference = from;
+  for (const char* joint : {"RARM_JOINT0", "LARM_JOINT0", "RARM_JOINT3", "LARM_JOINT3"}) {
+    const Index q = model.qIndex[model.jointIndexOrThrow(joint)];
+    request.reference[q] = std::clamp(from[q] - 1.2, model.lowerLimit[q], model.upperLimit[q]);
+  }
+  ASSERT_EQ(generator.generate(request).status, PostureStatus::Solved) << generator.result().message;
+  const Eigen::VectorXd to = generator.result().q;
+  const detail::SweptClearance swept(s.scene, s.posture.environmentMargin, s.posture.selfMargin);
+  const detail::ConnectSettings settings;
+  ASSERT_GT(swept.maxTravel(from, to), settings.maxTravel);  // no single segment may join them
+  std::vector<int> sampled;
+  for (int i = 7; i < model.nq; ++i) sampled.push_back(i);
+  std::vector<std::pair<Index, int>> resting;
+  for (const Contact& c : contacts) {
+    resting.emplace_back(model.frames[s.robot->surfaces[c.robotSurface].frame].body,
+                         s.scene.environment.surfaces()[c.environmentSurface].object);
+  }
+  const auto path = detail::connectPostures(s, generator, swept, contacts, from, to, sampled, resting, settings);
+  ASSERT_TRUE(path.has_value());
+  ASSERT_FALSE(path->samples.empty());
+  std::vector<Eigen::VectorXd> qs{from};
+  for (const MotionSample& sample : path->samples) {
+    PostureCheckInput input{&s.scene, &s.posture, contacts, sample.vertexForces, s.tasks, sample.q};
+    const PostureViolations v = checkPosture(input);
+    EXPECT_LE(v.maximum(), 1e-6) << v.worst;
+    qs.push_back(sample.q);
+  }
+  qs.push_back(to);
+  Eigen::VectorXd q(model.nq);
+  for (std::size_t k = 1; k < qs.size(); ++k) {
+    EXPECT_LE(swept.maxTravel(qs[k - 1], qs[k]), 2.0 * settings.maxTravel) << "segment " << k;
+    for (int i = 1; i < 16; ++i) {
+      kinematics::interpolate(model, qs[k - 1], qs[k], i / 16.0, q);
+      EXPECT_GT(leastDistance(s.scene, contacts, q), 0.0) << "segment " << k;
+    }
+  }
+  const auto again = detail::connectPostures(s, generator, swept, contacts, from, to, sampled, resting, settings);
+  ASSERT_TRUE(again.has_value());
+  ASSERT_EQ(again->samples.size(), path->samples.size());
+  for (std::size_t k = 0; k < path->samples.size(); ++k) {
+    EXPECT_EQ((again->samples[k].q - path->samples[k].q).cwiseAbs().maxCoeff(), 0.0);
+  }
 }
 
 TEST(Motion, IsTheSameOnOneAndTwoThreads) {
