@@ -15,7 +15,10 @@ namespace {
 using namespace stance::planner;
 
 void motionOfPlan(benchmark::State& state, const std::string& name, int threads) {
-  const Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  // The search alone (transition postures checked), against which the motion is timed;
+  // by default the search makes the motion itself (the same one where no step fails).
+  scenario.planner.transitions = TransitionCheck::KeyPostures;
   const Plan plan = planContacts(scenario);
   if (!plan.statistics.success) {
     state.SkipWithError("the scenario does not plan");

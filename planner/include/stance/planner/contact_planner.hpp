@@ -7,7 +7,9 @@
 //
 // Beyond the paper, a son joins the tree only once the step to it can be started and
 // finished (PlannerSettings::transitions): its transition posture exists, the moving
-// contact touching while the robot stands on the contacts it keeps (transition_posture.hpp).
+// contact touching while the robot stands on the contacts it keeps (transition_posture.hpp);
+// and by default a goal is taken only once the motion of every step to it is made
+// (motion.hpp), which the plan then carries (Plan::motion).
 // A son that removes a contact has it solved first, from its father's witness (it
 // needs no son witness); none, and the son is not generated; one, and the son's
 // generation starts there, so that its witness lies near the motion that reaches it
@@ -35,7 +37,9 @@ struct PlannerProgress {
 using ProgressCallback = std::function<void(const PlannerProgress&)>;
 
 // Runs the search of a scenario. Throws std::runtime_error when the start posture
-// does not hold its contacts (the search cannot begin).
+// does not hold its contacts (the search cannot begin). With TransitionCheck::Motion
+// the plan's motion is filled (timed with the default MotionSettings); else it is
+// left empty for planMotion.
 Plan planContacts(const Scenario& scenario, const ProgressCallback& progress = {});
 
 }  // namespace stance::planner

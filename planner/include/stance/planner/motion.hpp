@@ -14,8 +14,10 @@
 // high above the surface, in any pose (Contact::onlyAbove). The first of these from
 // which the whole transition can be made is kept. A travel that cannot be made
 // straight (a hand that would have to slide round a table's edge) goes again through
-// a posture on the way with the free limbs drawn to the start posture's joint angles.
-// Each phase is
+// a posture on the way with the free limbs drawn to the start posture's joint angles;
+// a phase with constant contacts (a travel, a weight shift) that neither makes goes
+// round the obstacles by a bidirectional RRT on the postures that hold its contacts
+// (constrained_connect.hpp). Each phase is
 // a string of waypoints, each a posture-generator solve warm-started from the last
 // and drawn to the phase's straight line in configuration space, so every waypoint
 // keeps the held contacts, robust balance (the scenario's margins) on the contacts
@@ -37,10 +39,10 @@
 //
 // A transition that cannot be made (no key posture, a waypoint without a solution, a
 // segment that cannot be proven clear) is reported with its reason; the plan's motion
-// is then incomplete and says which transition failed. The planner keeps out the sons
-// without a key posture (PlannerSettings::transitions, by default), or, when asked,
-// every son whose whole motion cannot be made; what is left is a limb that must go
-// round an obstacle, which these local solves, drawn to a straight line, cannot find.
+// is then incomplete and says which transition failed. By default the planner makes
+// this motion itself, for the paths it proposes, and repairs or refuses the steps it
+// cannot make (PlannerSettings::transitions), so its plans come with their whole
+// motion; planMotion is for the other settings and for plans read back.
 #include <string>
 #include <vector>
 
