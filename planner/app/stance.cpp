@@ -43,7 +43,9 @@ int usage(const char* why) {
                "  stance simulate PLAN.json [-o REPORT.json] [--push NEWTONS] [--threads N] [--robots DIR] [--no-motion]\n"
                "                            [--no-nodes] [--save-model MODEL.xml]   (the plan in MuJoCo; --help for more)\n"
                "--seed S > 0 starts each posture generation from its father's witness with the joints\n"
-               "jittered (limits.start_jitter, drawn from S): another search, the same for any thread count.\n";
+               "jittered (limits.start_jitter, drawn from S): another search, the same for any thread count.\n"
+               "plan --no-motion makes no motion and writes none (a scenario that checks the motion in the\n"
+               "search, the default, then checks its transition postures only).\n";
   return 2;
 }
 
@@ -73,8 +75,10 @@ void printSummary(const Plan& plan) {
                s.transitionsRefused, s.discardedTooClose, s.duplicatesSkipped, s.treeSize, s.seconds, s.threads,
                s.threads == 1 ? "" : "s", plan.nodes.size());
   if (s.motionSteps > 0) {
-    std::fprintf(stderr, "the search made the motion of %d steps (%d nodes given another witness for it)\n",
-                 s.motionSteps, s.witnessesRepaired);
+    std::fprintf(stderr,
+                 "the search made the motion of %d steps (%d nodes given another witness for it, %d taken out "
+                 "for want of it)\n",
+                 s.motionSteps, s.witnessesRepaired, s.motionRefused);
   }
 }
 

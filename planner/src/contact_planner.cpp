@@ -527,7 +527,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
         if (made == steps.end()) {
           missing = true;
         } else if (!made->second.ok) {
-          ++stats.transitionsRefused;
+          ++stats.motionRefused;
           kill(path[i]);
           motionSeconds += std::chrono::duration<double>(Clock::now() - begin).count();
           return false;

@@ -107,6 +107,7 @@ void writeStatistics(Json& json, const PlanStatistics& s) {
   json.raw(",\n    ").key("transitions_refused").integer(s.transitionsRefused);
   json.raw(",\n    ").key("motion_steps").integer(s.motionSteps);
   json.raw(",\n    ").key("witnesses_repaired").integer(s.witnessesRepaired);
+  json.raw(",\n    ").key("motion_refused").integer(s.motionRefused);
   json.raw(",\n    ").key("discarded_too_close").integer(s.discardedTooClose);
   json.raw(",\n    ").key("duplicates_skipped").integer(s.duplicatesSkipped);
   json.raw(",\n    ").key("speculation_hits").integer(s.speculationHits);

@@ -177,6 +177,22 @@ TEST(Motion, ARepairedWitnessPassesTheReCheck) {
 // hips, the elbows bent): joined by samples that each pass every check of a witness on
 // that stance, with short segments that never penetrate between them (sampled densely),
 // and the same path on a second run.
+// A step whose motion cannot be made, even from another witness, takes its son and the
+// son's subtree out of the search, which goes on to a plan whose whole motion is made
+// (sitting with the glass, seed 7, has two such steps and two repairs).
+TEST(Motion, AStepThatCannotBeMadeLeavesTheSearch) {
+  if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
+  Scenario s = scenario("sit_glass");
+  s.planner.seed = 7;
+  s.planner.maxSeconds = 1e6;
+  const Plan plan = planContacts(s);
+  ASSERT_TRUE(plan.statistics.success);
+  EXPECT_GE(plan.statistics.motionRefused, 1);
+  EXPECT_GT(plan.statistics.motionSteps,
+            static_cast<int>(plan.nodes.size()) - 1 + plan.statistics.witnessesRepaired);
+  verifyMotion(s, plan, plan.motion, MotionSettings{});
+}
+
 TEST(ConnectPostures, JoinsTwoPosturesOfOneStanceByCheckedSamples) {
   const Scenario s = scenario("default");
   const Plan plan = planContacts(s);

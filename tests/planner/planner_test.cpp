@@ -204,10 +204,11 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::Values("walk_fla
 // branching searches exercise the guesses off the path and the kept batches.
 class ThreadCount : public ::testing::TestWithParam<std::string> {};
 
-// The same search on one and two threads, up to `maxNodes` (0: the scenario's own).
-// Returns the two-thread run's statistics.
-PlanStatistics expectTheSameSearchOnOneAndTwoThreads(const std::string& name, int maxNodes) {
+// The same search on one and two threads, up to `maxNodes` (0: the scenario's own),
+// the same motion made in it. Returns the two-thread run's statistics.
+PlanStatistics expectTheSameSearchOnOneAndTwoThreads(const std::string& name, int maxNodes, unsigned seed = 0) {
   Scenario s = scenario(name);
+  s.planner.seed = seed;
   s.planner.maxSeconds = 1e6;
   if (maxNodes > 0) s.planner.maxNodes = maxNodes;
   s.planner.threads = 1;
@@ -223,7 +224,19 @@ PlanStatistics expectTheSameSearchOnOneAndTwoThreads(const std::string& name, in
   EXPECT_EQ(a.statistics.duplicatesSkipped, b.statistics.duplicatesSkipped);
   EXPECT_EQ(a.statistics.discardedTooClose, b.statistics.discardedTooClose);
   EXPECT_EQ(a.statistics.transitionsRefused, b.statistics.transitionsRefused);
+  EXPECT_EQ(a.statistics.motionSteps, b.statistics.motionSteps);
+  EXPECT_EQ(a.statistics.witnessesRepaired, b.statistics.witnessesRepaired);
+  EXPECT_EQ(a.statistics.motionRefused, b.statistics.motionRefused);
   EXPECT_EQ(a.statistics.bestPotential, b.statistics.bestPotential);
+  EXPECT_EQ(a.motion.transitions.size(), b.motion.transitions.size());
+  for (std::size_t i = 0; i < std::min(a.motion.transitions.size(), b.motion.transitions.size()); ++i) {
+    const Transition& ta = a.motion.transitions[i];
+    const Transition& tb = b.motion.transitions[i];
+    EXPECT_EQ(ta.samples.size(), tb.samples.size()) << "transition " << i;
+    for (std::size_t k = 0; k < std::min(ta.samples.size(), tb.samples.size()); ++k) {
+      EXPECT_EQ((ta.samples[k].q - tb.samples[k].q).cwiseAbs().maxCoeff(), 0.0) << "transition " << i << "/" << k;
+    }
+  }
   for (std::size_t i = 0; i < std::min(a.nodes.size(), b.nodes.size()); ++i) {
     EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
     EXPECT_EQ((a.nodes[i].q - b.nodes[i].q).cwiseAbs().maxCoeff(), 0.0) << "node " << i;
@@ -245,6 +258,15 @@ TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ThreadCount, ::testing::Values("default", "stairs", "under_table", "sit_glass"));
+
+// Sitting with the glass, seed 7: steps whose motion fails, two repaired, two taking
+// their sons out of the search; the same on one and two threads.
+TEST(ThreadCountWithMotionRepairs, SameSearchWhereStepsAreRepairedAndRefused) {
+  if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
+  const PlanStatistics two = expectTheSameSearchOnOneAndTwoThreads("sit_glass", 0, 7);
+  EXPECT_GT(two.witnessesRepaired, 0);
+  EXPECT_GT(two.motionRefused, 0);
+}
 
 // The branching searches' first nodes in every build (the sanitizers' included): their
 // rounds have many sons, so guesses go off the path, are dropped, and are kept.

@@ -35,12 +35,15 @@ struct PlanStatistics {
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;
   // Sons refused for want of a transition posture from their father (one that removes
-  // a contact before it is generated, one that adds a contact after), and nodes taken
-  // out of the search, with their subtrees, because the motion from their father
-  // cannot be made (PlannerSettings::transitions).
+  // a contact before it is generated, one that adds a contact after).
   int transitionsRefused = 0;
-  int motionSteps = 0;  // steps whose motion the search made, failed ones included
-  int witnessesRepaired = 0;  // nodes given another witness for the motion to them
+  // TransitionCheck::Motion: the steps whose motion the search made (failed ones and
+  // those made again after a repair included), the nodes given another witness for the
+  // motion to them, and the nodes taken out of the search with their subtrees because
+  // the motion to them could not be made.
+  int motionSteps = 0;
+  int witnessesRepaired = 0;
+  int motionRefused = 0;
   int discardedTooClose = 0;
   // Sons that remove a contact from a set whose remainder is a node already: known
   // to be too close before any generation, so none is run for them.
