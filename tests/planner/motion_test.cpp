@@ -152,16 +152,21 @@ TEST_P(ShippedMotion, EverySampleIsReCheckedAndEverySegmentIsClear) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedMotion, ::testing::Values("default", "walk_flat", "stairs", "sit_glass"));
 
+// Sitting with the glass under another seed, searched to its end.
+Plan sittingPlan(Scenario& s, unsigned seed) {
+  s = scenario("sit_glass");
+  s.planner.seed = seed;
+  s.planner.maxSeconds = 1e6;
+  return planContacts(s);
+}
+
 // A step whose motion cannot be made from the son's first witness is repaired with
 // another witness of the same stance (sitting with the glass, seed 2, has one): the
-// repaired node passes every check of a witness, its contacts stay where the search
-// placed them, and the whole motion passes the re-check.
+// repaired node passes every check of a witness, and the whole motion the re-check.
 TEST(Motion, ARepairedWitnessPassesTheReCheck) {
   if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
-  Scenario s = scenario("sit_glass");
-  s.planner.seed = 2;
-  s.planner.maxSeconds = 1e6;
-  const Plan plan = planContacts(s);
+  Scenario s;
+  const Plan plan = sittingPlan(s, 2);
   ASSERT_TRUE(plan.statistics.success);
   EXPECT_GE(plan.statistics.witnessesRepaired, 1);
   EXPECT_GT(plan.statistics.motionSteps, static_cast<int>(plan.nodes.size()) - 1);
@@ -173,19 +178,13 @@ TEST(Motion, ARepairedWitnessPassesTheReCheck) {
   verifyMotion(s, plan, plan.motion, MotionSettings{});
 }
 
-// Two postures of one stance far apart (both arms swung forward and up from beside the
-// hips, the elbows bent): joined by samples that each pass every check of a witness on
-// that stance, with short segments that never penetrate between them (sampled densely),
-// and the same path on a second run.
 // A step whose motion cannot be made, even from another witness, takes its son and the
 // son's subtree out of the search, which goes on to a plan whose whole motion is made
 // (sitting with the glass, seed 7, has two such steps and two repairs).
 TEST(Motion, AStepThatCannotBeMadeLeavesTheSearch) {
   if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
-  Scenario s = scenario("sit_glass");
-  s.planner.seed = 7;
-  s.planner.maxSeconds = 1e6;
-  const Plan plan = planContacts(s);
+  Scenario s;
+  const Plan plan = sittingPlan(s, 7);
   ASSERT_TRUE(plan.statistics.success);
   EXPECT_GE(plan.statistics.motionRefused, 1);
   EXPECT_GT(plan.statistics.motionSteps,
@@ -193,6 +192,10 @@ TEST(Motion, AStepThatCannotBeMadeLeavesTheSearch) {
   verifyMotion(s, plan, plan.motion, MotionSettings{});
 }
 
+// Two postures of one stance far apart (both arms swung forward and up from beside the
+// hips, the elbows bent): joined by samples that each pass every check of a witness on
+// that stance, with short segments that never penetrate between them (sampled densely),
+// and the same path on a second run.
 TEST(ConnectPostures, JoinsTwoPosturesOfOneStanceByCheckedSamples) {
   const Scenario s = scenario("default");
   const Plan plan = planContacts(s);
