@@ -4,11 +4,13 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 namespace stance::kinematics {
 namespace {
@@ -50,6 +52,58 @@ bool finitePose(const urdf::Pose& p) {
          std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
 }
 
+// The deepest element nesting accepted: a URDF nests a handful deep, and the XML
+// parser under urdfdom recurses once per level (100 000 levels overflow its stack).
+constexpr int kMaxElementDepth = 256;
+
+// Refuses a document whose elements nest deeper than kMaxElementDepth, naming the line
+// where they do, before any parser recurses into it. Comments, CDATA, declarations and
+// quoted attribute values are skipped; malformed markup is left for the parser to report.
+void checkNesting(const std::string& xml, const std::string& source) {
+  int depth = 0, line = 1;
+  const std::size_t n = xml.size();
+  auto skipTo = [&](std::size_t from, const char* end) {  // index of the end's last character
+    const std::size_t at = xml.find(end, from);
+    const std::size_t stop = at == std::string::npos ? n : at + std::char_traits<char>::length(end) - 1;
+    line += static_cast<int>(std::count(xml.begin() + static_cast<std::ptrdiff_t>(from),
+                                        xml.begin() + static_cast<std::ptrdiff_t>(std::min(stop, n)), '\n'));
+    return stop;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (xml[i] == '\n') ++line;
+    if (xml[i] != '<') continue;
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipTo(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipTo(i + 9, "]]>");
+    } else if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
+      i = skipTo(i + 1, ">");
+    } else if (i + 1 < n && xml[i + 1] == '/') {
+      --depth;
+      i = skipTo(i + 1, ">");
+    } else {
+      const int tagLine = line;
+      std::size_t j = i + 1;
+      for (char quote = 0; j < n; ++j) {
+        if (xml[j] == '\n') ++line;
+        if (quote) {
+          if (xml[j] == quote) quote = 0;
+        } else if (xml[j] == '"' || xml[j] == '\'') {
+          quote = xml[j];
+        } else if (xml[j] == '>') {
+          break;
+        }
+      }
+      if (j >= n) return;
+      if (xml[j - 1] != '/' && ++depth > kMaxElementDepth) {
+        fail(source, "line " + std::to_string(tagLine),
+             "elements nested more than " + std::to_string(kMaxElementDepth) + " deep (a URDF nests a handful)");
+      }
+      i = j;
+    }
+  }
+}
+
 class TreeBuilder {
  public:
   TreeBuilder(const urdf::ModelInterface& urdf, std::string source, const UrdfOptions& options)
@@ -88,10 +142,27 @@ class TreeBuilder {
     return inertia;
   }
 
-  // Walks the children of `link`, which is rigidly attached to `body` with
-  // bodyFromLink, merging fixed joints and creating a body for every other joint.
+  // Walks the tree below `link`, which is rigidly attached to `body` with
+  // bodyFromLink, merging fixed joints and creating a body for every other joint:
+  // depth first, each link's joints in the file's order (the bodies' order). With a
+  // stack of its own: a chain of thousands of links must not exhaust the call stack.
   void addChildren(const urdf::Link& link, Index body, const Transform& bodyFromLink) {
-    for (const urdf::JointSharedPtr& joint : link.child_joints) {
+    struct Visit {
+      const urdf::Link* link;
+      Index body;
+      Transform bodyFromLink;
+      std::size_t next = 0;  // the next of link->child_joints to walk
+    };
+    std::vector<Visit> stack{{&link, body, bodyFromLink}};
+    while (!stack.empty()) {
+      Visit& top = stack.back();
+      if (top.next == top.link->child_joints.size()) {
+        stack.pop_back();
+        continue;
+      }
+      const urdf::JointSharedPtr& joint = top.link->child_joints[top.next++];
+      const Index parentBody = top.body;
+      const Transform parentFromLink = top.bodyFromLink;  // copied: push_back may move `top`
       const std::string element = "joint '" + joint->name + "'";
       const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
       if (!child) fail(source_, element, "child link '" + joint->child_link_name + "' not found");
@@ -99,20 +170,20 @@ class TreeBuilder {
         fail(source_, element, "<origin> must hold finite numbers");
       }
       if (joint->mimic) fail(source_, element, "mimic joints are not supported");
-      const Transform bodyFromJoint = bodyFromLink * toTransform(joint->parent_to_joint_origin_transform);
+      const Transform bodyFromJoint = parentFromLink * toTransform(joint->parent_to_joint_origin_transform);
       if (joint->type == urdf::Joint::FIXED) {
-        builder_->addInertia(body, bodyFromJoint, linkInertia(*child));
-        builder_->addFrame(child->name, body, bodyFromJoint);
-        addChildren(*child, body, bodyFromJoint);
+        builder_->addInertia(parentBody, bodyFromJoint, linkInertia(*child));
+        builder_->addFrame(child->name, parentBody, bodyFromJoint);
+        stack.push_back({child.get(), parentBody, bodyFromJoint});
         continue;
       }
       // Validated in this order so the first problem reported is the most basic one.
       const JointType type = jointType(*joint, element);
       const Vector3 axis = jointAxis(*joint, element);
       const JointLimits limits = jointLimits(*joint, element);
-      const Index childBody = builder_->addBody(body, child->name, joint->name, type, axis, bodyFromJoint,
+      const Index childBody = builder_->addBody(parentBody, child->name, joint->name, type, axis, bodyFromJoint,
                                                 limits, linkInertia(*child));
-      addChildren(*child, childBody, Transform::Identity());
+      stack.push_back({child.get(), childBody, Transform::Identity()});
     }
   }
 
@@ -176,6 +247,7 @@ class TreeBuilder {
 }  // namespace
 
 Model loadUrdfString(const std::string& xml, const std::string& sourceName, const UrdfOptions& options) {
+  checkNesting(xml, sourceName);
   urdf::ModelInterfaceSharedPtr urdf;
   std::string messages;
   {
