@@ -1,6 +1,7 @@
 #include "stance/collision/detail/yaml_reader.hpp"
 
 #include <cmath>
+#include <set>
 
 namespace stance::collision::detail {
 namespace {
@@ -24,22 +25,53 @@ T scalarAs(const YamlReader& in, const YAML::Node& node, const std::string& elem
 
 }  // namespace
 
+// yaml-cpp keeps both entries of a key written twice in one mapping and answers the
+// first: deleting one "- name:" line of a list of maps merges two entries into one,
+// silently. Every mapping is walked (with a stack of its own: no recursion) and a key
+// met twice is an error. A second document ("---") would be dropped the same way.
+YAML::Node YamlReader::checked(std::vector<YAML::Node> documents) const {
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1) fail(documents[1], "document 2", "one YAML document (a second '---' starts another)");
+  std::vector<YAML::Node> stack{documents.front()};
+  std::set<std::string> keys;
+  while (!stack.empty()) {
+    const YAML::Node node = stack.back();
+    stack.pop_back();
+    if (node.IsSequence()) {
+      for (const YAML::Node& item : node) stack.push_back(item);
+    } else if (node.IsMap()) {
+      keys.clear();
+      for (const auto& entry : node) {
+        if (entry.first.IsScalar() && !keys.insert(entry.first.Scalar()).second) {
+          fail(entry.first, "key '" + entry.first.Scalar() + "'", "each key once in its mapping (it is there already)");
+        }
+        stack.push_back(entry.second);
+      }
+    }
+  }
+  return documents.front();
+}
+
 YAML::Node YamlReader::loadFile(const std::string& path) const {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::LoadFile(path);
+    documents = YAML::LoadAllFromFile(path);
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(path + ": cannot open the file for reading");
   } catch (const YAML::ParserException& e) {
     syntaxError(path, e);
   }
+  return checked(std::move(documents));
 }
 
 YAML::Node YamlReader::loadString(const std::string& text) const {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     syntaxError(source_, e);
   }
+  return checked(std::move(documents));
 }
 
 double YamlReader::number(const YAML::Node& node, const std::string& element) const {

@@ -169,6 +169,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_friction_margin.yaml", 21, "posture.friction_margin: expected a number in [0, 1)"},
                       BadFile{"bad_torque_limit_scale.yaml", 21, "posture.torque_limit_scale"},
                       BadFile{"bad_posture_model.yaml", 21, "posture.model: expected one of robust, paper"},
+                      BadFile{"bad_duplicate_key.yaml", 12, "key 'center': expected each key once in its mapping"},
+                      BadFile{"bad_two_documents.yaml", 21, "document 2: expected one YAML document"},
                       BadFile{"bad_check_transitions.yaml", 22,
                               "limits.check_transitions: expected one of none, key_postures, motion, got 'true'"}),
     [](const ::testing::TestParamInfo<BadFile>& param) {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stance::collision::detail {
 
@@ -16,8 +17,8 @@ class YamlReader {
  public:
   explicit YamlReader(std::string source) : source_(std::move(source)) {}
 
-  // Parses a file (or text read from source()); a syntax error becomes a
-  // runtime_error with its position.
+  // Parses a file (or text read from source()); a syntax error, a key written twice
+  // in one mapping or a second document becomes a runtime_error with its position.
   YAML::Node loadFile(const std::string& path) const;
   YAML::Node loadString(const std::string& text) const;
 
@@ -52,6 +53,8 @@ class YamlReader {
   const std::string& source() const { return source_; }
 
  private:
+  YAML::Node checked(std::vector<YAML::Node> documents) const;
+
   std::string source_;
 };
 
