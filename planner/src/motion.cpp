@@ -315,10 +315,7 @@ class TransitionMaker {
     }
     Eigen::VectorXd reference(model.nq);
     kinematics::interpolate(model, a.q, b.q, 0.5, reference);
-    // From the midpoint itself (the solver pushes it out of the margin it cuts into, as
-    // near as it can), else from the first end.
-    const PostureResult* r = solve(contacts, reference, reference, t, swingTask(swing, floor));
-    if (!r || swept_.maxTravel(a.q, r->q) < kLeastInsertionTravel) r = solve(contacts, a.q, reference, t, swingTask(swing, floor));
+    const PostureResult* r = solve(contacts, a.q, reference, t, swingTask(swing, floor));
     // None, or one that does not get on (the solver slides to a wall of the feasible
     // set and further insertions would only creep towards it).
     if (!r || swept_.maxTravel(a.q, r->q) < kLeastInsertionTravel) return false;
@@ -365,6 +362,13 @@ class TransitionMaker {
     return connect(phase, t, start, failure + " (and through a posture with the free limbs drawn in: " + t.failure + ")");
   }
 
+  // The body a contact rests on its environment object with: that pair is no collision.
+  std::pair<Index, int> restingPair(const Contact& c) const {
+    const kinematics::Model& model = scenario_.robot->model;
+    return {model.frames[scenario_.robot->surfaces[c.robotSurface].frame].body,
+            scenario_.scene.environment.surfaces()[c.environmentSurface].object};
+  }
+
   // The last way of a phase with constant contacts: a path round the obstacles
   // (constrained_connect.hpp), every joint drawn at random. `failure` is kept when
   // there is none.
@@ -372,15 +376,11 @@ class TransitionMaker {
     t.failure = failure;
     if (!phase.constantContacts) return false;
     const kinematics::Model& model = scenario_.robot->model;
-    const Robot& robot = *scenario_.robot;
     std::vector<int> sampled;
     for (int i = model.hasFreeFlyer() ? 7 : 0; i < model.nq; ++i) sampled.push_back(i);
     const ContactSet contacts = phase.contactsAt(0.5);
     std::vector<std::pair<Index, int>> resting;
-    for (const Contact& c : contacts) {
-      resting.emplace_back(model.frames[robot.surfaces[c.robotSurface].frame].body,
-                           scenario_.scene.environment.surfaces()[c.environmentSurface].object);
-    }
+    for (const Contact& c : contacts) resting.push_back(restingPair(c));
     detail::ConnectSettings settings;
     settings.maxTravel = settings_.waypointStep;
     settings.maxSubdivisions = settings_.maxSubdivisions;
@@ -418,9 +418,7 @@ class TransitionMaker {
       std::vector<std::pair<Index, int>> resting;  // bodies on contacts both ends hold
       for (const Contact& c : t.samples[k].contacts) {
         for (const Contact& d : t.samples[k + 1].contacts) {
-          if (!c.sameSurfaces(d)) continue;
-          resting.emplace_back(model.frames[robot.surfaces[c.robotSurface].frame].body,
-                               scenario_.scene.environment.surfaces()[c.environmentSurface].object);
+          if (c.sameSurfaces(d)) resting.push_back(restingPair(c));
         }
       }
       const detail::SweptClearance::Proof proof =
