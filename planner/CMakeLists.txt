@@ -20,6 +20,7 @@ stance_add_module(planner
     src/posture_batch.cpp
     src/son_candidates.cpp
     src/nodes_by_surfaces.cpp
+    src/scenario.cpp
     src/contact_planner.cpp
     src/scenario_loader.cpp
     src/atomic_file.cpp
@@ -32,7 +33,7 @@ stance_add_module(planner
   PRIVATE_DEPS yaml-cpp)
 
 # The stance command (build/stance).
-add_executable(stance app/stance.cpp app/reproduce.cpp app/simulate.cpp)
+add_executable(stance app/stance.cpp app/reproduce.cpp app/simulate.cpp app/signal_stop.cpp)
 target_link_libraries(stance PRIVATE stance::planner)
 target_compile_definitions(stance PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(stance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,9 +4,12 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
+#include <stop_token>
+#include <thread>
 #include <vector>
 
 #include "stance/planner/contact_planner.hpp"
@@ -153,5 +156,59 @@ STANCE_STEPS_BENCHMARK(GeneratePlanStepsUnderTable, "under_table")
 STANCE_STEPS_BENCHMARK(GeneratePlanStepsSitGlass, "sit_glass")
 
 }  // namespace
+
+// How soon a search ends once stopped from another thread (PlanControl::stop): the
+// time from the request to planContacts' return, the stop requested at a different
+// moment of the search each iteration (50 to 450 ms in). Target: under 50 ms.
+void cancelLatency(benchmark::State& state, const std::string& name) {
+  const Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  using Clock = std::chrono::steady_clock;
+  double worst = 0.0;
+  int iteration = 0;
+  for (auto _ : state) {
+    std::stop_source source;
+    PlanControl control;
+    control.stop = source.get_token();
+    Plan plan;
+    std::jthread search([&] { plan = planContacts(scenario, control); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(50 + (iteration++ * 73) % 400));
+    const auto requested = Clock::now();
+    source.request_stop();
+    search.join();
+    const double latency = std::chrono::duration<double>(Clock::now() - requested).count();
+    state.SetIterationTime(latency);
+    worst = std::max(worst, latency);
+    if (plan.statistics.stopReason != StopReason::Cancelled && !plan.statistics.success) {
+      state.SkipWithError("the search ended otherwise");
+      return;
+    }
+  }
+  state.counters["worst_ms"] = worst * 1e3;
+}
+BENCHMARK_CAPTURE(cancelLatency, under_table, std::string("under_table"))
+    ->Name("CancelLatency/stance_under_table")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(20);
+BENCHMARK_CAPTURE(cancelLatency, sit_glass, std::string("sit_glass"))
+    ->Name("CancelLatency/stance_sit_glass")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(20);
+
+// How far past PlannerSettings::maxSeconds a search returns (the deadline interrupts
+// the generations under way). Target: within 5 % or 50 ms.
+void timeLimitOvershoot(benchmark::State& state, const std::string& name, double limit) {
+  Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  scenario.planner.maxSeconds = limit;
+  double worst = 0.0;
+  for (auto _ : state) {
+    const Plan plan = planContacts(scenario);
+    if (plan.statistics.stopReason != StopReason::TimeLimit) {
+      state.SkipWithError("the search ended before its time limit");
+      return;
+    }
+    const double over = plan.statistics.seconds - limit;
+    state.SetIterationTime(std::max(over, 0.0));
+    worst = std::max(worst, over);
+  }
+  state.counters["worst_ms"] = worst * 1e3;
+}
+BENCHMARK_CAPTURE(timeLimitOvershoot, under_table, std::string("under_table"), 1.0)
+    ->Name("TimeLimitOvershoot/stance_under_table_1s")->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(5);
 
 BENCHMARK_MAIN();

@@ -58,7 +58,7 @@ class FigureWriter {
     std::vector<viewer::ExploredWaist> waists;
     for (const planner::ExploredNode& node : plan.exploration) waists.push_back({node.waist, node.kept});
     scatter.runs.push_back({std::string(e.bodyFields ? "with" : "without") + " body fields, " +
-                                (plan.statistics.success ? "success" : plan.statistics.stopReason),
+                                (plan.statistics.success ? std::string("success") : std::string(toString(plan.statistics.stopReason))),
                             std::move(waists)});
   }
 
@@ -146,7 +146,7 @@ int reproduce(const std::vector<std::string>& args) {
       if (s.success && e.paperSeconds > 0.0) std::snprintf(speedup, sizeof speedup, "%.0fx", e.paperSeconds / s.seconds);
       char line[512];
       std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %d | %zu | %.2f s | %s |\n", e.name, model, e.paper,
-                    s.success ? "success" : s.stopReason.c_str(), s.nodesGenerated, plan.nodes.size(), s.seconds,
+                    s.success ? "success" : toString(s.stopReason), s.nodesGenerated, plan.nodes.size(), s.seconds,
                     speedup);
       table << line;
       std::cout << line << std::flush;

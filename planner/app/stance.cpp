@@ -7,6 +7,7 @@
 //                                             filmstrip of the first plan, exploration scatter of all
 //   stance reproduce [-o TABLE.md] [--max-seconds T] [--figures DIR] [--only SCENARIO]
 //                                             the paper's experiments, side by side
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "reproduce.hpp"
+#include "signal_stop.hpp"
 #include "simulate.hpp"
 #include "stance/planner/atomic_file.hpp"
 #include "stance/viewer/figures.hpp"
@@ -71,7 +73,7 @@ void printSummary(const Plan& plan) {
   std::fprintf(stderr, "\n%s: %s after %d nodes (%d posture generations, %d solved, %d refused for want of a transition, "
                        "%d discarded as too close, %d known duplicates skipped), "
                        "tree %d, %.2f s on %d thread%s; plan of %zu nodes\n",
-               plan.scenario.c_str(), s.stopReason.c_str(), s.nodesGenerated, s.postureGenerations, s.postureSuccesses,
+               plan.scenario.c_str(), toString(s.stopReason), s.nodesGenerated, s.postureGenerations, s.postureSuccesses,
                s.transitionsRefused, s.discardedTooClose, s.duplicatesSkipped, s.treeSize, s.seconds, s.threads,
                s.threads == 1 ? "" : "s", plan.nodes.size());
   if (s.motionSteps > 0) {
@@ -147,10 +149,19 @@ int plan(const std::vector<std::string>& args) {
   if (noMotion && scenario.planner.transitions == TransitionCheck::Motion) {
     scenario.planner.transitions = TransitionCheck::KeyPostures;
   }
-  Plan result = planContacts(scenario, quiet ? ProgressCallback{} : ProgressCallback(printProgress));
+  // Ctrl-C or SIGTERM: the search (or the motion) stops, nothing is written.
+  const stance::app::SignalStop signalStop;
+  auto interrupted = [&] {
+    const int number = signalStop.signal();
+    std::cerr << "stance: interrupted by " << (number == SIGINT ? "SIGINT" : "SIGTERM") << "; nothing written to "
+              << output << "\n";
+    return 128 + number;
+  };
+  Plan result = planContacts(scenario, {quiet ? ProgressCallback{} : ProgressCallback(printProgress), signalStop.token()});
   printSummary(result);
+  if (result.statistics.stopReason == StopReason::Cancelled) return interrupted();
   if (!result.statistics.success) {
-    std::cerr << "stance: no plan found (" << result.statistics.stopReason << "); nothing written to " << output << "\n";
+    std::cerr << "stance: no plan found (" << toString(result.statistics.stopReason) << "); nothing written to " << output << "\n";
     return 1;
   }
   if (!noMotion) {
@@ -158,7 +169,8 @@ int plan(const std::vector<std::string>& args) {
     if (scenario.planner.transitions != TransitionCheck::Motion) {
       MotionSettings motionSettings;
       motionSettings.threads = scenario.planner.threads;
-      result.motion = planMotion(scenario, result, motionSettings);
+      result.motion = planMotion(scenario, result, motionSettings, signalStop.token());
+      if (signalStop.signal() != 0) return interrupted();
     }
     printMotionSummary(result.motion);
   }

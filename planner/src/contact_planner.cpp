@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,8 +13,11 @@
 #include <memory>
 #include <optional>
 #include <queue>
+#include <mutex>
 #include <random>
 #include <stdexcept>
+#include <stop_token>
+#include <thread>
 
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/potential.hpp"
@@ -23,15 +27,6 @@
 #include "worker_pool.hpp"
 
 namespace stance::planner {
-
-const char* toString(TransitionCheck check) {
-  switch (check) {
-    case TransitionCheck::None: return "none";
-    case TransitionCheck::KeyPostures: return "key_postures";
-    case TransitionCheck::Motion: return "motion";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -157,11 +152,29 @@ using OpenList = std::priority_queue<std::pair<double, int>, std::vector<std::pa
 
 }  // namespace
 
-Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
+Plan planContacts(const Scenario& scenario, const PlanControl& control) {
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
+  if (const std::string wrong = scenario.validate(); !wrong.empty())
+    throw std::invalid_argument((scenario.path.empty() ? std::string("scenario") : scenario.path) + ": " + wrong);
   const kinematics::Model& model = scenario.robot->model;
   const PlannerSettings& settings = scenario.planner;
+  // Every generation of the search (and of its motion) watches `halt`: the caller's
+  // stop, or the deadline, interrupts those under way instead of waiting for them.
+  std::stop_source halt;
+  const std::stop_callback cancelled(control.stop, [&halt] { halt.request_stop(); });
+  std::jthread deadline;
+  if (settings.maxSeconds < 1e9) {  // else no limit worth a thread
+    const auto until = started + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(settings.maxSeconds));
+    deadline = std::jthread([&halt, until](std::stop_token finished) {
+      std::mutex mutex;
+      std::condition_variable_any wake;
+      std::unique_lock lock(mutex);
+      wake.wait_until(lock, finished, until, [] { return false; });
+      if (!finished.stop_requested()) halt.request_stop();
+    });
+  }
   const GuidePotential potential(model, scenario.guide, scenario.potential);
 
   // One generator per worker: a generation depends on its request alone (the solver
@@ -170,7 +183,10 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   const int threads = detail::threadCount(settings.threads);
   std::vector<PostureGenerator> generators;
   generators.reserve(static_cast<std::size_t>(threads));  // never moved: Eigen's LLT inside
-  for (int w = 0; w < threads; ++w) generators.emplace_back(scenario.scene, scenario.posture);
+  for (int w = 0; w < threads; ++w) {
+    generators.emplace_back(scenario.scene, scenario.posture);
+    generators.back().setStopToken(halt.get_token());
+  }
   auto generate = [&](const PostureRequest& request, int worker) { return generators[worker].generate(request); };
   PostureRequest rootRequest;
   rootRequest.contacts = scenario.startContacts;
@@ -203,6 +219,11 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
     const PostureRequest& request = rootRequest;
     const PostureResult root = generate(request, 0);
     ++stats.postureGenerations;
+    if (root.status == PostureStatus::Interrupted) {
+      stats.stopReason = control.stop.stop_requested() ? StopReason::Cancelled : StopReason::TimeLimit;
+      stats.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+      return plan;
+    }
     if (root.status != PostureStatus::Solved) {
       throw std::runtime_error(scenario.path + ": the start posture cannot hold the start contacts (" +
                                std::string(toString(root.status)) + ": " + root.message + ")");
@@ -427,7 +448,10 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   // motion of the paths it proposes only, and that motion is the plan's.
   std::vector<std::unique_ptr<detail::StepMotion>> stepMotions;
   if (settings.transitions == TransitionCheck::Motion) {
-    for (int w = 0; w < queue.size(); ++w) stepMotions.push_back(std::make_unique<detail::StepMotion>(scenario));
+    for (int w = 0; w < queue.size(); ++w) {
+      stepMotions.push_back(std::make_unique<detail::StepMotion>(scenario));
+      stepMotions.back()->setStopToken(halt.get_token());
+    }
   }
   struct Step {
     PlanNode from, to;
@@ -541,15 +565,19 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
 
   while (goal < 0) {
     if (open.empty()) {
-      stats.stopReason = "tree exhausted";
+      stats.stopReason = StopReason::TreeExhausted;
       break;
     }
     if (stats.nodesGenerated >= settings.maxNodes) {
-      stats.stopReason = "node limit";
+      stats.stopReason = StopReason::NodeLimit;
       break;
     }
-    if (elapsed() >= settings.maxSeconds) {
-      stats.stopReason = "time limit";
+    if (control.stop.stop_requested()) {
+      stats.stopReason = StopReason::Cancelled;
+      break;
+    }
+    if (halt.stop_requested() || elapsed() >= settings.maxSeconds) {
+      stats.stopReason = StopReason::TimeLimit;
       break;
     }
     const int fatherId = open.top().second;
@@ -643,8 +671,8 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
       // (A repair may give the goal node another witness: the goal is tested again.)
       if (reachesGoal(tree[id]) && pathMotionMade(id) && reachesGoal(tree[id])) goal = id;
     }
-    if (progress) {
-      progress({stats.nodesGenerated, static_cast<int>(tree.size()), stats.postureGenerations, stats.bestPotential,
+    if (control.progress) {
+      control.progress({stats.nodesGenerated, static_cast<int>(tree.size()), stats.postureGenerations, stats.bestPotential,
                 elapsed()});
     }
   }
@@ -654,7 +682,7 @@ Plan planContacts(const Scenario& scenario, const ProgressCallback& progress) {
   stats.seconds = elapsed();
   if (goal >= 0) {
     stats.success = true;
-    stats.stopReason = "goal reached";
+    stats.stopReason = StopReason::GoalReached;
     const std::vector<int> path = pathTo(goal);
     for (int id : path) plan.nodes.push_back(planNode(id));
     if (!stepMotions.empty()) {

@@ -202,6 +202,8 @@ class TransitionMaker {
     request.reference = reference;
     ++t.waypointSolves;
     const PostureResult& r = generator_.generate(request);
+    // A stop: the transition ends here (StepMotion::make turns this into its failure).
+    if (r.status == PostureStatus::Interrupted) throw std::runtime_error("interrupted");
     return r.status == PostureStatus::Solved ? &r : nullptr;
   }
 
@@ -549,6 +551,8 @@ Transition StepMotion::make(const PlanNode& from, const PlanNode& to, int index)
 
 bool StepMotion::possible(const PlanNode& from, const PlanNode& to) { return make(from, to, 0).ok; }
 
+void StepMotion::setStopToken(std::stop_token stop) { generator_->setStopToken(std::move(stop)); }
+
 Motion motionOf(const Scenario& scenario, const MotionSettings& settings, std::vector<Transition> transitions) {
   Motion motion;
   motion.transitions = std::move(transitions);
@@ -560,7 +564,7 @@ Motion motionOf(const Scenario& scenario, const MotionSettings& settings, std::v
 
 }  // namespace detail
 
-Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings) {
+Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings, std::stop_token stop) {
   if (const std::string wrong = settings.validate(); !wrong.empty()) throw std::invalid_argument(wrong);
   const auto begin = std::chrono::steady_clock::now();
   const int count = std::max(0, static_cast<int>(plan.nodes.size()) - 1);
@@ -568,7 +572,10 @@ Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettin
   if (count > 0) {
     const int workers = std::min(detail::threadCount(settings.threads), count);
     std::vector<std::unique_ptr<detail::StepMotion>> steps;
-    for (int w = 0; w < workers; ++w) steps.push_back(std::make_unique<detail::StepMotion>(scenario, settings));
+    for (int w = 0; w < workers; ++w) {
+      steps.push_back(std::make_unique<detail::StepMotion>(scenario, settings));
+      steps.back()->setStopToken(stop);
+    }
     detail::JobQueue queue(workers);
     std::vector<int> tickets;
     for (int i = 0; i < count; ++i) {

@@ -11,6 +11,18 @@
 #include "stance/planner/plan.hpp"
 
 namespace stance::planner {
+
+const char* toString(StopReason reason) {
+  switch (reason) {
+    case StopReason::NotRun: return "not run";
+    case StopReason::GoalReached: return "goal reached";
+    case StopReason::NodeLimit: return "node limit";
+    case StopReason::TimeLimit: return "time limit";
+    case StopReason::TreeExhausted: return "tree exhausted";
+    case StopReason::Cancelled: return "cancelled";
+  }
+  return "?";
+}
 namespace {
 
 // A JSON text built by appending; numbers in shortest round-trip form (%.17g).
@@ -100,7 +112,7 @@ std::string contactName(const std::string& node, std::size_t contact) {
 
 void writeStatistics(Json& json, const PlanStatistics& s) {
   json.raw("{\n    ").key("success").boolean(s.success);
-  json.raw(",\n    ").key("stop_reason").string(s.stopReason);
+  json.raw(",\n    ").key("stop_reason").string(toString(s.stopReason));
   json.raw(",\n    ").key("nodes_generated").integer(s.nodesGenerated);
   json.raw(",\n    ").key("posture_generations").integer(s.postureGenerations);
   json.raw(",\n    ").key("posture_successes").integer(s.postureSuccesses);

@@ -17,6 +17,7 @@ const char* toString(PostureStatus status) {
     case PostureStatus::Infeasible: return "infeasible";
     case PostureStatus::Failed: return "failed";
     case PostureStatus::InvalidRequest: return "invalid request";
+    case PostureStatus::Interrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -84,7 +85,18 @@ PostureGenerator::~PostureGenerator() = default;
 PostureGenerator::PostureGenerator(PostureGenerator&&) noexcept = default;
 PostureGenerator& PostureGenerator::operator=(PostureGenerator&&) noexcept = default;
 
+void PostureGenerator::setStopToken(std::stop_token stop) {
+  stop_ = stop;
+  solver_.setStopToken(std::move(stop));
+}
+
 const PostureResult& PostureGenerator::generate(const PostureRequest& request) {
+  if (stop_.stop_requested()) {
+    result_ = PostureResult{};
+    result_.status = PostureStatus::Interrupted;
+    result_.message = "interrupted";
+    return result_;
+  }
   budgetLeft_ = settings_.iterationBudget;
   solve(request, -1);
   if (!std::isfinite(settings_.reachDistance)) return result_;
@@ -156,7 +168,8 @@ bool PostureGenerator::solve(const PostureRequest& request, int unlessRows) {
   problem_->setCollisionsEnabled(true);
   result_.solve = budgetedSolve(x0);
   result_.solves = 1;
-  if (result_.solve.status != sqp::Status::Converged && settings_.stagedRetry && budgetLeft_ > 0) {
+  if (result_.solve.status != sqp::Status::Converged && result_.solve.status != sqp::Status::Interrupted &&
+      settings_.stagedRetry && budgetLeft_ > 0) {
     // Homotopy: from a start far from the contacts, collision rows (and their
     // penetration gradients) steer the first iterations into local traps. Reach the
     // contacts, stability and tasks first, then restore the margins from there.
@@ -208,6 +221,10 @@ bool PostureGenerator::solve(const PostureRequest& request, int unlessRows) {
         result_.status = PostureStatus::Failed;
         result_.message = "solver converged but the re-check failed: " + result_.violations.worst;
       }
+      break;
+    case sqp::Status::Interrupted:
+      result_.status = PostureStatus::Interrupted;
+      result_.message = "interrupted";
       break;
     case sqp::Status::Infeasible:
       result_.status = PostureStatus::Infeasible;

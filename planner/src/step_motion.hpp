@@ -3,6 +3,7 @@
 // from a node to the next, for the search to make the steps of the plans it finds and
 // refuse those it cannot make (TransitionCheck::Motion).
 #include <memory>
+#include <stop_token>
 #include <vector>
 
 #include "stance/planner/motion.hpp"
@@ -27,6 +28,9 @@ class StepMotion {
   // numbers its nodes (index, index + 1). Never throws: a failure is its reason.
   Transition make(const PlanNode& from, const PlanNode& to, int index);
   bool possible(const PlanNode& from, const PlanNode& to);  // make(...).ok
+  // Once `stop` is requested, the transition under way fails ("interrupted") at its
+  // next solver iteration, and later ones at once.
+  void setStopToken(std::stop_token stop);
 
  private:
   const Scenario& scenario_;

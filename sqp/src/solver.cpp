@@ -19,6 +19,7 @@ const char* toString(Status status) {
     case Status::IterationLimit: return "iteration limit";
     case Status::NumericalFailure: return "numerical failure";
     case Status::EvaluationError: return "evaluation error";
+    case Status::Interrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -461,6 +462,10 @@ const Result& Solver::solve(Problem& problem, const Eigen::Ref<const Vector>& x0
   bool quasiNewtonRetry = false;
   Status status = Status::IterationLimit;
   for (r.iterations = 0; r.iterations < settings_.maxIterations; ++r.iterations) {
+    if (stop_.stop_requested()) {
+      status = Status::Interrupted;
+      break;
+    }
     bool relaxed = false;
     double relaxation = 1.0;
     const QpResult* qp = nullptr;

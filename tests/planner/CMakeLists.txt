@@ -25,3 +25,8 @@ stance_add_test(planner_tests LABEL planner
     nodes_by_surfaces_test.cpp
     motion_test.cpp
   DEPS stance::planner)
+
+# stance plan stopped by SIGINT and SIGTERM: a clean exit, nothing written.
+add_test(NAME Planner.PlanCommandInterrupted
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_signal_test.sh $<TARGET_FILE:stance> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Planner.PlanCommandInterrupted PROPERTIES LABELS planner TIMEOUT 300)

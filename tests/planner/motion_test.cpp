@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stop_token>
 
 #include "../../planner/src/constrained_connect.hpp"
 #include "../../planner/src/step_motion.hpp"
@@ -266,6 +267,26 @@ TEST(Motion, IsTheSameOnOneAndTwoThreads) {
       EXPECT_EQ((a.transitions[i].samples[k].q - b.transitions[i].samples[k].q).cwiseAbs().maxCoeff(), 0.0);
     }
   }
+}
+
+// A stop requested while the motion is made (here: before the first transition is
+// finished) fails every transition left as "interrupted", and the motion is incomplete.
+TEST(Motion, AStopEndsItIncomplete) {
+  Scenario s = scenario("stairs");
+  s.planner.transitions = TransitionCheck::KeyPostures;
+  const Plan plan = planContacts(s);
+  ASSERT_TRUE(plan.statistics.success);
+  std::stop_source source;
+  source.request_stop();
+  const Motion motion = planMotion(s, plan, MotionSettings{}, source.get_token());
+  EXPECT_FALSE(motion.complete);
+  ASSERT_EQ(motion.transitions.size(), plan.nodes.size() - 1);
+  for (const Transition& t : motion.transitions) {
+    EXPECT_FALSE(t.ok);
+    EXPECT_EQ(t.failure, "interrupted");
+  }
+  // Not requested: the same plan's motion is complete.
+  EXPECT_TRUE(planMotion(s, plan, MotionSettings{}, std::stop_source().get_token()).complete);
 }
 
 TEST(Motion, BadSettingsAndPlansGetAClearError) {

@@ -65,7 +65,7 @@ class PlanWriter : public ::testing::Test {
       plan.nodes.push_back(node);
     }
     plan.statistics.success = true;
-    plan.statistics.stopReason = "goal reached";
+    plan.statistics.stopReason = StopReason::GoalReached;
     plan.statistics.nodesGenerated = 17;
     plan.statistics.postureGenerations = 40;
     plan.statistics.postureSuccesses = 20;

@@ -3,9 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <stop_token>
+#include <thread>
 
 #include "stance/planner/balance_margin.hpp"
 #include "stance/planner/contact_planner.hpp"
@@ -30,7 +37,7 @@ int sharedContacts(const ContactSet& a, const ContactSet& b) {
 // margins and satisfies the tasks; consecutive nodes differ by exactly one contact,
 // and contacts kept from one node to the next do not move.
 void verifyPlan(const Scenario& s, const Plan& plan) {
-  ASSERT_TRUE(plan.statistics.success) << plan.statistics.stopReason;
+  ASSERT_TRUE(plan.statistics.success) << toString(plan.statistics.stopReason);
   ASSERT_FALSE(plan.nodes.empty());
   for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
     const PlanNode& node = plan.nodes[i];
@@ -92,7 +99,7 @@ TEST(ContactPlanner, ThePaperModelStandsOnOneKneeAtTheEdgeAndTheMarginCheckRefus
   s.planner.maxSeconds = 1e6;
   s.posture.withPaperModel();
   const Plan plan = planContacts(s);
-  ASSERT_TRUE(plan.statistics.success) << plan.statistics.stopReason;
+  ASSERT_TRUE(plan.statistics.success) << toString(plan.statistics.stopReason);
   int singleKnee = 0, refused = 0;
   for (const PlanNode& node : plan.nodes) {
     const BalanceMargin margin = balanceMargin(s.scene, node.contacts, node.q);
@@ -316,7 +323,7 @@ TEST(ContactPlanner, HonoursTheNodeLimit) {
   s.planner.maxNodes = 3;
   const Plan plan = planContacts(s);
   EXPECT_FALSE(plan.statistics.success);
-  EXPECT_EQ(plan.statistics.stopReason, "node limit");
+  EXPECT_EQ(plan.statistics.stopReason, StopReason::NodeLimit);
   EXPECT_LE(plan.statistics.nodesGenerated, 3 + 4);  // the last expansion may add its sons
   EXPECT_TRUE(plan.nodes.empty());
 }
@@ -326,7 +333,90 @@ TEST(ContactPlanner, HonoursTheTimeLimit) {
   s.planner.maxSeconds = 1e-9;
   const Plan plan = planContacts(s);
   EXPECT_FALSE(plan.statistics.success);
-  EXPECT_EQ(plan.statistics.stopReason, "time limit");
+  EXPECT_EQ(plan.statistics.stopReason, StopReason::TimeLimit);
+}
+
+// A stop requested from another thread while the search runs (a search of seconds):
+// the generations under way are interrupted and the search returns without a plan.
+// (How soon is bench_planner's CancelLatency.)
+TEST(ContactPlanner, AStopFromAnotherThreadEndsTheSearchWithoutAPlan) {
+  const Scenario s = scenario("under_table");
+  std::stop_source source;
+  std::atomic<int> expansions{0};
+  PlanControl control;
+  control.stop = source.get_token();
+  control.progress = [&](const PlannerProgress&) { ++expansions; };
+  std::jthread canceller([&] {
+    while (expansions.load() < 3) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    source.request_stop();
+  });
+  const Plan plan = planContacts(s, control);
+  EXPECT_FALSE(plan.statistics.success);
+  EXPECT_EQ(plan.statistics.stopReason, StopReason::Cancelled);
+  EXPECT_STREQ(toString(plan.statistics.stopReason), "cancelled");
+  EXPECT_TRUE(plan.nodes.empty());
+  EXPECT_TRUE(plan.motion.transitions.empty());
+  EXPECT_GE(expansions.load(), 3);
+}
+
+TEST(ContactPlanner, AStopRequestedBeforehandRunsNoSearch) {
+  const Scenario s = scenario("default");
+  std::stop_source source;
+  source.request_stop();
+  PlanControl control;
+  control.stop = source.get_token();
+  const Plan plan = planContacts(s, control);
+  EXPECT_EQ(plan.statistics.stopReason, StopReason::Cancelled);
+  EXPECT_FALSE(plan.statistics.success);
+  EXPECT_EQ(plan.statistics.nodesGenerated, 0);
+}
+
+// A scenario built or changed in code is checked before the search, with the
+// scenario file's name of what is wrong.
+TEST(ContactPlanner, RefusesInvalidSettingsNamingTheField) {
+  auto refusal = [](const std::function<void(Scenario&)>& spoil) {
+    Scenario s = scenario("default");
+    spoil(s);
+    try {
+      planContacts(s);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  auto expectRefused = [&](const std::function<void(Scenario&)>& spoil, const std::string& field) {
+    const std::string message = refusal(spoil);
+    EXPECT_NE(message.find(field), std::string::npos) << message;
+    EXPECT_NE(message.find("default.yaml"), std::string::npos) << message;
+  };
+  expectRefused([](Scenario& s) { s.planner.maxNodes = 0; }, "limits.max_nodes");
+  expectRefused([](Scenario& s) { s.planner.maxSeconds = std::nan(""); }, "limits.max_seconds");
+  expectRefused([](Scenario& s) { s.planner.maxSeconds = -1.0; }, "limits.max_seconds");
+  expectRefused([](Scenario& s) { s.planner.threads = -2; }, "limits.threads");
+  expectRefused([](Scenario& s) { s.planner.startJitter = std::numeric_limits<double>::infinity(); },
+                "limits.start_jitter");
+  expectRefused([](Scenario& s) { s.planner.minNodeDistance = -0.1; }, "limits.min_node_distance");
+  expectRefused([](Scenario& s) { s.potential.progressGain = std::nan(""); }, "potential.k");
+  expectRefused([](Scenario& s) { s.potential.alpha = -1.0; }, "potential.alpha");
+  expectRefused([](Scenario& s) { s.posture.balanceMargin = -0.01; }, "posture.balance_margin");
+  expectRefused([](Scenario& s) { s.startPosture[8] = std::nan(""); }, "start.posture");
+  expectRefused([](Scenario& s) { s.startPosture.conservativeResize(5); }, "start.posture: expected");
+  expectRefused([](Scenario& s) { s.startContacts.clear(); }, "start_contacts");
+  expectRefused([](Scenario& s) { s.startContacts[0].environmentSurface = 99; }, "start_contacts[0]");
+  expectRefused([](Scenario& s) { s.guide.clear(); }, "guide");
+  expectRefused([](Scenario& s) { s.guide.back().conservativeResize(3); }, "guide[");
+  expectRefused([](Scenario& s) { s.candidates.push_back({-1, 0}); }, "candidates[");
+  expectRefused([](Scenario& s) { s.notAlone.push_back(1000); }, "candidates.not_alone[");
+  expectRefused(
+      [](Scenario& s) {
+        s.end.regionMin.x() = 1.0;
+        s.end.regionMax.x() = 0.0;
+      },
+      "goal.region");
+  // An infinite time limit is no limit, not an error.
+  Scenario unlimited = scenario("default");
+  unlimited.planner.maxSeconds = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(planContacts(unlimited).statistics.success);
 }
 
 TEST(ContactPlanner, RecordsTheExplorationWhenAsked) {

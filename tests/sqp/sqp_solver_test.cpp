@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <stop_token>
 
 namespace stance::sqp {
 namespace {
@@ -360,6 +361,39 @@ TEST(SqpSolver, IterationLimitAndBriefReport) {
   const std::string report = r.briefReport();
   EXPECT_NE(report.find("iteration limit"), std::string::npos) << report;
   EXPECT_NE(report.find("3 iterations"), std::string::npos) << report;
+}
+
+TEST(SqpSolver, AStopRequestedBeforeTheSolveEndsItAtOnce) {
+  LambdaProblem p = rosenbrock(-kInfinity, kInfinity);
+  std::stop_source source;
+  Solver solver;
+  solver.setStopToken(source.get_token());
+  const Vector x0 = Vector::Map(std::array<double, 2>{-1.2, 1.0}.data(), 2);
+  EXPECT_EQ(solver.solve(p, x0).status, Status::Converged);  // not requested: unchanged
+  source.request_stop();
+  const Result& r = solver.solve(p, x0);
+  EXPECT_EQ(r.status, Status::Interrupted);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_TRUE(r.x.allFinite());
+  EXPECT_NE(r.briefReport().find("interrupted"), std::string::npos) << r.briefReport();
+}
+
+TEST(SqpSolver, AStopRequestedDuringTheSolveEndsItAtTheNextIteration) {
+  LambdaProblem p = rosenbrock(-kInfinity, kInfinity);
+  const auto body = p.body;
+  std::stop_source source;
+  // Rosenbrock from (-1.2, 1) takes about 30 iterations: requested at the 5th evaluation.
+  p.body = [&](const Vector& x, Evaluation& out) {
+    if (p.calls == 5) source.request_stop();
+    return body(x, out);
+  };
+  Solver solver;
+  solver.setStopToken(source.get_token());
+  const Result& r = solver.solve(p, Vector::Map(std::array<double, 2>{-1.2, 1.0}.data(), 2));
+  EXPECT_EQ(r.status, Status::Interrupted);
+  EXPECT_LE(r.functionEvaluations, 5 + Settings{}.maxBacktracks);  // the iteration under way finishes
+  EXPECT_LT(r.iterations, 5);
+  EXPECT_TRUE(r.x.allFinite());
 }
 
 // min x1^2 + x2^2 + eps |x1 + x2|: the minimiser (0, 0) lies on the kink, where the

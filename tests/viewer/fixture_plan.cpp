@@ -12,7 +12,7 @@ std::string writeGlassPlan(const std::string& path) {
   planner::Plan plan;
   plan.scenario = scenario.name;
   plan.statistics.success = true;
-  plan.statistics.stopReason = "goal reached";
+  plan.statistics.stopReason = planner::StopReason::GoalReached;
   for (int i = 0; i < 2; ++i) {
     planner::PlanNode node;
     node.id = i;

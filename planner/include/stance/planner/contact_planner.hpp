@@ -21,6 +21,7 @@
 // Posture generations of one expansion run on a pool of threads; their results are merged in a fixed order, so the plan does not depend
 // on the number of threads.
 #include <functional>
+#include <stop_token>
 
 #include "stance/planner/plan.hpp"
 #include "stance/planner/scenario.hpp"
@@ -36,10 +37,23 @@ struct PlannerProgress {
 };
 using ProgressCallback = std::function<void(const PlannerProgress&)>;
 
-// Runs the search of a scenario. Throws std::runtime_error when the start posture
-// does not hold its contacts (the search cannot begin). With TransitionCheck::Motion
+// How a caller follows a search and ends it early.
+struct PlanControl {
+  ProgressCallback progress;  // after every expansion, on the thread that plans
+  // Once stopped (std::stop_source::request_stop, from any thread: a GUI's cancel
+  // button, a signal handler's flag turned into a request, a supervisor), the
+  // posture generations under way end at their solver's next iteration and the
+  // search returns without a plan, StopReason::Cancelled, within milliseconds.
+  std::stop_token stop;
+};
+
+// Runs the search of a scenario. Throws std::invalid_argument naming the field when
+// the scenario's settings or its parts are invalid (Scenario::validate), and
+// std::runtime_error when the start posture does not hold its contacts (the search
+// cannot begin). PlannerSettings::maxSeconds is kept the same way as a stop: the
+// generations under way are interrupted at the deadline. With TransitionCheck::Motion
 // the plan's motion is filled (timed with the default MotionSettings); else it is
 // left empty for planMotion.
-Plan planContacts(const Scenario& scenario, const ProgressCallback& progress = {});
+Plan planContacts(const Scenario& scenario, const PlanControl& control = {});
 
 }  // namespace stance::planner

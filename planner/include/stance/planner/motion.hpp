@@ -43,6 +43,7 @@
 // this motion itself, for the paths it proposes, and repairs or refuses the steps it
 // cannot make (PlannerSettings::transitions), so its plans come with their whole
 // motion; planMotion is for the other settings and for plans read back.
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,10 @@ struct MotionSettings {
   std::string validate() const;
 };
 
-Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings = {});
+// Once `stop` is requested (from any thread), the transitions under way and the ones
+// left fail with "interrupted" within a solver iteration, and the motion returns
+// incomplete.
+Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings = {},
+                  std::stop_token stop = {});
 
 }  // namespace stance::planner

@@ -28,9 +28,22 @@ struct ExploredNode {
   bool kept = false;  // false: discarded as too close to an existing node
 };
 
+// Why a search ended.
+enum class StopReason {
+  NotRun,
+  GoalReached,
+  NodeLimit,      // PlannerSettings::maxNodes nodes generated
+  TimeLimit,      // PlannerSettings::maxSeconds elapsed
+  TreeExhausted,  // no node left to expand
+  Cancelled,      // the caller's stop token (PlanControl::stop)
+};
+// "not run", "goal reached", "node limit", "time limit", "tree exhausted", "cancelled"
+// (the plan file's statistics.stop_reason).
+const char* toString(StopReason reason);
+
 struct PlanStatistics {
   bool success = false;
-  std::string stopReason;   // "goal reached", "node limit", "time limit", "tree exhausted"
+  StopReason stopReason = StopReason::NotRun;
   int nodesGenerated = 0;   // successful posture generations that became tree nodes
   int postureGenerations = 0;  // posture generator calls
   int postureSuccesses = 0;

@@ -39,6 +39,7 @@
 // One generator per thread: it owns its workspaces and allocates only when the
 // shape of the problem (numbers of contacts, rows) changes.
 #include <memory>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -124,6 +125,7 @@ enum class PostureStatus {
   Infeasible,      // the solver found no feasible posture
   Failed,          // iteration limit, numerical failure, or the re-check refused the result
   InvalidRequest,  // bad indices or sizes in the request
+  Interrupted,     // a stop was requested (PostureGenerator::setStopToken)
 };
 const char* toString(PostureStatus status);
 
@@ -166,6 +168,9 @@ class PostureGenerator {
   PostureGenerator& operator=(PostureGenerator&&) noexcept;
 
   const PostureResult& generate(const PostureRequest& request);
+  // Once `stop` is requested (from any thread), the generation under way ends at its
+  // solver's next iteration and every later one at once, as Interrupted.
+  void setStopToken(std::stop_token stop);
   const PostureResult& result() const { return result_; }
   const PostureSettings& settings() const { return settings_; }
   PostureProblem& problem() { return *problem_; }  // for tests and benchmarks
@@ -181,6 +186,7 @@ class PostureGenerator {
   PostureSettings settings_;
   std::unique_ptr<PostureProblem> problem_;
   sqp::Solver solver_;
+  std::stop_token stop_;
   PostureResult result_;
   int budgetLeft_ = 0;
   int solvedRows_ = 0;  // inequality rows of the NLP last solved

@@ -26,6 +26,7 @@ struct PotentialSettings {
   double alpha = 1.0;         // weight of f_T in eq. 12
   std::vector<BodyField> bodyFields;
   bool useBodyFields = true;  // false: the ablation (--no-body-fields)
+  std::string validate() const;  // "" or what is wrong, naming the scenario file's field
 };
 
 struct EndCondition {
@@ -70,6 +71,7 @@ struct PlannerSettings {
   // and the search grows them again (KeyPostures then plans faster, the motion left
   // incomplete where it fails). None: the paper's search (the sons' witnesses alone).
   TransitionCheck transitions = TransitionCheck::Motion;
+  std::string validate() const;  // "" or what is wrong, naming the scenario file's field
 };
 
 // A contact the planner may add: this robot surface on this environment surface.
@@ -100,6 +102,11 @@ struct Scenario {
   EndCondition end;
   PlannerSettings planner;
   PostureSettings posture = PostureSettings::forPlanning();
+
+  // "" or what is wrong with a scenario built in code (the loader's checks, without
+  // its line numbers): the settings, the start posture and guide (sizes, finite
+  // values), candidate and not_alone indices.
+  std::string validate() const;
 };
 
 // Throws std::runtime_error "<file>:<line>:<column>: <field>: expected ...".

@@ -18,6 +18,7 @@
 #include <stance/sqp/problem.hpp>
 #include <stance/sqp/qp.hpp>
 
+#include <stop_token>
 #include <string>
 
 #include <stance/sqp/hessian_shift.hpp>
@@ -31,6 +32,7 @@ enum class Status {
   IterationLimit,
   NumericalFailure,  // non-finite start, QP failure, or no descent possible
   EvaluationError,   // the problem threw, returned false or non-finite values
+  Interrupted,       // a stop was requested (Solver::setStopToken); x is the last iterate
 };
 const char* toString(Status status);
 
@@ -118,6 +120,10 @@ class Solver {
   explicit Solver(const Settings& settings = {}) : settings_(settings) {}
 
   const Result& solve(Problem& problem, const Eigen::Ref<const Vector>& x0);
+  // Solves end with Status::Interrupted at the next iteration once `stop` is
+  // requested (from any thread): an application cancels a long computation made of
+  // many solves without waiting for the one under way. Default: never.
+  void setStopToken(std::stop_token stop) { stop_ = std::move(stop); }
   Settings& settings() { return settings_; }
   const Result& result() const { return result_; }
 
@@ -144,6 +150,7 @@ class Solver {
   Status finish(Status status);
 
   Settings settings_;
+  std::stop_token stop_;
   Result result_;
   Dimensions dims_{-1, -1, -1};
   // Storage (sized in setup).
