@@ -33,6 +33,8 @@ function(stance_add_module name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # The public headers use C++20 (std::stop_token, <numbers>): consumers get it too.
+  target_compile_features(${target} PUBLIC cxx_std_20)
   stance_target_options(${target})
   # Eigen's alignment of fixed-size members depends on the instruction set, so code
   # that includes stance headers must be compiled for the same target CPU.

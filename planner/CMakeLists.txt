@@ -21,6 +21,7 @@ stance_add_module(planner
     src/son_candidates.cpp
     src/nodes_by_surfaces.cpp
     src/scenario.cpp
+    src/scenario_builder.cpp
     src/contact_planner.cpp
     src/scenario_loader.cpp
     src/atomic_file.cpp

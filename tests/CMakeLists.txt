@@ -28,5 +28,5 @@ endforeach()
 add_test(NAME Package.InstallAndFindPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_consume.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(Package.InstallAndFindPackage PROPERTIES LABELS kinematics TIMEOUT 600
-                     PASS_REGULAR_EXPRESSION "nq=37 mass=58")
+set_tests_properties(Package.InstallAndFindPackage PROPERTIES LABELS "kinematics;planner" TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "both consumers built and ran")

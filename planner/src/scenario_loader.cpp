@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "polygon.hpp"
+#include "start_contact.hpp"
 #include "stance/collision/detail/yaml_reader.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"
 #include "stance/planner/scenario.hpp"
@@ -17,11 +18,6 @@ namespace stance::planner {
 namespace {
 
 using collision::detail::YamlReader;
-
-// A start contact counts as held when the start posture puts the robot surface
-// this close to the environment surface (the planner keeps that placement fixed).
-constexpr double kStartContactDistance = 5e-3;  // m
-constexpr double kStartContactAngle = 0.05;     // rad between the normals
 
 std::string joined(std::initializer_list<const char*> names) {
   std::string out;
@@ -305,25 +301,8 @@ class ScenarioReader {
     kinematics::Data data(robot_->model);
     kinematics::forwardKinematics(robot_->model, data, start);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
-      Contact& c = contacts[i];
-      const RobotSurface& rs = robot_->surfaces[c.robotSurface];
-      const EnvironmentSurface& es = environment_->surfaces()[c.environmentSurface];
-      c.fixed = true;
-      c.worldFromRobotSurface = kinematics::frameTransform(robot_->model, data, rs.frame);
-      const double cosine = -c.worldFromRobotSurface.rotation.col(2).dot(es.normal());
-      double offPlane = 0.0, outside = -kinematics::kInfinity;
-      for (const Vector2& vertex : rs.polygon) {
-        const Vector3 local = es.worldFromSurface.actInverse(c.worldFromRobotSurface.act(Vector3(vertex.x(), vertex.y(), 0)));
-        offPlane = std::max(offPlane, std::abs(local.z()));
-        outside = std::max(outside, detail::signedDistanceToConvexPolygon(es.polygon, local.head<2>()));
-      }
-      if (cosine < std::cos(kStartContactAngle) || offPlane > kStartContactDistance || outside > kStartContactDistance) {
-        std::ostringstream what;
-        what << "robot surface '" << rs.name << "' lying on '" << es.name << "' in the start posture, but it is "
-             << offPlane << " m off the plane, " << std::max(0.0, outside) << " m outside the polygon and its normal "
-             << std::acos(std::clamp(cosine, -1.0, 1.0)) << " rad from the opposed normal";
-        in_.fail(node[i], item("start_contacts", i), what.str());
-      }
+      const std::string wrong = detail::placeStartContact(*robot_, *environment_, data, contacts[i]);
+      if (!wrong.empty()) in_.fail(node[i], item("start_contacts", i), wrong);
     }
     return contacts;
   }

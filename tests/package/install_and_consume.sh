@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
-# Installs the build tree into a scratch prefix, then builds and runs a consumer
-# project that finds stance with find_package(stance).
+# Installs the build tree into a scratch prefix, then builds and runs two consumer
+# projects that find stance with find_package(stance): one of stance::kinematics,
+# one that plans with stance::planner (a problem built in code, a cancelled search).
 set -euo pipefail
 build_dir=$1 source_dir=$2
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build_dir" --prefix "$scratch/prefix" > /dev/null
-cmake -S "$source_dir/tests/package/consumer" -B "$scratch/build" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
-      -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build "$scratch/build" -j2 > /dev/null
-"$scratch/build/consumer" "$source_dir/robots/hrp2c/hrp2c.urdf"
+for consumer in consumer planner_consumer; do
+  cmake -S "$source_dir/tests/package/$consumer" -B "$scratch/$consumer" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
+        -DCMAKE_BUILD_TYPE=Release > /dev/null
+  cmake --build "$scratch/$consumer" -j2 > /dev/null
+done
+"$scratch/consumer/consumer" "$source_dir/robots/hrp2c/hrp2c.urdf" | tee "$scratch/kinematics.txt"
+grep -q "nq=37 mass=58" "$scratch/kinematics.txt"
+"$scratch/planner_consumer/planner_consumer" "$source_dir/robots/hrp2c/hrp2c.stance.yaml" | tee "$scratch/planner.txt"
+grep -q "^planned: .* motion complete" "$scratch/planner.txt"
+grep -q "^cancelled: returned" "$scratch/planner.txt"
+echo "both consumers built and ran"

@@ -24,6 +24,7 @@ stance_add_test(planner_tests LABEL planner
     son_candidates_test.cpp
     nodes_by_surfaces_test.cpp
     motion_test.cpp
+    scenario_builder_test.cpp
   DEPS stance::planner)
 
 # stance plan stopped by SIGINT and SIGTERM: a clean exit, nothing written.
