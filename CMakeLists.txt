@@ -45,6 +45,8 @@ foreach(module IN LISTS STANCE_MODULES)
   endif()
 endforeach()
 
+add_subdirectory(app)
+
 if(STANCE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

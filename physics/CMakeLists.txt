@@ -20,5 +20,3 @@ stance_add_module(physics
   PRIVATE_DEPS ${STANCE_MUJOCO_LIBRARY} nlohmann_json::nlohmann_json)
 target_include_directories(stance_physics PRIVATE ${STANCE_MUJOCO_INCLUDE_DIR})
 
-# `stance simulate` lives in the stance command (planner/app).
-target_link_libraries(stance PRIVATE stance::physics)

@@ -32,11 +32,3 @@ stance_add_module(planner
     src/motion.cpp
   PUBLIC_DEPS stance::kinematics stance::collision stance::sqp Threads::Threads
   PRIVATE_DEPS yaml-cpp)
-
-# The stance command (build/stance).
-add_executable(stance app/stance.cpp app/reproduce.cpp app/simulate.cpp app/signal_stop.cpp)
-target_link_libraries(stance PRIVATE stance::planner)
-target_compile_definitions(stance PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(stance PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-stance_target_options(stance)
-install(TARGETS stance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

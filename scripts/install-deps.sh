@@ -10,6 +10,7 @@ packages=(
   libccd-dev               # GJK / MPR / EPA support-function queries (collision/)
   liburdfdom-dev           # URDF parsing (kinematics/)
   libyaml-cpp-dev          # scenario files (planner/)
+  libcli11-dev             # the stance command's options (app/)
   libgtest-dev libgmock-dev
   libbenchmark-dev
   # Peers measured side by side in bench/

@@ -23,6 +23,7 @@ foreach(module IN LISTS STANCE_BUILT_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
+add_subdirectory(app)
 
 # find_package(stance) works after cmake --install (a robot's software links the libraries).
 add_test(NAME Package.InstallAndFindPackage

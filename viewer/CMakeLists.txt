@@ -55,5 +55,3 @@ stance_add_module(viewer
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(stance_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
-# `stance view` and `stance figures` live in the stance command (planner/app).
-target_link_libraries(stance PRIVATE stance::viewer)

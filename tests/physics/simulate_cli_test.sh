@@ -9,7 +9,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 "$stance" simulate --help > "$work/help.txt" 2>&1
-grep -q "usage: stance simulate PLAN.json" "$work/help.txt"
+grep -q "Usage: stance simulate \[OPTIONS\] plan" "$work/help.txt"
+grep -q -- "--push" "$work/help.txt"
 
 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/still.json" --quiet --no-motion 2> /dev/null
 set +e

@@ -1,14 +1,16 @@
-#include "reproduce.hpp"
+// stance reproduce: the paper's two experiments (section V), side by side with its
+// figures, with its posture model and with stance's robust one.
+#include "commands.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
 
+#include "stance/planner/atomic_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/plan.hpp"
 #include "stance/viewer/figures.hpp"
@@ -91,30 +93,21 @@ class FigureWriter {
   std::map<std::string, Scatter> scatters_;
 };
 
-}  // namespace
 
-int reproduce(const std::vector<std::string>& args) {
+struct ReproduceOptions {
   std::string output = "reproduce.md";
-  std::string directory = std::string(STANCE_SOURCE_DIR) + "/scenarios/";
+  std::string scenarios = std::string(STANCE_SOURCE_DIR) + "/scenarios";
   double maxSeconds = 0.0;
+  std::string figures;  // a directory, or none
+  std::string only;     // a scenario name: run its two experiments only
+};
+
+int reproduce(const ReproduceOptions& o) {
+  const std::string directory = o.scenarios + "/";
+  const double maxSeconds = o.maxSeconds;
+  const std::string& only = o.only;
   std::unique_ptr<FigureWriter> figures;
-  std::string only;  // a scenario name: run its two experiments only
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if ((args[i] == "-o" || args[i] == "--output") && i + 1 < args.size()) {
-      output = args[++i];
-    } else if (args[i] == "--scenarios" && i + 1 < args.size()) {
-      directory = args[++i] + "/";
-    } else if (args[i] == "--max-seconds" && i + 1 < args.size()) {
-      maxSeconds = std::atof(args[++i].c_str());
-    } else if (args[i] == "--figures" && i + 1 < args.size()) {
-      figures = std::make_unique<FigureWriter>(args[++i]);
-    } else if (args[i] == "--only" && i + 1 < args.size()) {
-      only = args[++i];
-    } else {
-      std::cerr << "stance reproduce: unknown argument '" << args[i] << "'\n";
-      return 2;
-    }
-  }
+  if (!o.figures.empty()) figures = std::make_unique<FigureWriter>(o.figures);
   std::ostringstream table;
   // Each experiment twice: with the paper's posture model (static equilibrium, no
   // margin, no torques) and with stance's default robust one (balance and friction
@@ -154,13 +147,25 @@ int reproduce(const std::vector<std::string>& args) {
     }
   }
   if (figures) figures->finish();
-  std::ofstream file(output);
-  if (!file || !(file << table.str())) {
-    std::cerr << "stance reproduce: cannot write " << output << "\n";
-    return 1;
-  }
-  std::cerr << "table written to " << output << "\n";
+  planner::writeFileAtomically(o.output, table.str());
+  std::cerr << "table written to " << o.output << "\n";
   return 0;
+}
+
+}  // namespace
+
+void addReproduceCommand(CLI::App& app, int& status) {
+  auto o = std::make_shared<ReproduceOptions>();
+  CLI::App* c = app.add_subcommand("reproduce", "Run the paper's two experiments (sitting at a table with a glass, "
+                                                "passing under a table), with and without body fields, with the "
+                                                "paper's posture model and stance's robust one; write the table");
+  c->add_option("-o,--output", o->output, "the Markdown table to write")->capture_default_str();
+  c->add_option("--scenarios", o->scenarios, "where sit_glass.yaml and under_table.yaml are")->capture_default_str();
+  c->add_option("--max-seconds", o->maxSeconds, "time limit of each search, s (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--figures", o->figures, "also draw the filmstrips and exploration scatters into this directory");
+  c->add_option("--only", o->only, "one scenario's experiments (sit_glass or under_table)");
+  c->callback([o, &status] { status = reproduce(*o); });
 }
 
 }  // namespace stance::app

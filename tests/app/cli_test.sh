@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The stance command line: --version, --help for the program and every command (exit
+# 0), usage errors (exit 2) that name the option or argument at fault, and a whole
+# plan -> export -> view round on the default scenario (exit 0, files written).
+set -euo pipefail
+stance=$1
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+expect_status() {  # expected status, then the command line; stdout+stderr in $work/out.txt
+  local expected=$1
+  shift
+  local status=0
+  "$@" > "$work/out.txt" 2>&1 || status=$?
+  [[ $status == "$expected" ]] || { echo "expected exit $expected, got $status: $*"; cat "$work/out.txt"; exit 1; }
+}
+expect_output() {  # a fixed string the last command printed
+  grep -qF -- "$1" "$work/out.txt" || { echo "expected '$1' in:"; cat "$work/out.txt"; exit 1; }
+}
+
+expect_status 0 "$stance" --version
+expect_output "stance 0.1"
+expect_status 0 "$stance" --help
+for command in plan export view figures simulate reproduce; do
+  expect_output "$command"
+done
+for command in plan export view figures simulate reproduce; do
+  expect_status 0 "$stance" "$command" --help
+  expect_output "Usage: stance $command [OPTIONS]"
+done
+expect_status 2 "$stance"
+expect_status 2 "$stance" fly
+expect_output "fly"
+expect_status 2 "$stance" plan "$source_dir/scenarios/default.yaml"
+expect_output "--output is required"
+expect_status 2 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --threads 2.5
+expect_output "--threads"
+expect_status 2 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --max-seconds -1
+expect_output "--max-seconds"
+expect_status 2 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --max-nodes 0
+expect_output "--max-nodes"
+expect_status 2 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --colour
+expect_output "--colour"
+expect_status 2 "$stance" figures "$work/p.json" -o "$work/figures" --format gif
+expect_output "--format"
+[[ ! -e $work/p.json ]] || { echo "a usage error wrote a plan"; exit 1; }
+# An error from a file: exit 1, the file named.
+expect_status 1 "$stance" plan "$work/missing.yaml" -o "$work/p.json"
+expect_output "$work/missing.yaml"
+
+expect_status 0 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --quiet --threads 1
+expect_status 0 "$stance" export "$work/p.json" -o "$work/p.csv"
+head -1 "$work/p.csv" | grep -q "^t," || { echo "no CSV header"; exit 1; }
+expect_status 0 "$stance" view "$work/p.json" -o "$work/p.html"
+[[ -s $work/p.html ]] || { echo "no page written"; exit 1; }
+echo "stance command line: ok"
