@@ -12,8 +12,18 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# What is built beyond the planning libraries and the `stance` command. Off by
+# default, the parts whose dependencies planning does not need: the viewer (Node.js
+# and npm bundle three.js into it at build time), the physics check (MuJoCo), and
+# the benchmarks (each measures stance beside its peers: KDL, MuJoCo, FCL, IPOPT,
+# NLopt). scripts/test.sh turns every part on.
 option(STANCE_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(STANCE_BUILD_BENCHMARKS "Build the Google Benchmark programs and their peers" ON)
+option(STANCE_BUILD_BENCHMARKS "Build the Google Benchmark programs and their peers" OFF)
+option(STANCE_BUILD_VIEWER "Build the plan viewer: stance view, stance figures, stance export (needs Node.js, npm)" OFF)
+option(STANCE_BUILD_PHYSICS "Build the physics check: stance simulate (needs MuJoCo and the viewer)" OFF)
+if(STANCE_BUILD_PHYSICS AND NOT STANCE_BUILD_VIEWER)
+  message(FATAL_ERROR "STANCE_BUILD_PHYSICS needs STANCE_BUILD_VIEWER (the physics check reads plans through it)")
+endif()
 option(STANCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STANCE_SANITIZE_THREAD "Build with ThreadSanitizer (not with STANCE_SANITIZE)" OFF)
 if(STANCE_SANITIZE AND STANCE_SANITIZE_THREAD)
@@ -36,7 +46,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # One library per module folder, in dependency order; a folder that does not
 # exist yet is skipped so the tree builds at every stage of the project.
-set(STANCE_MODULES kinematics collision sqp planner viewer physics)
+set(STANCE_MODULES kinematics collision sqp planner)
+if(STANCE_BUILD_VIEWER)
+  list(APPEND STANCE_MODULES viewer)
+endif()
+if(STANCE_BUILD_PHYSICS)
+  list(APPEND STANCE_MODULES physics)
+endif()
 set(STANCE_BUILT_MODULES "")
 foreach(module IN LISTS STANCE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

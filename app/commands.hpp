@@ -5,16 +5,15 @@
 // failed (simulate); 2, a usage error, comes from the option parser.
 #include <CLI/CLI.hpp>
 
+#include "data_directory.hpp"
+
 namespace stance::app {
 
 void addPlanCommand(CLI::App& app, int& status);
-void addExportCommand(CLI::App& app, int& status);
-void addViewCommand(CLI::App& app, int& status);
-void addFiguresCommand(CLI::App& app, int& status);
-void addReproduceCommand(CLI::App& app, int& status);
-void addSimulateCommand(CLI::App& app, int& status);
-
-// Where robots are looked for when a plan names one (view, figures, simulate).
-std::string defaultRobotsDirectory();
+void addReproduceCommand(CLI::App& app, int& status);  // --figures with the viewer
+void addExportCommand(CLI::App& app, int& status);     // with the viewer (STANCE_WITH_VIEWER)
+void addViewCommand(CLI::App& app, int& status);       // with the viewer
+void addFiguresCommand(CLI::App& app, int& status);    // with the viewer
+void addSimulateCommand(CLI::App& app, int& status);   // with the physics check (STANCE_WITH_PHYSICS)
 
 }  // namespace stance::app

@@ -13,10 +13,14 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   int status = 0;
   stance::app::addPlanCommand(app, status);
+#ifdef STANCE_WITH_VIEWER
   stance::app::addExportCommand(app, status);
   stance::app::addViewCommand(app, status);
   stance::app::addFiguresCommand(app, status);
+#endif
+#ifdef STANCE_WITH_PHYSICS
   stance::app::addSimulateCommand(app, status);
+#endif
   stance::app::addReproduceCommand(app, status);
   if (argc < 2) {  // what there is to do
     std::cerr << app.help();

@@ -13,7 +13,7 @@
 #include "stance/planner/atomic_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/plan.hpp"
-#include "stance/viewer/figures.hpp"
+#include "reproduce_figures.hpp"
 
 namespace stance::app {
 namespace {
@@ -34,69 +34,9 @@ const Experiment kExperiments[] = {
     {"under table, body fields", "under_table.yaml", true, "2916 nodes, 1.3 h, 141-node plan", 1.3 * 3600.0},
 };
 
-// With --figures DIR: each successful plan (JSON) and its filmstrip, and per
-// scenario the scatter of both runs' explorations (Fig. 6: without above, with below).
-class FigureWriter {
- public:
-  explicit FigureWriter(std::string directory)
-      : directory_(std::move(directory)), tools_(viewer::figureToolsFromEnvironment(STANCE_SOURCE_DIR)) {
-    std::filesystem::create_directories(directory_);
-    view_.robotsDirectory = std::string(STANCE_SOURCE_DIR) + "/robots";
-  }
-
-  void add(const Experiment& e, const planner::Scenario& scenario, const planner::Plan& plan) {
-    const std::string stem = directory_ + "/" + scenario.name + (e.bodyFields ? "-body-fields" : "-no-body-fields");
-    if (plan.statistics.success) {
-      planner::writePlanJson(plan, scenario, stem + ".json");
-      viewer::FilmstripOptions filmstrip;
-      filmstrip.every = std::max<int>(1, static_cast<int>(plan.nodes.size() + 10) / 11);  // about 12 tiles
-      filmstrip.tileWidth = 240;
-      filmstrip.tileHeight = 300;
-      viewer::writeFilmstrip(stem + ".json", stem + "-filmstrip.png", filmstrip, view_, tools_);
-      std::cerr << "  filmstrip: " << stem << "-filmstrip.png\n";
-    }
-    Scatter& scatter = scatters_[scenario.name];
-    if (scatter.objects.empty()) scatter.objects = objectsOf(scenario);
-    std::vector<viewer::ExploredWaist> waists;
-    for (const planner::ExploredNode& node : plan.exploration) waists.push_back({node.waist, node.kept});
-    scatter.runs.push_back({std::string(e.bodyFields ? "with" : "without") + " body fields, " +
-                                (plan.statistics.success ? std::string("success") : std::string(toString(plan.statistics.stopReason))),
-                            std::move(waists)});
-  }
-
-  void finish() const {
-    for (const auto& [name, scatter] : scatters_) {
-      const std::string path = directory_ + "/" + name + "-exploration.svg";
-      viewer::writeExplorationScatter(name + ": waist position of every generated node", scatter.runs,
-                                      scatter.objects, path, tools_);
-      std::cerr << "  exploration scatter: " << path << "\n";
-    }
-  }
-
- private:
-  struct Scatter {
-    std::vector<viewer::ExplorationRun> runs;
-    std::vector<viewer::PlanFileObject> objects;
-  };
-
-  static std::vector<viewer::PlanFileObject> objectsOf(const planner::Scenario& scenario) {
-    std::vector<viewer::PlanFileObject> objects;
-    for (const planner::EnvironmentObject& o : scenario.scene.environment.objects()) {
-      objects.push_back({o.name, o.kind == planner::ObjectKind::Floor, o.worldFromObject, o.size});
-    }
-    return objects;
-  }
-
-  std::string directory_;
-  viewer::FigureTools tools_;
-  viewer::ViewOptions view_;
-  std::map<std::string, Scatter> scatters_;
-};
-
-
 struct ReproduceOptions {
   std::string output = "reproduce.md";
-  std::string scenarios = std::string(STANCE_SOURCE_DIR) + "/scenarios";
+  std::string scenarios = defaultScenariosDirectory();
   double maxSeconds = 0.0;
   std::string figures;  // a directory, or none
   std::string only;     // a scenario name: run its two experiments only
@@ -106,8 +46,12 @@ int reproduce(const ReproduceOptions& o) {
   const std::string directory = o.scenarios + "/";
   const double maxSeconds = o.maxSeconds;
   const std::string& only = o.only;
-  std::unique_ptr<FigureWriter> figures;
-  if (!o.figures.empty()) figures = std::make_unique<FigureWriter>(o.figures);
+#ifdef STANCE_WITH_VIEWER
+  std::unique_ptr<ReproduceFigures> figures;
+  if (!o.figures.empty()) figures = std::make_unique<ReproduceFigures>(o.figures);
+#else
+  const bool figures = false;
+#endif
   std::ostringstream table;
   // Each experiment twice: with the paper's posture model (static equilibrium, no
   // margin, no torques) and with stance's default robust one (balance and friction
@@ -143,10 +87,14 @@ int reproduce(const ReproduceOptions& o) {
                     speedup);
       table << line;
       std::cout << line << std::flush;
-      if (figures && paperModel) figures->add(e, scenario, plan);
+#ifdef STANCE_WITH_VIEWER
+      if (figures && paperModel) figures->add(e.bodyFields, scenario, plan);
+#endif
     }
   }
+#ifdef STANCE_WITH_VIEWER
   if (figures) figures->finish();
+#endif
   planner::writeFileAtomically(o.output, table.str());
   std::cerr << "table written to " << o.output << "\n";
   return 0;
@@ -163,7 +111,9 @@ void addReproduceCommand(CLI::App& app, int& status) {
   c->add_option("--scenarios", o->scenarios, "where sit_glass.yaml and under_table.yaml are")->capture_default_str();
   c->add_option("--max-seconds", o->maxSeconds, "time limit of each search, s (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+#ifdef STANCE_WITH_VIEWER
   c->add_option("--figures", o->figures, "also draw the filmstrips and exploration scatters into this directory");
+#endif
   c->add_option("--only", o->only, "one scenario's experiments (sit_glass or under_table)");
   c->callback([o, &status] { status = reproduce(*o); });
 }

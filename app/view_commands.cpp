@@ -11,8 +11,6 @@
 
 namespace stance::app {
 
-std::string defaultRobotsDirectory() { return std::string(STANCE_SOURCE_DIR) + "/robots"; }
-
 namespace {
 
 struct ViewOptions {
@@ -37,7 +35,7 @@ int view(const ViewOptions& o) {
 // its exploration (run them with and without --no-body-fields for Fig. 6).
 int figures(const FiguresOptions& o) {
   std::filesystem::create_directories(o.directory);
-  const viewer::FigureTools tools = viewer::figureToolsFromEnvironment(STANCE_SOURCE_DIR);
+  const viewer::FigureTools tools = viewer::figureToolsFromEnvironment(dataDirectory());
   const std::string stem = o.directory + "/" + std::filesystem::path(o.plans.front()).stem().string();
   viewer::writeFilmstrip(o.plans.front(), stem + "-filmstrip.png", o.filmstrip, o.view, tools);
   std::cerr << "filmstrip written to " << stem << "-filmstrip.png\n";

@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# Installs every Debian package stance needs to build, test and benchmark.
-# Idempotent: packages already present are skipped by apt-get.
+# Installs the Debian packages stance needs. Idempotent: packages already present are
+# skipped by apt-get.
+#   scripts/install-deps.sh --planning   what planning needs: a compiler, CMake and the
+#                                        libraries of the planner and the stance command
+#   scripts/install-deps.sh              everything: besides, the tests, the benchmarks
+#                                        and their peers, the viewer, the physics check
 set -euo pipefail
 
 packages=(
@@ -11,20 +15,30 @@ packages=(
   liburdfdom-dev           # URDF parsing (kinematics/)
   libyaml-cpp-dev          # scenario files (planner/)
   libcli11-dev             # the stance command's options (app/)
-  libgtest-dev libgmock-dev
-  libbenchmark-dev
-  # Peers measured side by side in bench/
-  libmujoco-dev liborocos-kdl-dev libkdl-parser-dev
-  libfcl-dev coinor-libipopt-dev libnlopt-dev
-  # The viewer (viewer/): JSON in C++, the browser test and filmstrips, Fig. 6 scatters
-  nlohmann-json3-dev
-  chromium fonts-dejavu-core   # headless Chromium renders the viewer page (tests, filmstrips)
-  python3-matplotlib           # the exploration scatter, run with /usr/bin/python3
 )
-# Node.js and npm bundle three.js into the viewer; a Node.js that is already there
-# (for instance a newer one from another source, which ships its own npm) is kept.
-command -v node >/dev/null || packages+=(nodejs)
-command -v npm >/dev/null || packages+=(npm)
+everything=1
+case ${1:-} in
+  --planning) everything=0 ;;
+  "") ;;
+  *) echo "usage: $0 [--planning]" >&2; exit 2 ;;
+esac
+if ((everything)); then
+  packages+=(
+    libgtest-dev libgmock-dev
+    libbenchmark-dev
+    # Peers measured side by side in bench/
+    libmujoco-dev liborocos-kdl-dev libkdl-parser-dev
+    libfcl-dev coinor-libipopt-dev libnlopt-dev
+    # The viewer (viewer/): JSON in C++, the browser test and filmstrips, Fig. 6 scatters
+    nlohmann-json3-dev
+    chromium fonts-dejavu-core   # headless Chromium renders the viewer page (tests, filmstrips)
+    python3-matplotlib           # the exploration scatter, run with /usr/bin/python3
+  )
+  # Node.js and npm bundle three.js into the viewer; a Node.js that is already there
+  # (for instance a newer one from another source, which ships its own npm) is kept.
+  command -v node >/dev/null || packages+=(nodejs)
+  command -v npm >/dev/null || packages+=(npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -39,6 +53,7 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+((everything)) || exit 0
 # The viewer's npm packages (three, esbuild, playwright-core), exactly as pinned by
 # viewer/web/package-lock.json; again whenever the lock file changes.
 web="$(dirname "$0")/../viewer/web"

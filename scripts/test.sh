@@ -8,14 +8,16 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 
 jobs=${STANCE_JOBS:-2}
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# Every part: the viewer, the physics check, the benchmarks and their peers.
+all_parts=(-DSTANCE_BUILD_TESTS=ON -DSTANCE_BUILD_VIEWER=ON -DSTANCE_BUILD_PHYSICS=ON)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" -DSTANCE_BUILD_BENCHMARKS=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
   # Benchmarks and peers are not rebuilt under the sanitizers: the tests cover the code.
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_SANITIZE=ON \
-        -DSTANCE_BUILD_BENCHMARKS=OFF
+        "${all_parts[@]}" -DSTANCE_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -25,7 +27,7 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
   # threads (speculation included), a plan's motion on one and on two threads, and a
   # plan simulated in MuJoCo on two threads.
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_SANITIZE_THREAD=ON \
-        -DSTANCE_BUILD_BENCHMARKS=OFF
+        "${all_parts[@]}" -DSTANCE_BUILD_BENCHMARKS=OFF
   cmake --build build-tsan -j"$jobs" --target planner_tests physics_tests
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/planner/planner_tests \
     --gtest_filter='JobQueue.*:WorkerPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*:Motion.IsTheSame*'

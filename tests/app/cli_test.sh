@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The stance command line: --version, --help for the program and every command (exit
 # 0), usage errors (exit 2) that name the option or argument at fault, and a whole
-# plan -> export -> view round on the default scenario (exit 0, files written).
+# plan -> export -> view round on the default scenario (exit 0, files written; export
+# and view where the build has the viewer).
 set -euo pipefail
 stance=$1
 source_dir=$2
+IFS=, read -r -a commands <<< "$3"  # the commands this build has
+has() { [[ " ${commands[*]} " == *" $1 "* ]]; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -22,10 +25,10 @@ expect_output() {  # a fixed string the last command printed
 expect_status 0 "$stance" --version
 expect_output "stance 0.1"
 expect_status 0 "$stance" --help
-for command in plan export view figures simulate reproduce; do
+for command in "${commands[@]}"; do
   expect_output "$command"
 done
-for command in plan export view figures simulate reproduce; do
+for command in "${commands[@]}"; do
   expect_status 0 "$stance" "$command" --help
   expect_output "Usage: stance $command [OPTIONS]"
 done
@@ -42,16 +45,21 @@ expect_status 2 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.
 expect_output "--max-nodes"
 expect_status 2 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --colour
 expect_output "--colour"
-expect_status 2 "$stance" figures "$work/p.json" -o "$work/figures" --format gif
-expect_output "--format"
+if has figures; then
+  expect_status 2 "$stance" figures "$work/p.json" -o "$work/figures" --format gif
+  expect_output "--format"
+fi
 [[ ! -e $work/p.json ]] || { echo "a usage error wrote a plan"; exit 1; }
 # An error from a file: exit 1, the file named.
 expect_status 1 "$stance" plan "$work/missing.yaml" -o "$work/p.json"
 expect_output "$work/missing.yaml"
 
 expect_status 0 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --quiet --threads 1
-expect_status 0 "$stance" export "$work/p.json" -o "$work/p.csv"
-head -1 "$work/p.csv" | grep -q "^t," || { echo "no CSV header"; exit 1; }
-expect_status 0 "$stance" view "$work/p.json" -o "$work/p.html"
-[[ -s $work/p.html ]] || { echo "no page written"; exit 1; }
+[[ -s $work/p.json ]] || { echo "no plan written"; exit 1; }
+if has export; then
+  expect_status 0 "$stance" export "$work/p.json" -o "$work/p.csv"
+  head -1 "$work/p.csv" | grep -q "^t," || { echo "no CSV header"; exit 1; }
+  expect_status 0 "$stance" view "$work/p.json" -o "$work/p.html"
+  [[ -s $work/p.html ]] || { echo "no page written"; exit 1; }
+fi
 echo "stance command line: ok"

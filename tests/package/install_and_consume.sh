@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the build tree into a scratch prefix, then builds and runs two consumer
 # projects that find stance with find_package(stance): one of stance::kinematics,
-# one that plans with stance::planner (a problem built in code, a cancelled search).
+# one that plans with stance::planner (a problem built in code, a cancelled search);
+# then the installed stance program plans from the installed data.
 set -euo pipefail
 build_dir=$1 source_dir=$2
 scratch=$(mktemp -d)
@@ -17,4 +18,9 @@ grep -q "nq=37 mass=58" "$scratch/kinematics.txt"
 "$scratch/planner_consumer/planner_consumer" "$source_dir/robots/hrp2c/hrp2c.stance.yaml" | tee "$scratch/planner.txt"
 grep -q "^planned: .* motion complete" "$scratch/planner.txt"
 grep -q "^cancelled: returned" "$scratch/planner.txt"
-echo "both consumers built and ran"
+# The installed program plans from the installed data, away from the source tree.
+(cd "$scratch" && STANCE_DATA_DIR= "$scratch/prefix/bin/stance" plan "$scratch/prefix/share/stance/scenarios/default.yaml" \
+   -o "$scratch/plan.json" --quiet 2> /dev/null)
+[[ -s $scratch/plan.json ]]
+"$scratch/prefix/bin/stance" reproduce --help | grep -qF "$scratch/prefix/share/stance/scenarios"
+echo "both consumers built and ran; the installed stance planned from its installed data"
