@@ -93,7 +93,7 @@ TEST(GeneratePostures, NoRequestsNoResultsAndNegativeThreadCountsRefused) {
   }
 }
 
-// The README's example ("Many postures at once"), as written there.
+// The example of docs/cpp-api.md ("Many postures at once"), as written there.
 TEST(GeneratePostures, TheReadmeExampleStandsThreeTimes) {
   const Robot robot = loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.stance.yaml");
   Environment environment;
