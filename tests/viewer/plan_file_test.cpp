@@ -112,6 +112,43 @@ TEST(PlanFile, MistypedFieldIsNamedWithWhatWasExpected) {
   EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"] = Json::array(); }), "edited.json: nodes: expected at least one node");
 }
 
+// What a damaged or hand-edited file may hold that no planner writes: numbers beyond
+// any plan's (which would reach the page as infinities), numbers beyond a double,
+// a node list that is not a path from the root, contacts on surfaces the plan's
+// environment does not have.
+TEST(PlanFile, RefusesWhatNoPlanHolds) {
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][1]["q"][10] = 1e308; }),
+            "edited.json: nodes[1].q[10]: expected a finite number of magnitude at most 1e9");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][1]["potential"] = -1e300; }),
+            "edited.json: nodes[1].potential: expected a finite number of magnitude at most 1e9");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["exploration"][0]["waist"][2] = 2e9; }),
+            "edited.json: exploration[0].waist[2]: expected a finite number of magnitude at most 1e9");
+  std::string text = glassPlanText();
+  text.replace(text.find("\"potential\": "), 13, "\"potential\": 1e400, \"was\": ");
+  const std::string overflow = parseError(text);
+  EXPECT_NE(overflow.find("edited.json: not valid JSON"), std::string::npos) << overflow;
+  EXPECT_NE(overflow.find("1e400"), std::string::npos) << overflow;
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][1]["id"] = p["nodes"][0]["id"]; }),
+            "edited.json: nodes[1].id: expected an id of its own, got 0, the id of nodes[0]");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][1]["parent"] = p["nodes"][1]["id"]; }),
+            "edited.json: nodes[1].parent: expected 0, the id of the node before, got 1");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][0]["parent"] = 1; }),
+            "edited.json: nodes[0].parent: expected -1 (the first node is the search's root), got 1");
+  EXPECT_EQ(editedPlanError([](Json& p) { p["nodes"][1]["contacts"][0]["environment_surface"] = "moon"; }),
+            "edited.json: nodes[1].contacts[0].environment_surface: expected a surface of environment.surfaces, got "
+            "'moon'");
+  const std::string held = editedPlanError(
+      [](Json& p) { p["motion"]["transitions"][0]["samples"][1]["contacts"][0]["environment_surface"] = "moon"; });
+  EXPECT_NE(held.find("contacts.environment_surface: expected a surface of environment.surfaces, got 'moon'"),
+            std::string::npos)
+      << held;
+  // Plans written before parents were: read as a path.
+  EXPECT_EQ(editedPlanError([](Json& p) {
+              for (Json& node : p["nodes"]) node.erase("parent");
+            }),
+            "");
+}
+
 TEST(PlanFile, HeldToolsAndExplorationAreOptional) {
   Json plan = Json::parse(glassPlanText());
   plan.erase("held_tools");

@@ -189,6 +189,15 @@ TEST(ViewScene, PlanThatDoesNotFitTheRobotIsRefused) {
             "edited.json: held_tools[0]: robot 'hrp2c' has no tool 'cup'");
   EXPECT_EQ(sceneError([](Json& p) { p["nodes"][0]["q"][6] = 2.0; }),
             "edited.json: nodes[0].q: the root quaternion q[3..6] is not unit");
+  const std::string limit = sceneError([](Json& p) { p["nodes"][1]["q"][10] = 40.0; });
+  EXPECT_NE(limit.find("edited.json: nodes[1].q[10]: expected HEAD_JOINT1 within its limits ["), std::string::npos)
+      << limit;
+  EXPECT_NE(limit.find("got 40.0"), std::string::npos) << limit;
+  const std::string quaternion = sceneError([](Json& p) {
+    for (int i = 3; i < 7; ++i) p["motion"]["transitions"][0]["samples"][1]["q"][i] = 0.0;
+  });
+  EXPECT_NE(quaternion.find("edited.json: motion (transition 0, t = "), std::string::npos) << quaternion;
+  EXPECT_NE(quaternion.find(").q: the root quaternion q[3..6] is not unit"), std::string::npos) << quaternion;
   EXPECT_EQ(sceneError([](Json&) {}), "");
 }
 

@@ -14,6 +14,8 @@ namespace {
 
 using Json = nlohmann::json;
 
+constexpr double kLargestMagnitude = 1e9;
+
 class Reader {
  public:
   explicit Reader(std::string path) : path_(std::move(path)) {}
@@ -37,9 +39,13 @@ class Reader {
     if (!value.is_string()) fail(field, "expected a string");
     return value.get<std::string>();
   }
+  // No quantity of a plan comes near 1e9 (m, rad, N, s); a larger one is a damaged
+  // file, and would reach the page as infinities and NaN through the arithmetic.
   double number(const Json& value, const std::string& field) const {
     if (!value.is_number()) fail(field, "expected a number");
-    return value.get<double>();
+    const double x = value.get<double>();
+    if (!(std::abs(x) <= kLargestMagnitude)) fail(field, "expected a finite number of magnitude at most 1e9");
+    return x;
   }
   int integer(const Json& value, const std::string& field) const {
     if (!value.is_number_integer()) fail(field, "expected an integer");
@@ -103,6 +109,7 @@ JointTorques readTorques(const Reader& r, const Json& value, const std::string& 
 PlanFileNode readNode(const Reader& r, const Json& value, const std::string& field) {
   PlanFileNode node;
   node.id = r.integer(r.member(value, field, "id"), Reader::join(field, "id"));
+  if (const Json* parent = r.optional(value, "parent")) node.parent = r.integer(*parent, Reader::join(field, "parent"));
   node.potential = r.number(r.member(value, field, "potential"), Reader::join(field, "potential"));
   node.q = r.numbers(r.member(value, field, "q"), Reader::join(field, "q"));
   const std::string contactsField = Reader::join(field, "contacts");
@@ -149,6 +156,46 @@ void readEnvironment(const Reader& r, const Json& environment, PlanFile& plan) {
   }
 }
 
+// A plan is a path of the search tree from its root: ids unique, the first node the
+// root (parent -1, where parents are written), each next one a son of the one before.
+void checkPath(const Reader& r, const Json& nodes, const std::vector<PlanFileNode>& read) {
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    const std::string field = Reader::at("nodes", i);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (read[j].id == read[i].id)
+        r.fail(Reader::join(field, "id"), "expected an id of its own, got " + std::to_string(read[i].id) +
+                                              ", the id of nodes[" + std::to_string(j) + "]");
+    }
+    if (!r.optional(nodes[i], "parent")) continue;
+    const int expected = i == 0 ? -1 : read[i - 1].id;
+    if (read[i].parent != expected)
+      r.fail(Reader::join(field, "parent"),
+             i == 0 ? "expected -1 (the first node is the search's root), got " + std::to_string(read[i].parent)
+                    : "expected " + std::to_string(expected) + ", the id of the node before, got " +
+                          std::to_string(read[i].parent));
+  }
+}
+
+// Every contact names a surface of the plan's environment.
+void checkEnvironmentSurfaces(const Reader& r, const PlanFile& plan) {
+  auto known = [&](const std::string& name) {
+    for (const PlanFileSurface& s : plan.surfaces)
+      if (s.name == name) return true;
+    return false;
+  };
+  auto check = [&](const std::string& name, const std::string& field) {
+    if (!known(name)) r.fail(field, "expected a surface of environment.surfaces, got '" + name + "'");
+  };
+  for (std::size_t n = 0; n < plan.nodes.size(); ++n)
+    for (std::size_t c = 0; c < plan.nodes[n].contacts.size(); ++c)
+      check(plan.nodes[n].contacts[c].environmentSurface,
+            Reader::join(Reader::at(Reader::join(Reader::at("nodes", n), "contacts"), c), "environment_surface"));
+  for (std::size_t k = 0; k < plan.motion.size(); ++k)
+    for (const PlanHeldContact& c : plan.motion[k].contacts)
+      check(c.environmentSurface, "motion (transition " + std::to_string(plan.motion[k].transition) +
+                                      ").contacts.environment_surface");
+}
+
 }  // namespace
 
 PlanFile parsePlanText(const std::string& text, const std::string& path) {
@@ -156,7 +203,7 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
   Json root;
   try {
     root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // a syntax error, or a number beyond a double
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }
   if (!root.is_object()) r.fail("(document)", "expected a JSON object");
@@ -183,6 +230,7 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
   const Json& nodes = r.array(r.member(root, "", "nodes"), "nodes");
   if (nodes.empty()) r.fail("nodes", "expected at least one node");
   for (std::size_t i = 0; i < nodes.size(); ++i) plan.nodes.push_back(readNode(r, nodes[i], Reader::at("nodes", i)));
+  checkPath(r, nodes, plan.nodes);
 
   if (const Json* exploration = r.optional(root, "exploration")) {
     r.array(*exploration, "exploration");
@@ -233,6 +281,7 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
     }
   }
   readEnvironment(r, r.member(root, "", "environment"), plan);
+  checkEnvironmentSurfaces(r, plan);
   return plan;
 }
 

@@ -19,6 +19,28 @@ using kinematics::Model;
   throw std::runtime_error(plan.path + ": " + field + ": " + what);
 }
 
+// A configuration of the robot: its size, a unit root quaternion, every joint within
+// its limits (to the planner's re-check tolerance, with room for rounding).
+void checkConfiguration(const PlanFile& plan, const Model& model, const std::string& robotName,
+                        const Eigen::VectorXd& q, const std::string& field) {
+  if (q.size() != model.nq) {
+    fail(plan, field, "expected " + std::to_string(model.nq) + " numbers (robot '" + robotName + "'), got " +
+                          std::to_string(q.size()));
+  }
+  if (model.hasFreeFlyer() && std::abs(q.segment<4>(3).norm() - 1.0) > 1e-6) {
+    fail(plan, field, "the root quaternion q[3..6] is not unit");
+  }
+  constexpr double kSlack = 1e-5;
+  for (kinematics::Index i = model.hasFreeFlyer() ? 7 : 0; i < model.nq; ++i) {
+    if (q[i] < model.lowerLimit[i] - kSlack || q[i] > model.upperLimit[i] + kSlack) {
+      fail(plan, field + "[" + std::to_string(i) + "]",
+           "expected " + plan.qNames[static_cast<std::size_t>(i)] + " within its limits [" +
+               std::to_string(model.lowerLimit[i]) + ", " + std::to_string(model.upperLimit[i]) + "], got " +
+               std::to_string(q[i]));
+    }
+  }
+}
+
 // The plan's q must be laid out as the robot's (a plan of another robot version
 // would otherwise play garbage).
 void checkConfigurationNames(const PlanFile& plan, const Model& model) {
@@ -98,13 +120,7 @@ ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot, cons
   for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
     const PlanFileNode& source = plan.nodes[n];
     const std::string field = "nodes[" + std::to_string(n) + "]";
-    if (source.q.size() != model.nq) {
-      fail(plan, field + ".q", "expected " + std::to_string(model.nq) + " numbers (robot '" + robot.name + "'), got " +
-                                   std::to_string(source.q.size()));
-    }
-    if (model.hasFreeFlyer() && std::abs(source.q.segment<4>(3).norm() - 1.0) > 1e-6) {
-      fail(plan, field + ".q", "the root quaternion q[3..6] is not unit");
-    }
+    checkConfiguration(plan, model, robot.name, source.q, field + ".q");
     ViewNode node;
     node.id = source.id;
     node.potential = source.potential;
@@ -130,6 +146,9 @@ ViewScene buildViewScene(const PlanFile& plan, const planner::Robot& robot, cons
       fail(plan, "motion", "samples of " + std::to_string(sample.q.size()) + " numbers, robot '" + robot.name +
                                "' has nq = " + std::to_string(model.nq));
     }
+    checkConfiguration(plan, model, robot.name, sample.q,
+                       "motion (transition " + std::to_string(sample.transition) + ", t = " +
+                           std::to_string(sample.time) + " s).q");
     if (sample.transition < 0 || sample.transition + 1 >= static_cast<int>(plan.nodes.size())) {
       fail(plan, "motion", "a transition beyond the plan's nodes");
     }

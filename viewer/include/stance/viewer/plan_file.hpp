@@ -25,6 +25,7 @@ using JointTorques = std::vector<std::pair<std::string, double>>;
 
 struct PlanFileNode {
   int id = 0;
+  int parent = -1;  // the node before's id (-1: the root)
   double potential = 0.0;
   std::vector<PlanContact> contacts;
   Eigen::VectorXd q;
