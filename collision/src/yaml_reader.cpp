@@ -1,7 +1,9 @@
 #include "stance/collision/detail/yaml_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <set>
+#include <system_error>
 
 namespace stance::collision::detail {
 namespace {
@@ -53,6 +55,8 @@ YAML::Node YamlReader::checked(std::vector<YAML::Node> documents) const {
 }
 
 YAML::Node YamlReader::loadFile(const std::string& path) const {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw std::runtime_error(path + ": expected a file, got a directory");
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAllFromFile(path);
@@ -60,6 +64,8 @@ YAML::Node YamlReader::loadFile(const std::string& path) const {
     throw std::runtime_error(path + ": cannot open the file for reading");
   } catch (const YAML::ParserException& e) {
     syntaxError(path, e);
+  } catch (const std::exception& e) {  // a read error of the stream (a device, a file gone)
+    throw std::runtime_error(path + ": cannot read the file: " + e.what());
   }
   return checked(std::move(documents));
 }
@@ -76,7 +82,9 @@ YAML::Node YamlReader::loadString(const std::string& text) const {
 
 double YamlReader::number(const YAML::Node& node, const std::string& element) const {
   const double value = scalarAs<double>(*this, node, element, "a number");
-  if (!std::isfinite(value)) fail(node, element, "a finite number");
+  // No quantity of a robot or a scenario comes near 1e9 (m, rad, kg, s, N); a larger
+  // one is a slip of the keyboard that would end as infinities deep in a solve.
+  if (!(std::abs(value) <= 1e9)) fail(node, element, "a finite number of magnitude at most 1e9");
   return value;
 }
 

@@ -171,6 +171,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_posture_model.yaml", 21, "posture.model: expected one of robust, paper"},
                       BadFile{"bad_duplicate_key.yaml", 12, "key 'center': expected each key once in its mapping"},
                       BadFile{"bad_two_documents.yaml", 21, "document 2: expected one YAML document"},
+                      BadFile{"bad_huge_number.yaml", 21,
+                              "posture.reference_weight: expected a finite number of magnitude at most 1e9"},
                       BadFile{"bad_check_transitions.yaml", 22,
                               "limits.check_transitions: expected one of none, key_postures, motion, got 'true'"}),
     [](const ::testing::TestParamInfo<BadFile>& param) {
@@ -236,6 +238,15 @@ TEST(ScenarioLoader, MissingFileNamesThePath) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_scenario.yaml"), std::string::npos);
+  }
+}
+
+TEST(ScenarioLoader, ADirectoryIsNamedAsNoFile) {
+  try {
+    loadScenario(kData);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(kData + ": expected a file, got a directory"), std::string::npos) << e.what();
   }
 }
 
