@@ -10,7 +10,8 @@ bash scripts/install-deps.sh
 jobs=${STANCE_JOBS:-2}
 # Every part: the viewer, the physics check, the benchmarks and their peers.
 all_parts=(-DSTANCE_BUILD_TESTS=ON -DSTANCE_BUILD_VIEWER=ON -DSTANCE_BUILD_PHYSICS=ON)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" -DSTANCE_BUILD_BENCHMARKS=ON
+# (The Python module in the Release build only: the interpreter is not built with the sanitizers.)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${all_parts[@]}" -DSTANCE_BUILD_BENCHMARKS=ON -DSTANCE_BUILD_PYTHON=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 

@@ -23,4 +23,9 @@ grep -q "^cancelled: returned" "$scratch/planner.txt"
    -o "$scratch/plan.json" --quiet 2> /dev/null)
 [[ -s $scratch/plan.json ]]
 "$scratch/prefix/bin/stance" reproduce --help | grep -qF "$scratch/prefix/share/stance/scenarios"
+# The Python module, where the build has it, imported from the install.
+if compgen -G "$scratch/prefix/lib/python3*/dist-packages/stance" > /dev/null; then
+  (cd "$scratch" && PYTHONPATH=$(echo "$scratch"/prefix/lib/python3*/dist-packages) /usr/bin/python3 -c \
+     "import stance; r = stance.Robot('$source_dir/robots/hrp2c/hrp2c.stance.yaml'); assert r.nq == 37; print('python: stance', stance.__version__)")
+fi
 echo "both consumers built and ran; the installed stance planned from its installed data"
