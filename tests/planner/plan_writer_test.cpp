@@ -3,14 +3,21 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "stance/kinematics/kinematics.hpp"
+#include "stance/planner/atomic_file.hpp"
 #include "stance/planner/plan.hpp"
 
 namespace stance::planner {
@@ -190,6 +197,35 @@ TEST_F(PlanWriter, ReplacesAnExistingPlanWhole) {
   writePlanJson(twoNodePlan(), scenario(), path);
   EXPECT_EQ(YAML::LoadFile(path)["nodes"].size(), 2u);
   EXPECT_EQ(files(), std::vector<std::string>{"plan.json"});
+}
+
+// A writer killed (SIGKILL) at random moments, over and over, while it replaces a
+// 4 MB file with one of two contents: the file is always one of them, whole; only
+// temporary files can be left behind.
+TEST_F(PlanWriter, AWriterKilledAtRandomMomentsLeavesTheFileWhole) {
+  const std::string path = (directory_ / "plan.json").string();
+  const std::string a(4 << 20, 'a'), b(4 << 20, 'b');
+  writeFileAtomically(path, a);
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 24; ++trial) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      for (int k = 0;; ++k) writeFileAtomically(path, k % 2 ? a : b);
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(0, 60000)(random)));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    std::ifstream file(path, std::ios::binary);
+    ASSERT_TRUE(file) << "trial " << trial << ": the file is gone";
+    const std::string contents((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    ASSERT_TRUE(contents == a || contents == b) << "trial " << trial << ": " << contents.size() << " bytes";
+  }
+  for (const std::string& name : files()) {
+    EXPECT_TRUE(name == "plan.json" || name.rfind("plan.json.tmp-", 0) == 0) << name;
+  }
 }
 
 TEST_F(PlanWriter, MissingDirectoryThrowsNamingThePathAndWritesNothing) {
