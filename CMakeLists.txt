@@ -30,6 +30,11 @@ option(STANCE_SANITIZE_THREAD "Build with ThreadSanitizer (not with STANCE_SANIT
 if(STANCE_SANITIZE AND STANCE_SANITIZE_THREAD)
   message(FATAL_ERROR "STANCE_SANITIZE and STANCE_SANITIZE_THREAD cannot be combined")
 endif()
+option(STANCE_BUILD_FUZZERS "Build the libFuzzer targets of the readers (clang; implies the sanitizers)" OFF)
+if(STANCE_BUILD_FUZZERS)
+  set(STANCE_SANITIZE ON CACHE BOOL "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer, in every library
+endif()
 # Target CPU. x86-64-v3 (AVX2 + FMA) runs on every x86 robot computer of the last
 # decade; "native" tunes for the build machine; empty leaves the compiler default.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
@@ -70,6 +75,9 @@ if(STANCE_BUILD_TESTS)
 endif()
 if(STANCE_BUILD_PYTHON)
   add_subdirectory(python)  # its tests too
+endif()
+if(STANCE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(STANCE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

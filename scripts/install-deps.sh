@@ -35,6 +35,8 @@ if ((everything)); then
     python3-matplotlib           # the exploration scatter, run with /usr/bin/python3
     # The Python bindings (python/), tested with pytest on Debian's interpreter
     pybind11-dev python3-dev python3-numpy python3-pytest
+    # Fuzzing the readers (fuzz/): clang and libFuzzer
+    clang-15 libfuzzer-15-dev
   )
   # Node.js and npm bundle three.js into the viewer; a Node.js that is already there
   # (for instance a newer one from another source, which ships its own npm) is kept.

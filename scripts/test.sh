@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds stance (Release, then ASan + UBSan) and runs the
-# whole test suite on both builds, then the multi-threaded tests under TSan. Used by
+# whole test suite on both builds, then the multi-threaded tests under TSan, then
+# fuzzes the readers for a bounded time. Used by
 # the README's quick start and by CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,7 +32,9 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
         "${all_parts[@]}" -DSTANCE_BUILD_BENCHMARKS=OFF
   cmake --build build-tsan -j"$jobs" --target planner_tests physics_tests
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/planner/planner_tests \
-    --gtest_filter='JobQueue.*:WorkerPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*:Motion.IsTheSame*'
+    --gtest_filter='JobQueue.*:WorkerPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*:ContactPlanner.AStop*:Motion.IsTheSame*:Motion.AStop*'
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/physics/physics_tests \
     --gtest_filter='PlanSimulation.TheDefault*:PlanSimulation.AHard*'
+  # The readers fuzzed for a bounded time (clang, libFuzzer, ASan + UBSan).
+  bash scripts/fuzz.sh
 fi

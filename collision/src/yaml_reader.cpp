@@ -1,7 +1,10 @@
 #include "stance/collision/detail/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <system_error>
 
@@ -27,14 +30,60 @@ T scalarAs(const YamlReader& in, const YAML::Node& node, const std::string& elem
 
 }  // namespace
 
+namespace {
+
+// Walks a stream's documents without building them: whether one after the first has
+// content, and where it starts. (YAML::LoadAll cannot serve: yaml-cpp 0.7 loops
+// forever on a stray ',' at the top level, handing out empty documents without
+// consuming it, jbeder/yaml-cpp#1040; the walk stops at the first empty one after the
+// first, as the upstream fix does.)
+class DocumentProbe : public YAML::EventHandler {
+ public:
+  bool content = false;
+  YAML::Mark start;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    content = false;
+    start = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { content = true; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { content = true; }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    content = true;
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    content = true;
+  }
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 // yaml-cpp keeps both entries of a key written twice in one mapping and answers the
 // first: deleting one "- name:" line of a list of maps merges two entries into one,
 // silently. Every mapping is walked (with a stack of its own: no recursion) and a key
 // met twice is an error. A second document ("---") would be dropped the same way.
-YAML::Node YamlReader::checked(std::vector<YAML::Node> documents) const {
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() > 1) fail(documents[1], "document 2", "one YAML document (a second '---' starts another)");
-  std::vector<YAML::Node> stack{documents.front()};
+YAML::Node YamlReader::parsed(const std::string& text, const std::string& source) const {
+  YAML::Node root;
+  try {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentProbe probe;
+    for (int document = 0; parser.HandleNextDocument(probe); ++document) {
+      if (document == 0) continue;
+      if (!probe.content) break;
+      std::ostringstream message;
+      message << source << ':' << probe.start.line + 1 << ':' << probe.start.column + 1
+              << ": document 2: expected one YAML document (a second '---' starts another)";
+      throw std::runtime_error(message.str());
+    }
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    syntaxError(source, e);
+  }
+  std::vector<YAML::Node> stack{root};
   std::set<std::string> keys;
   while (!stack.empty()) {
     const YAML::Node node = stack.back();
@@ -51,34 +100,21 @@ YAML::Node YamlReader::checked(std::vector<YAML::Node> documents) const {
       }
     }
   }
-  return documents.front();
+  return root;
 }
 
 YAML::Node YamlReader::loadFile(const std::string& path) const {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw std::runtime_error(path + ": expected a file, got a directory");
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAllFromFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot open the file for reading");
-  } catch (const YAML::ParserException& e) {
-    syntaxError(path, e);
-  } catch (const std::exception& e) {  // a read error of the stream (a device, a file gone)
-    throw std::runtime_error(path + ": cannot read the file: " + e.what());
-  }
-  return checked(std::move(documents));
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error(path + ": cannot open the file for reading");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw std::runtime_error(path + ": cannot read the file");
+  return parsed(text.str(), path);
 }
 
-YAML::Node YamlReader::loadString(const std::string& text) const {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::ParserException& e) {
-    syntaxError(source_, e);
-  }
-  return checked(std::move(documents));
-}
+YAML::Node YamlReader::loadString(const std::string& text) const { return parsed(text, source_); }
 
 double YamlReader::number(const YAML::Node& node, const std::string& element) const {
   const double value = scalarAs<double>(*this, node, element, "a number");

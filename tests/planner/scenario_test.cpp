@@ -170,7 +170,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"bad_torque_limit_scale.yaml", 21, "posture.torque_limit_scale"},
                       BadFile{"bad_posture_model.yaml", 21, "posture.model: expected one of robust, paper"},
                       BadFile{"bad_duplicate_key.yaml", 12, "key 'center': expected each key once in its mapping"},
-                      BadFile{"bad_two_documents.yaml", 21, "document 2: expected one YAML document"},
+                      BadFile{"bad_two_documents.yaml", 20, "document 2: expected one YAML document"},
                       BadFile{"bad_huge_number.yaml", 21,
                               "posture.reference_weight: expected a finite number of magnitude at most 1e9"},
                       BadFile{"bad_check_transitions.yaml", 22,
@@ -238,6 +238,17 @@ TEST(ScenarioLoader, MissingFileNamesThePath) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_scenario.yaml"), std::string::npos);
+  }
+}
+
+// Found by fuzzing: yaml-cpp 0.7's LoadAll loops forever on a stray comma; the reader
+// ends with an error naming the file.
+TEST(ScenarioLoader, AStrayCommaIsAnError) {
+  try {
+    loadScenario(kData + "bad_stray_comma.yaml");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_stray_comma.yaml"), std::string::npos) << e.what();
   }
 }
 

@@ -53,7 +53,8 @@ class YamlReader {
   const std::string& source() const { return source_; }
 
  private:
-  YAML::Node checked(std::vector<YAML::Node> documents) const;
+  // The one document of `text` (named `source` in errors), its mappings' keys checked.
+  YAML::Node parsed(const std::string& text, const std::string& source) const;
 
   std::string source_;
 };

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Builds the readers' libFuzzer targets with clang (AddressSanitizer and
+# UndefinedBehaviorSanitizer on) and runs each for STANCE_FUZZ_SECONDS (default 20) on
+# the corpus kept in fuzz/corpus/<target>, new inputs going to a scratch copy. A crash,
+# a sanitizer report, a leak or a hang (STANCE_FUZZ_TIMEOUT s for one input, default
+# 10) fails, and the input that did it is left in build-fuzz/fuzz/ to become a
+# regression test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+jobs=${STANCE_JOBS:-2}
+seconds=${STANCE_FUZZ_SECONDS:-20}
+CC=clang-15 CXX=clang++-15 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_BUILD_FUZZERS=ON \
+  -DSTANCE_BUILD_TESTS=OFF -DSTANCE_BUILD_VIEWER=ON > /dev/null
+cmake --build build-fuzz -j"$jobs" --target fuzz_urdf fuzz_sidecar fuzz_scenario fuzz_plan_file fuzz_distance
+for target in urdf sidecar scenario plan_file distance; do
+  corpus=$PWD/fuzz/corpus/${target%_file}
+  scratch=$(mktemp -d)
+  log=build-fuzz/fuzz/fuzz_$target.log
+  echo "fuzz_$target: ${seconds} s on ${corpus#$PWD/}"
+  status=0
+  (cd build-fuzz/fuzz &&
+    ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$root/tests/lsan.supp \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ./fuzz_"$target" -max_total_time="$seconds" -timeout="${STANCE_FUZZ_TIMEOUT:-10}" -rss_limit_mb=4096 \
+        -print_final_stats=1 "$scratch" "$corpus") > "$log" 2>&1 || status=$?
+  rm -rf "$scratch"
+  grep -E "^stat::(number_of_executed_units|new_units_added|peak_rss_mb)" "$log" | tr '\n' ' '
+  echo
+  if ((status != 0)); then
+    tail -40 "$log"
+    echo "fuzz_$target failed (exit $status); the input is in build-fuzz/fuzz/"
+    exit 1
+  fi
+done
