@@ -15,11 +15,27 @@ namespace {
 struct CcdObject {
   const Shape* shape;
   const Transform* worldFromShape;
+  int* supportCalls;  // shared by both objects of a query
 };
+
+// libccd 2.1's MPR bounds only its last phase by max_iterations: its portal discovery
+// and refinement loops can cycle forever on degenerate inputs (found by fuzzing: a
+// flat hull against a box a million times larger). Past this many support points a
+// query has gone wrong; the support function then answers points far behind the
+// search direction, on which every MPR loop gives up, and the query reports failure.
+constexpr int kCcdSupportBudget = 2000;
 
 void ccdSupport(const void* object, const ccd_vec3_t* direction, ccd_vec3_t* result) {
   const auto* o = static_cast<const CcdObject*>(object);
   const Vector3 d(direction->v[0], direction->v[1], direction->v[2]);
+  if (++*o->supportCalls > kCcdSupportBudget) {
+    const Vector3 c = o->worldFromShape->act(o->shape->centre());
+    const double norm = d.norm();
+    const Vector3 behind = c - (1e3 * (c.norm() + o->shape->boundingRadius() + 1.0)) *
+                                   (norm > 0.0 ? Vector3(d / norm) : Vector3::UnitX());
+    ccdVec3Set(result, behind.x(), behind.y(), behind.z());
+    return;
+  }
   Vector3 local;
   supportOfCore(*o->shape, o->worldFromShape->rotation.transpose() * d, local);
   const Vector3 p = o->worldFromShape->act(local);
@@ -54,8 +70,9 @@ double distanceAlong(const Shape& a, const Transform& worldFromA, const Shape& b
 // Runs libccd; on success returns the unit direction from A to B in `n` and the depth.
 bool runCcd(const Shape& a, const Transform& worldFromA, const Shape& b, const Transform& worldFromB,
             PenetrationMethod method, Vector3& n, double& depthOut) {
-  const CcdObject objectA{&a, &worldFromA};
-  const CcdObject objectB{&b, &worldFromB};
+  int supportCalls = 0;
+  const CcdObject objectA{&a, &worldFromA, &supportCalls};
+  const CcdObject objectB{&b, &worldFromB, &supportCalls};
   ccd_t ccd;
   CCD_INIT(&ccd);
   ccd.support1 = ccdSupport;
