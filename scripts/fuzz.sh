@@ -10,6 +10,9 @@ cd "$(dirname "$0")/.."
 root=$PWD
 jobs=${STANCE_JOBS:-2}
 seconds=${STANCE_FUZZ_SECONDS:-20}
+# A fixed seed: a CI run replays the same mutations (a longer run explores further;
+# STANCE_FUZZ_SEED=0 draws one).
+seed=${STANCE_FUZZ_SEED:-1}
 CC=clang-15 CXX=clang++-15 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_BUILD_FUZZERS=ON \
   -DSTANCE_BUILD_TESTS=OFF -DSTANCE_BUILD_VIEWER=ON > /dev/null
 cmake --build build-fuzz -j"$jobs" --target fuzz_urdf fuzz_sidecar fuzz_scenario fuzz_plan_file fuzz_distance
@@ -22,7 +25,7 @@ for target in urdf sidecar scenario plan_file distance; do
   (cd build-fuzz/fuzz &&
     ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$root/tests/lsan.supp \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ./fuzz_"$target" -max_total_time="$seconds" -timeout="${STANCE_FUZZ_TIMEOUT:-10}" -rss_limit_mb=4096 \
+      ./fuzz_"$target" -seed="$seed" -max_total_time="$seconds" -timeout="${STANCE_FUZZ_TIMEOUT:-10}" -rss_limit_mb=4096 \
         -print_final_stats=1 "$scratch" "$corpus") > "$log" 2>&1 || status=$?
   rm -rf "$scratch"
   grep -E "^stat::(number_of_executed_units|new_units_added|peak_rss_mb)" "$log" | tr '\n' ' '
