@@ -69,6 +69,16 @@ endforeach()
 
 add_subdirectory(app)
 
+# `cmake --build build --target doc`: the API reference in build/doxygen/html.
+find_program(STANCE_DOXYGEN doxygen)
+if(STANCE_DOXYGEN)
+  add_custom_target(doc
+                    COMMAND ${CMAKE_COMMAND} -E env STANCE_DOXYGEN_OUTPUT=${PROJECT_BINARY_DIR}/doxygen
+                            ${STANCE_DOXYGEN} docs/Doxyfile
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    COMMENT "The API reference in ${PROJECT_BINARY_DIR}/doxygen/html")
+endif()
+
 if(STANCE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -15,13 +15,18 @@ stance_add_module(planner
     src/reach_check.cpp
     src/posture_generator.cpp
     src/potential.cpp
-    src/worker_pool.cpp
+    src/thread_pool.cpp
     src/job_queue.cpp
     src/posture_batch.cpp
     src/son_candidates.cpp
     src/nodes_by_surfaces.cpp
     src/scenario.cpp
     src/scenario_builder.cpp
+    src/search_tree.cpp
+    src/son_generation.cpp
+    src/speculation.cpp
+    src/path_motion.cpp
+    src/plan_extraction.cpp
     src/contact_planner.cpp
     src/scenario_loader.cpp
     src/atomic_file.cpp

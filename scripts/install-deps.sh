@@ -37,6 +37,8 @@ if ((everything)); then
     pybind11-dev python3-dev python3-numpy python3-pytest
     # Fuzzing the readers (fuzz/): clang and libFuzzer
     clang-15 libfuzzer-15-dev
+    # The API reference (docs/Doxyfile), checked for warnings in the tests
+    doxygen
   )
   # Node.js and npm bundle three.js into the viewer; a Node.js that is already there
   # (for instance a newer one from another source, which ships its own npm) is kept.

@@ -24,7 +24,7 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
-  # ThreadSanitizer on what runs on several threads: the planner's job queue and worker
+  # ThreadSanitizer on what runs on several threads: the planner's job queue and thread
   # pool, independent generations in bulk, searches planned on one and on two
   # threads (speculation included), a plan's motion on one and on two threads, and a
   # plan simulated in MuJoCo on two threads.
@@ -32,7 +32,7 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
         "${all_parts[@]}" -DSTANCE_BUILD_BENCHMARKS=OFF
   cmake --build build-tsan -j"$jobs" --target planner_tests physics_tests
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/planner/planner_tests \
-    --gtest_filter='JobQueue.*:WorkerPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*:ContactPlanner.AStop*:Motion.IsTheSame*:Motion.AStop*'
+    --gtest_filter='JobQueue.*:CachedThreadPool.*:ThreadPool.*:GeneratePostures.*:*ThreadCount*:ContactPlanner.ASeed*:ContactPlanner.AStop*:Motion.IsTheSame*:Motion.AStop*'
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/physics/physics_tests \
     --gtest_filter='PlanSimulation.TheDefault*:PlanSimulation.AHard*'
   # The readers fuzzed for a bounded time (clang, libFuzzer, ASan + UBSan).

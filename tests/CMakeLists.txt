@@ -31,3 +31,14 @@ add_test(NAME Package.InstallAndFindPackage
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Package.InstallAndFindPackage PROPERTIES LABELS "kinematics;planner" TIMEOUT 600
                      PASS_REGULAR_EXPRESSION "both consumers built and ran")
+
+# The API reference (docs/Doxyfile) builds from the public headers without a warning.
+if(STANCE_DOXYGEN)
+  add_test(NAME Docs.DoxygenWithoutWarnings
+           COMMAND ${CMAKE_COMMAND} -E env STANCE_DOXYGEN_OUTPUT=${PROJECT_BINARY_DIR}/doxygen-test
+                   ${STANCE_DOXYGEN} docs/Doxyfile
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Docs.DoxygenWithoutWarnings PROPERTIES LABELS docs TIMEOUT 300)
+else()
+  message(STATUS "doxygen not found: the API reference is not checked (scripts/install-deps.sh installs it)")
+endif()

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 
-#include "worker_pool.hpp"
 
 namespace stance::planner::detail {
 
@@ -39,11 +38,12 @@ struct JobQueue::Core {
   bool stopping = false;
 };
 
-JobQueue::JobQueue(int threads, Job warmUp) : threads_(std::max(threads, 1)), core_(std::make_shared<Core>()) {
+JobQueue::JobQueue(int threads, Job warmUp, ThreadPool* pool)
+    : threads_(std::max(threads, 1)), pool_(pool ? pool : &defaultThreadPool()), core_(std::make_shared<Core>()) {
   core_->warmUp = std::move(warmUp);
   core_->working = threads_ - 1;
   for (int i = 1; i < threads_; ++i) {
-    WorkerPool::instance().run([core = core_, i] {
+    pool_->run([core = core_, i] {
       std::unique_lock<std::mutex> lock(core->mutex);
       if (!core->stopping && core->warmUp) {
         ++core->busyWorkers;
@@ -81,7 +81,7 @@ JobQueue::~JobQueue() {
   // planContacts, 0.14 ms with one thread), 2-3 % of a walk. It leaves on its own; the
   // state it still touches is shared, and the pool counts it as returning.
   core_->progress.wait(lock, [&] { return core_->busyWorkers == 0; });
-  WorkerPool::instance().expectReturns(core_->working);
+  pool_->expectReturns(core_->working);
 }
 
 int JobQueue::submit(Job job, bool speculative) {

@@ -14,16 +14,22 @@
 #include <mutex>
 #include <vector>
 
+#include "stance/planner/thread_pool.hpp"
+
 namespace stance::planner::detail {
+
+// Threads for a requested count: itself when positive, else every core (at least one).
+int threadCount(int requested);
 
 class JobQueue {
  public:
   using Job = std::function<void(int worker)>;
 
-  // The threads besides the calling one are borrowed from the process's WorkerPool.
-  // Each of them first runs `warmUp` (when given), before any job, unless the queue
-  // has ended by the time it starts; it must not touch what jobs write.
-  explicit JobQueue(int threads, Job warmUp = nullptr);
+  // The threads besides the calling one are borrowed from `pool` (nullptr: the
+  // process's, defaultThreadPool()). Each of them first runs `warmUp` (when given),
+  // before any job, unless the queue has ended by the time it starts; it must not
+  // touch what jobs write.
+  explicit JobQueue(int threads, Job warmUp = nullptr, ThreadPool* pool = nullptr);
   // Pending jobs never run; running ones (and warm-ups) are waited for. Idle workers
   // return to the pool on their own, after it.
   ~JobQueue();
@@ -69,6 +75,7 @@ class JobQueue {
   static void callIdle(Core& c, std::unique_lock<std::mutex>& lock, int worker);
 
   int threads_ = 1;  // the calling one included
+  ThreadPool* pool_;
   std::shared_ptr<Core> core_;
 };
 

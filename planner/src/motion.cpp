@@ -16,7 +16,6 @@
 #include "stance/planner/posture_generator.hpp"
 #include "swept_clearance.hpp"
 #include "transition_posture.hpp"
-#include "worker_pool.hpp"
 
 namespace stance::planner {
 
@@ -564,7 +563,8 @@ Motion motionOf(const Scenario& scenario, const MotionSettings& settings, std::v
 
 }  // namespace detail
 
-Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings, std::stop_token stop) {
+Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettings& settings, std::stop_token stop,
+                  ThreadPool* pool) {
   if (const std::string wrong = settings.validate(); !wrong.empty()) throw std::invalid_argument(wrong);
   const auto begin = std::chrono::steady_clock::now();
   const int count = std::max(0, static_cast<int>(plan.nodes.size()) - 1);
@@ -576,7 +576,7 @@ Motion planMotion(const Scenario& scenario, const Plan& plan, const MotionSettin
       steps.push_back(std::make_unique<detail::StepMotion>(scenario, settings));
       steps.back()->setStopToken(stop);
     }
-    detail::JobQueue queue(workers);
+    detail::JobQueue queue(workers, nullptr, pool);
     std::vector<int> tickets;
     for (int i = 0; i < count; ++i) {
       tickets.push_back(queue.submit(

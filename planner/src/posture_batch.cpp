@@ -5,12 +5,12 @@
 #include <string>
 
 #include "job_queue.hpp"
-#include "worker_pool.hpp"
 
 namespace stance::planner {
 
 std::vector<PostureResult> generatePostures(const Scene& scene, const PostureSettings& settings,
-                                            const std::vector<PostureRequest>& requests, int threads) {
+                                            const std::vector<PostureRequest>& requests, int threads,
+                                            ThreadPool* pool) {
   if (threads < 0)
     throw std::invalid_argument("generatePostures: " + std::to_string(threads) +
                                 " threads requested; expected a positive count, or 0 for every core");
@@ -21,7 +21,7 @@ std::vector<PostureResult> generatePostures(const Scene& scene, const PostureSet
   generators.reserve(static_cast<std::size_t>(workers));  // never moved: Eigen's LLT inside
   for (int w = 0; w < workers; ++w) generators.emplace_back(scene, settings);
 
-  detail::JobQueue queue(workers);
+  detail::JobQueue queue(workers, nullptr, pool);
   std::vector<int> tickets;
   tickets.reserve(requests.size());
   for (std::size_t k = 0; k < requests.size(); ++k) {

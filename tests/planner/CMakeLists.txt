@@ -20,6 +20,7 @@ stance_add_test(planner_tests LABEL planner
     planner_test.cpp
     potential_test.cpp
     job_queue_test.cpp
+    thread_pool_test.cpp
     posture_batch_test.cpp
     son_candidates_test.cpp
     nodes_by_surfaces_test.cpp

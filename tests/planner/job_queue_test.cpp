@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "../../planner/src/job_queue.hpp"
-#include "../../planner/src/worker_pool.hpp"
+#include "stance/planner/thread_pool.hpp"
 
 namespace stance::planner::detail {
 namespace {
@@ -233,22 +233,26 @@ TEST(JobQueue, IdleIsCalledByTheWorkerThatRunsOutOfRoundJobs) {
   }
 }
 
-// A queue borrows its workers from the process's pool: one queue after another
+// A queue borrows its workers from a pool: one queue after another
 // reuses the same threads (warm ones), two alive at once get a thread each, and a
 // worker runs the warm-up before any job (it skips it when the queue has already
 // ended by the time it starts).
-TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
+TEST(CachedThreadPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
+  CachedThreadPool pool;
   std::atomic<int> warmUps{0}, workerJobs{0}, jobsBeforeTheWarmUp{0};
   // `together`: both queues exist at once before either submits (on a loaded host a
   // thread may otherwise start only after the other's queue has ended).
   auto runOneQueue = [&](std::latch* together) {
     std::atomic<bool> warmed{false};
-    JobQueue queue(2, [&](int worker) {
-      EXPECT_EQ(worker, 1);
-      std::this_thread::sleep_for(std::chrono::microseconds(300));
-      warmed = true;
-      warmUps.fetch_add(1);
-    });
+    JobQueue queue(
+        2,
+        [&](int worker) {
+          EXPECT_EQ(worker, 1);
+          std::this_thread::sleep_for(std::chrono::microseconds(300));
+          warmed = true;
+          warmUps.fetch_add(1);
+        },
+        &pool);
     if (together) together->arrive_and_wait();
     std::atomic<int> ran{0};
     std::vector<int> tickets;
@@ -264,24 +268,24 @@ TEST(WorkerPool, QueuesReuseItsThreadsAndRunTheWarmUpFirst) {
     EXPECT_EQ(ran.load(), 8);
   };
   runOneQueue(nullptr);
-  const int threads = WorkerPool::instance().threadCount();
+  const int threads = pool.threadCount();
   EXPECT_GE(threads, 1);
   // A queue's end does not wait for its idle worker to leave, so that worker may not
   // be back among the idle when the next queue asks: the pool counts it as returning
   // and starts no thread.
   for (int k = 0; k < 20; ++k) runOneQueue(nullptr);
-  EXPECT_EQ(WorkerPool::instance().threadCount(), threads);
+  EXPECT_EQ(pool.threadCount(), threads);
   EXPECT_LE(warmUps.load(), 21);
   // Queues that end at once, before their worker has started or warmed up.
-  for (int k = 0; k < 50; ++k) JobQueue queue(2, [&](int) { warmUps.fetch_add(1); });
-  EXPECT_EQ(WorkerPool::instance().threadCount(), threads);
+  for (int k = 0; k < 50; ++k) JobQueue queue(2, [&](int) { warmUps.fetch_add(1); }, &pool);
+  EXPECT_EQ(pool.threadCount(), threads);
   // Two queues at once, each from its own thread.
   std::latch together(2);
   std::thread other(runOneQueue, &together);
   runOneQueue(&together);
   other.join();
   EXPECT_LE(warmUps.load(), 73);
-  EXPECT_GE(WorkerPool::instance().threadCount(), 2);
+  EXPECT_GE(pool.threadCount(), 2);
   EXPECT_EQ(jobsBeforeTheWarmUp.load(), 0);
   std::printf("warm-ups %d of 73 queues, jobs on workers %d\n", warmUps.load(), workerJobs.load());
   EXPECT_GT(warmUps.load(), 0);  // 1.6 ms of jobs a queue: workers do get going

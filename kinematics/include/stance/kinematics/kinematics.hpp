@@ -1,5 +1,6 @@
 #pragma once
-// Everything of stance::kinematics in one include.
+/// @file
+/// Everything of stance::kinematics in one include.
 #include "stance/kinematics/center_of_mass.hpp"
 #include "stance/kinematics/configuration.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"

@@ -1,8 +1,9 @@
 #pragma once
-// A robot as the planner sees it: the kinematic model, its contact surfaces, the
-// tools it carries and its named postures, read from a URDF and its stance sidecar
-// (robots/README.md). The collision shapes of the same sidecar are read by
-// collision::loadCollisionModel when a Scene is built.
+/// @file
+/// A robot as the planner sees it: the kinematic model, its contact surfaces, the
+/// tools it carries and its named postures, read from a URDF and its stance sidecar
+/// (robots/README.md). The collision shapes of the same sidecar are read by
+/// collision::loadCollisionModel when a Scene is built.
 #include <Eigen/Core>
 #include <map>
 #include <string>
@@ -19,16 +20,16 @@ using kinematics::Transform;
 using kinematics::Vector3;
 using Vector2 = Eigen::Vector2d;
 
-// A planar convex polygon on a robot link: it lies in the xy-plane of `frame`, whose
-// +z axis is the outward normal. Vertices counter-clockwise seen from +z.
+/// A planar convex polygon on a robot link: it lies in the xy-plane of `frame`, whose
+/// +z axis is the outward normal. Vertices counter-clockwise seen from +z.
 struct RobotSurface {
   std::string name;
-  Index frame = 0;  // kinematics frame
+  Index frame = 0;  ///< kinematics frame
   std::vector<Vector2> polygon;
-  Vector2 centre = Vector2::Zero();  // the contact's reference point (polygon centroid)
+  Vector2 centre = Vector2::Zero();  ///< the contact's reference point (polygon centroid)
 };
 
-// A carried object: `axis` (unit, in `frame`) is the object's axis n(q) (eq. 10).
+/// A carried object: `axis` (unit, in `frame`) is the object's axis n(q) (eq. 10).
 struct Tool {
   std::string name;
   Index frame = 0;
@@ -42,24 +43,24 @@ struct Robot {
   kinematics::Model model;
   std::vector<RobotSurface> surfaces;
   std::vector<Tool> tools;
-  // Named postures as full configurations (root at the origin, upright, at the
-  // sidecar's root_height when given).
+  /// Named postures as full configurations (root at the origin, upright, at the
+  /// sidecar's root_height when given).
   std::map<std::string, Eigen::VectorXd> postures;
-  // For surfaces i and j, entry i * surfaces.size() + j: the angles their normals can
-  // make over the joint limits (kinematics::directionAngleRange). Filled by
-  // loadRobot (computeNormalAngles); of any other size than surfaces² (left empty),
-  // nothing is known.
+  /// For surfaces i and j, entry i * surfaces.size() + j: the angles their normals can
+  /// make over the joint limits (kinematics::directionAngleRange). Filled by
+  /// loadRobot (computeNormalAngles); of any other size than surfaces² (left empty),
+  /// nothing is known.
   std::vector<kinematics::AngleRange> normalAngles;
 
-  int surfaceIndex(const std::string& name) const;  // -1 when absent
-  int toolIndex(const std::string& name) const;     // -1 when absent
+  int surfaceIndex(const std::string& name) const;  ///< -1 when absent
+  int toolIndex(const std::string& name) const;     ///< -1 when absent
 };
 
-// Fills robot.normalAngles for its surfaces.
+/// Fills robot.normalAngles for its surfaces.
 void computeNormalAngles(Robot& robot);
 
-// Reads the sidecar and the URDF it names. Throws std::runtime_error naming the
-// file, line, element and what was expected.
+/// Reads the sidecar and the URDF it names. Throws std::runtime_error naming the
+/// file, line, element and what was expected.
 Robot loadRobot(const std::string& sidecarPath);
 
 }  // namespace stance::planner

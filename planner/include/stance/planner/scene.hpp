@@ -1,6 +1,7 @@
 #pragma once
-// A robot in an environment: the collision model of both, and which collision
-// object carries each environment surface.
+/// @file
+/// A robot in an environment: the collision model of both, and which collision
+/// object carries each environment surface.
 #include <vector>
 
 #include "stance/collision/collision_model.hpp"
@@ -13,12 +14,12 @@ struct Scene {
   const Robot* robot = nullptr;
   Environment environment;
   collision::CollisionModel collision;
-  // environment object -> index among collision.environmentShapes()
+  /// environment object -> index among collision.environmentShapes()
   std::vector<int> objectShape;
 };
 
-// Builds the collision model from the robot's sidecar and the environment objects.
-// The robot must outlive the scene.
+/// Builds the collision model from the robot's sidecar and the environment objects.
+/// The robot must outlive the scene.
 Scene makeScene(const Robot& robot, Environment environment);
 
 }  // namespace stance::planner

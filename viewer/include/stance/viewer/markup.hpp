@@ -1,10 +1,11 @@
 #pragma once
-// Text made safe inside HTML or XML, in element text and in quoted attributes.
+/// @file
+/// Text made safe inside HTML or XML, in element text and in quoted attributes.
 #include <string>
 
 namespace stance::viewer {
 
-// Replaces & < > " by their character references.
+/// Replaces & < > " by their character references.
 std::string escapeMarkup(const std::string& text);
 
 }  // namespace stance::viewer

@@ -1,6 +1,7 @@
 #pragma once
-// A plan file (docs/plan-schema.md) as the viewer reads it back: only what the
-// viewer and the figures draw, with every field checked on the way in.
+/// @file
+/// A plan file (docs/plan-schema.md) as the viewer reads it back: only what the
+/// viewer and the figures draw, with every field checked on the way in.
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,15 +18,15 @@ using kinematics::Vector3;
 struct PlanContact {
   std::string robotSurface;
   std::string environmentSurface;
-  bool fixed = true;  // false: the contact created at this node
+  bool fixed = true;  ///< false: the contact created at this node
 };
 
-// Static joint torques by joint name, in the file's order (empty: the plan has none).
+/// Static joint torques by joint name, in the file's order (empty: the plan has none).
 using JointTorques = std::vector<std::pair<std::string, double>>;
 
 struct PlanFileNode {
   int id = 0;
-  int parent = -1;  // the node before's id (-1: the root)
+  int parent = -1;  ///< the node before's id (-1: the root)
   double potential = 0.0;
   std::vector<PlanContact> contacts;
   Eigen::VectorXd q;
@@ -34,17 +35,17 @@ struct PlanFileNode {
 
 struct PlanFileObject {
   std::string name;
-  bool floor = false;  // the plane z = position.z, solid below; else a box
+  bool floor = false;  ///< the plane z = position.z, solid below; else a box
   Transform worldFromObject;
-  Vector3 size = Vector3::Zero();  // box full edge lengths
+  Vector3 size = Vector3::Zero();  ///< box full edge lengths
 };
 
 struct PlanFileSurface {
   std::string name;
-  std::string object;  // the environment object it lies on
+  std::string object;  ///< the environment object it lies on
   Transform worldFromSurface;
-  std::vector<Eigen::Vector2d> polygon;  // in the surface frame
-  double friction = 0.0;  // Coulomb coefficient
+  std::vector<Eigen::Vector2d> polygon;  ///< in the surface frame
+  double friction = 0.0;  ///< Coulomb coefficient
 };
 
 struct ExploredWaist {
@@ -52,21 +53,21 @@ struct ExploredWaist {
   bool kept = true;
 };
 
-// A contact held at a motion sample: loaded ones carry the robot; unloaded ones touch
-// (clearance 0) or hover that far off: straight off the node's placement (fixed), or
-// only above the surface, in any pose (not fixed).
+/// A contact held at a motion sample: loaded ones carry the robot; unloaded ones touch
+/// (clearance 0) or hover that far off: straight off the node's placement (fixed), or
+/// only above the surface, in any pose (not fixed).
 struct PlanHeldContact {
   std::string robotSurface;
   std::string environmentSurface;
   bool loaded = true;
-  double clearance = 0.0;  // m
+  double clearance = 0.0;  ///< m
   bool fixed = true;
 };
 
-// One sample of the plan's motion.
+/// One sample of the plan's motion.
 struct PlanMotionSample {
-  int transition = 0;  // index of its transition (between nodes transition and transition + 1)
-  double time = 0.0;   // s
+  int transition = 0;  ///< index of its transition (between nodes transition and transition + 1)
+  double time = 0.0;   ///< s
   Eigen::VectorXd q;
   std::vector<PlanHeldContact> contacts;
   JointTorques torques;
@@ -83,18 +84,18 @@ struct PlanFile {
   double seconds = 0.0;
   std::vector<PlanFileNode> nodes;
   std::vector<ExploredWaist> exploration;
-  // The motion, when the plan has one: its samples in time order (a transition's first
-  // sample, equal to the previous one's last, left out), and whether it is complete.
+  /// The motion, when the plan has one: its samples in time order (a transition's first
+  /// sample, equal to the previous one's last, left out), and whether it is complete.
   bool hasMotion = false;
   bool motionComplete = false;
   std::vector<PlanMotionSample> motion;
-  std::vector<bool> transitionOk;  // per transition: made (its samples reach the next node)
+  std::vector<bool> transitionOk;  ///< per transition: made (its samples reach the next node)
   std::vector<PlanFileObject> objects;
   std::vector<PlanFileSurface> surfaces;
 };
 
-// Reads PLAN.json. Throws std::runtime_error "<path>: <field>: expected ..." for a
-// missing file, malformed JSON (with line and column) or a missing or mistyped field.
+/// Reads PLAN.json. Throws std::runtime_error "<path>: <field>: expected ..." for a
+/// missing file, malformed JSON (with line and column) or a missing or mistyped field.
 PlanFile readPlanFile(const std::string& path);
 PlanFile parsePlanText(const std::string& text, const std::string& path);
 

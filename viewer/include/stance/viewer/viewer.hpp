@@ -1,27 +1,28 @@
 #pragma once
-// `stance view PLAN.json -o PLAN.html`: one self-contained HTML page (three.js and
-// the scene inlined) that plays the plan in 3D.
+/// @file
+/// `stance view PLAN.json -o PLAN.html`: one self-contained HTML page (three.js and
+/// the scene inlined) that plays the plan in 3D.
 #include <string>
 
 namespace stance::viewer {
 
 struct ViewOptions {
-  std::string robotsDirectory;  // holds <robot>/<robot>.stance.yaml
-  std::string title;            // empty: the scenario's name
+  std::string robotsDirectory;  ///< holds `<robot>/<robot>.stance.yaml`
+  std::string title;            ///< empty: the scenario's name
 };
 
-// Where the sidecar of robot `name` lives; throws naming the plan and the robot
-// when there is none.
+/// Where the sidecar of robot `name` lives; throws naming the plan and the robot
+/// when there is none.
 std::string robotSidecarPath(const std::string& robotsDirectory, const std::string& name,
                              const std::string& planPath);
 
-// The page for the plan file at planPath.
+/// The page for the plan file at planPath.
 std::string viewerPageForPlan(const std::string& planPath, const ViewOptions& options);
 
-// The HTML text around a scene JSON.
+/// The HTML text around a scene JSON.
 std::string viewerPage(const std::string& sceneJson, const std::string& title);
 
-// Writes PLAN.html whole or not at all; throws std::runtime_error naming the file.
+/// Writes PLAN.html whole or not at all; throws std::runtime_error naming the file.
 void writeViewer(const std::string& planPath, const std::string& htmlPath, const ViewOptions& options);
 
 }  // namespace stance::viewer

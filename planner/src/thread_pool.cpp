@@ -1,20 +1,17 @@
-#include "worker_pool.hpp"
+#include "stance/planner/thread_pool.hpp"
 
 #include <algorithm>
 
-namespace stance::planner::detail {
+#include "job_queue.hpp"
 
-int threadCount(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
-}
+namespace stance::planner {
 
-WorkerPool& WorkerPool::instance() {
-  static WorkerPool pool;
+ThreadPool& defaultThreadPool() {
+  static CachedThreadPool pool;
   return pool;
 }
 
-WorkerPool::~WorkerPool() {
+CachedThreadPool::~CachedThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
@@ -23,12 +20,12 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : threads_) t.join();
 }
 
-void WorkerPool::run(std::function<void()> task) {
+void CachedThreadPool::run(std::function<void()> task) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     tasks_.push_back(std::move(task));
-    // Every waiting task gets a thread of its own: a queue's workers run until it is
-    // destroyed, so a task must never wait for another to end.
+    // Every waiting task gets a thread of its own: a run's workers last until it
+    // ends, so a task must never wait for another to end.
     // A thread just started counts as idle: it will take a task as soon as it runs.
     if (static_cast<int>(tasks_.size()) > idle_ + starting_ + returning_) {
       ++starting_;
@@ -38,17 +35,17 @@ void WorkerPool::run(std::function<void()> task) {
   changed_.notify_one();
 }
 
-void WorkerPool::expectReturns(int n) {
+void CachedThreadPool::expectReturns(int n) {
   std::lock_guard<std::mutex> lock(mutex_);
   returning_ += n;
 }
 
-int WorkerPool::threadCount() const {
+int CachedThreadPool::threadCount() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return static_cast<int>(threads_.size());
 }
 
-void WorkerPool::loop() {
+void CachedThreadPool::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   --starting_;
   for (;;) {
@@ -67,4 +64,13 @@ void WorkerPool::loop() {
   }
 }
 
-}  // namespace stance::planner::detail
+namespace detail {
+
+int threadCount(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+}  // namespace detail
+
+}  // namespace stance::planner
