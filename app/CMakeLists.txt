@@ -1,11 +1,12 @@
 # The stance command (build/stance), on the libraries; nothing below it includes it.
-# view, figures and export come with the viewer (STANCE_BUILD_VIEWER), simulate with
+# view and figures come with the viewer (STANCE_BUILD_VIEWER), simulate with
 # the physics check (STANCE_BUILD_PHYSICS).
 find_package(CLI11 2.1 REQUIRED CONFIG)
-add_executable(stance main.cpp plan_command.cpp reproduce_command.cpp signal_stop.cpp data_directory.cpp)
+add_executable(stance main.cpp plan_command.cpp export_command.cpp reproduce_command.cpp signal_stop.cpp
+                      data_directory.cpp)
 target_link_libraries(stance PRIVATE stance::planner CLI11::CLI11)
 if(TARGET stance_viewer)
-  target_sources(stance PRIVATE view_commands.cpp export_command.cpp reproduce_figures.cpp)
+  target_sources(stance PRIVATE view_commands.cpp reproduce_figures.cpp)
   target_link_libraries(stance PRIVATE stance::viewer)
   target_compile_definitions(stance PRIVATE STANCE_WITH_VIEWER)
 endif()

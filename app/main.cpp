@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   int status = 0;
   stance::app::addPlanCommand(app, status);
-#ifdef STANCE_WITH_VIEWER
   stance::app::addExportCommand(app, status);
+#ifdef STANCE_WITH_VIEWER
   stance::app::addViewCommand(app, status);
   stance::app::addFiguresCommand(app, status);
 #endif

@@ -31,7 +31,7 @@ struct ReproduceFigures::State {
     }
     Scatter& scatter = scatters_[scenario.name];
     if (scatter.objects.empty()) scatter.objects = objectsOf(scenario);
-    std::vector<viewer::ExploredWaist> waists;
+    std::vector<planner::ExploredWaist> waists;
     for (const planner::ExploredNode& node : plan.exploration) waists.push_back({node.waist, node.kept});
     scatter.runs.push_back({std::string(bodyFields ? "with" : "without") + " body fields, " +
                                 (plan.statistics.success ? std::string("success") : std::string(toString(plan.statistics.stopReason))),
@@ -49,11 +49,11 @@ struct ReproduceFigures::State {
 
   struct Scatter {
     std::vector<viewer::ExplorationRun> runs;
-    std::vector<viewer::PlanFileObject> objects;
+    std::vector<planner::PlanFileObject> objects;
   };
 
-  static std::vector<viewer::PlanFileObject> objectsOf(const planner::Scenario& scenario) {
-    std::vector<viewer::PlanFileObject> objects;
+  static std::vector<planner::PlanFileObject> objectsOf(const planner::Scenario& scenario) {
+    std::vector<planner::PlanFileObject> objects;
     for (const planner::EnvironmentObject& o : scenario.scene.environment.objects()) {
       objects.push_back({o.name, o.kind == planner::ObjectKind::Floor, o.worldFromObject, o.size});
     }

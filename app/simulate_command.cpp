@@ -10,7 +10,7 @@
 #include "stance/physics/plan_reference.hpp"
 #include "stance/physics/plan_simulation.hpp"
 #include "stance/planner/atomic_file.hpp"
-#include "stance/viewer/plan_file.hpp"
+#include "stance/planner/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 
 namespace stance::app {
@@ -26,7 +26,7 @@ struct SimulateOptions {
 int simulate(SimulateOptions& o) {
   o.settings.motion = !o.noMotion;
   o.settings.nodes = !o.noNodes;
-  const viewer::PlanFile plan = viewer::readPlanFile(o.plan);
+  const planner::PlanFile plan = planner::readPlanFile(o.plan);
   const planner::Robot robot = planner::loadRobot(viewer::robotSidecarPath(o.robots, plan.robot, o.plan));
   const collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, robot.sidecarPath);
   const physics::PlanReference reference = physics::planReference(plan, robot);

@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "stance/viewer/figures.hpp"
-#include "stance/viewer/plan_file.hpp"
+#include "stance/planner/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 
 namespace stance::app {
@@ -41,10 +41,10 @@ int figures(const FiguresOptions& o) {
   std::cerr << "filmstrip written to " << stem << "-filmstrip.png\n";
 
   std::vector<viewer::ExplorationRun> runs;
-  std::vector<viewer::PlanFileObject> objects;
+  std::vector<planner::PlanFileObject> objects;
   std::string title;
   for (const std::string& path : o.plans) {
-    const viewer::PlanFile plan = viewer::readPlanFile(path);
+    const planner::PlanFile plan = planner::readPlanFile(path);
     if (plan.exploration.empty()) continue;
     if (runs.empty()) {
       objects = plan.objects;

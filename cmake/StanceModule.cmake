@@ -54,7 +54,10 @@ function(stance_add_module name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # include/stance/<module>/detail holds what other stance modules share but users
+  # do not see (the YAML reader): not installed.
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          PATTERN detail EXCLUDE)
 endfunction()
 
 # Writes and installs stanceConfig.cmake so that find_package(stance) works.

@@ -7,13 +7,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "stance/viewer/plan_file.hpp"
+#include "stance/planner/plan_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const stance::viewer::PlanFile plan = stance::viewer::parsePlanText(text, "fuzz.json");
-    for (const stance::viewer::PlanFileNode& node : plan.nodes) {
+    const stance::planner::PlanFile plan = stance::planner::parsePlanText(text, "fuzz.json");
+    for (const stance::planner::PlanFileNode& node : plan.nodes) {
       if (!node.q.allFinite() || !std::isfinite(node.potential)) __builtin_trap();
     }
   } catch (const std::runtime_error&) {

@@ -1,5 +1,6 @@
 // Python bindings (pybind11): robots and their kinematics, collision distances,
-// posture generation, planning with progress and cancellation, plans written as JSON.
+// posture generation, planning with progress and cancellation, plans written as JSON
+// and read back.
 // Arrays are numpy arrays in and out (float64); a bad argument raises ValueError or
 // RuntimeError with the library's message, never a crash. The GIL is released while
 // a search or a posture generation runs, and taken again only to call back.
@@ -19,6 +20,7 @@
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/plan.hpp"
+#include "stance/planner/plan_file.hpp"
 #include "stance/planner/posture_generator.hpp"
 #include "stance/planner/scenario.hpp"
 
@@ -249,6 +251,38 @@ PYBIND11_MODULE(_stance, m) {
       .def("__len__", [](const PyPlan& p) { return p.plan.nodes.size(); })
       .def("write", [](const PyPlan& p, const std::string& path) { planner::writePlanJson(p.plan, *p.scenario, path); },
            py::arg("path"), "Writes the plan as JSON (docs/plan-schema.md), whole or not at all.");
+
+  py::class_<planner::PlanFile>(m, "PlanFile", "A plan file read back (docs/plan-schema.md).")
+      .def_readonly("path", &planner::PlanFile::path)
+      .def_readonly("scenario", &planner::PlanFile::scenario)
+      .def_readonly("robot", &planner::PlanFile::robot)
+      .def_readonly("q_names", &planner::PlanFile::qNames, "the name of each entry of a configuration")
+      .def_property_readonly("configurations", [](const planner::PlanFile& p) {
+        std::vector<Vector> qs;
+        for (const planner::PlanFileNode& n : p.nodes) qs.push_back(n.q);
+        return qs;
+      }, "the witness posture of each node")
+      .def_property_readonly("contacts", [](const planner::PlanFile& p) {
+        std::vector<std::vector<std::pair<std::string, std::string>>> out;
+        for (const planner::PlanFileNode& n : p.nodes) {
+          out.emplace_back();
+          for (const planner::PlanContact& c : n.contacts) out.back().emplace_back(c.robotSurface, c.environmentSurface);
+        }
+        return out;
+      }, "each node's contacts, (robot surface, environment surface)")
+      .def_readonly("motion_complete", &planner::PlanFile::motionComplete)
+      .def_property_readonly("motion", [](const planner::PlanFile& p) {
+        std::vector<double> times;
+        std::vector<Vector> qs;
+        for (const planner::PlanMotionSample& s : p.motion) {
+          times.push_back(s.time);
+          qs.push_back(s.q);
+        }
+        return std::make_pair(times, qs);
+      }, "(times, configurations) of the motion's samples, each time once")
+      .def("__len__", [](const planner::PlanFile& p) { return p.nodes.size(); });
+  m.def("read_plan", &planner::readPlanFile, py::arg("path"),
+        "Reads a plan file; every field is checked, and an error names the file and the field.");
 
   m.def("plan",
         [](std::shared_ptr<Scenario> scenario, std::function<void(const planner::PlannerProgress&)> progress,

@@ -13,7 +13,8 @@ packages=(
   libsuitesparse-dev       # LDL / AMD / CHOLMOD for the KKT systems (sqp/)
   libccd-dev               # GJK / MPR / EPA support-function queries (collision/)
   liburdfdom-dev           # URDF parsing (kinematics/)
-  libyaml-cpp-dev          # scenario files (planner/)
+  libyaml-cpp-dev          # scenario and robot files (planner/, collision/)
+  nlohmann-json3-dev       # plan files, read and written (planner/)
   libcli11-dev             # the stance command's options (app/)
 )
 everything=1
@@ -29,8 +30,7 @@ if ((everything)); then
     # Peers measured side by side in bench/
     libmujoco-dev liborocos-kdl-dev libkdl-parser-dev
     libfcl-dev coinor-libipopt-dev libnlopt-dev
-    # The viewer (viewer/): JSON in C++, the browser test and filmstrips, Fig. 6 scatters
-    nlohmann-json3-dev
+    # The viewer (viewer/): the browser test and filmstrips, Fig. 6 scatters
     chromium fonts-dejavu-core   # headless Chromium renders the viewer page (tests, filmstrips)
     python3-matplotlib           # the exploration scatter, run with /usr/bin/python3
     # The Python bindings (python/), tested with pytest on Debian's interpreter

@@ -41,7 +41,6 @@ add_custom_command(OUTPUT ${assets}
 
 stance_add_module(viewer
   SOURCES
-    src/plan_file.cpp
     src/support_polygon.cpp
     src/view_scene.cpp
     src/view_scene_json.cpp

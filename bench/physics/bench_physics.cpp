@@ -16,7 +16,7 @@
 #include "stance/physics/plan_simulation.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
-#include "stance/viewer/plan_file.hpp"
+#include "stance/planner/plan_file.hpp"
 
 namespace {
 
@@ -35,7 +35,7 @@ struct Setup {
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("stance_bench_physics_" + std::to_string(::getpid()) + ".json")).string();
     planner::writePlanJson(plan, scenario, path);
-    const viewer::PlanFile file = viewer::readPlanFile(path);
+    const planner::PlanFile file = planner::readPlanFile(path);
     std::filesystem::remove(path);
     reference = physics::planReference(file, *scenario.robot);
     reference.nodes.resize(1);

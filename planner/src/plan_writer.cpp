@@ -1,10 +1,16 @@
-// Writes a plan as JSON (schema: docs/plan-schema.md). The whole document is built
+// Writes a plan as JSON (schema: docs/plan-schema.md) with nlohmann::json, the
+// library that reads it back (plan_reader.cpp). The whole document is built
 // in memory first, so a bad value (NaN, a wrong size) throws before any file is
 // touched; it then goes to a temporary file in the target directory, is flushed to
 // disk and renamed over the target, so readers see the old file or the new one.
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <functional>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "stance/kinematics/forward_kinematics.hpp"
 #include "stance/planner/atomic_file.hpp"
@@ -25,348 +31,351 @@ const char* toString(StopReason reason) {
 }
 namespace {
 
-// A JSON text built by appending; numbers in shortest round-trip form (%.17g).
-class Json {
+using Json = nlohmann::ordered_json;  // keys in the order written
+
+// The plan's values, checked on the way into the JSON document: a NaN or infinity in
+// a plan is a bug upstream, and the plan is refused naming the entry.
+class Checked {
  public:
-  explicit Json(std::string path) : path_(std::move(path)) {}
+  explicit Checked(std::string path) : path_(std::move(path)) {}
 
-  Json& raw(const char* text) {
-    out_ += text;
-    return *this;
+  double number(double value, const std::string& what) const {
+    if (!std::isfinite(value)) refuse(what + " is " + std::to_string(value));
+    return value;
   }
-  Json& key(const char* name) {
-    string(name);
-    out_ += ": ";
-    return *this;
-  }
-
-  Json& string(const std::string& text) {
-    out_ += '"';
-    for (const char ch : text) {
-      const auto c = static_cast<unsigned char>(ch);
-      switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\b': out_ += "\\b"; break;
-        case '\f': out_ += "\\f"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\r': out_ += "\\r"; break;
-        case '\t': out_ += "\\t"; break;
-        default:
-          if (c < 0x20) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-            out_ += escaped;
-          } else {
-            out_ += ch;  // UTF-8 bytes pass through unchanged
-          }
-      }
-    }
-    out_ += '"';
-    return *this;
-  }
-
-  // A NaN or infinity in a plan is a bug upstream: refuse to write the plan.
-  Json& number(double value, const std::string& what) {
-    if (!std::isfinite(value)) {
-      throw std::runtime_error(path_ + ": refusing to write the plan: " + what + " is " + std::to_string(value));
-    }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", value);
-    out_ += text;
-    return *this;
-  }
-  Json& integer(long long value) {
-    out_ += std::to_string(value);
-    return *this;
-  }
-  Json& boolean(bool value) {
-    out_ += value ? "true" : "false";
-    return *this;
-  }
-
   template <class Vector>
-  Json& numbers(const Vector& v, const std::string& what) {
-    out_ += '[';
+  Json numbers(const Vector& v, const std::string& what) const {
+    Json out = Json::array();
     for (Eigen::Index i = 0; i < v.size(); ++i) {
-      if (i > 0) out_ += ", ";
-      number(v[i], what + "[" + std::to_string(i) + "]");
+      if (!std::isfinite(v[i])) refuse(what + "[" + std::to_string(i) + "] is " + std::to_string(v[i]));
+      out.push_back(v[i]);
     }
-    out_ += ']';
-    return *this;
+    return out;
   }
-  Json& quaternion(const Matrix3& rotation, const std::string& what) {
+  Json quaternion(const Matrix3& rotation, const std::string& what) const {
     return numbers(kinematics::Quaternion(rotation).normalized().coeffs(), what);  // x, y, z, w
   }
-
-  const std::string& text() const { return out_; }
+  [[noreturn]] void refuse(const std::string& why) const {
+    throw std::runtime_error(path_ + ": refusing to write the plan: " + why);
+  }
+  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
-  std::string out_;
 };
+
+// The document's text: nlohmann's encoding (escapes, shortest round-trip numbers)
+// laid out for people and diffs as one entry per line down to `depth` levels below
+// the value given (a node, its contacts, then each contact on a line of its own; a
+// transition, its samples, then each sample on one line), except for values that hold
+// no list or object (a posture, a position, the statistics), always on one line.
+void layOut(const Json& j, int indent, std::string& out, int depth = 2) {
+  const bool flat =
+      !j.is_structured() || std::none_of(j.begin(), j.end(), [](const Json& e) { return e.is_structured(); });
+  if (flat || depth <= 0) {
+    out += j.dump();
+    return;
+  }
+  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
+  out += j.is_object() ? '{' : '[';
+  bool first = true;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    out += first ? "\n" : ",\n";
+    first = false;
+    out += inner;
+    if (j.is_object()) {
+      out += Json(it.key()).dump();
+      out += ": ";
+    }
+    layOut(*it, indent + 2, out, depth - 1);
+  }
+  out += '\n';
+  out.append(static_cast<std::size_t>(indent), ' ');
+  out += j.is_object() ? '}' : ']';
+}
+
+// A list laid out as layOut would, its entries made one at a time (a plan's motion
+// as one document would hold every sample at once).
+void layOutList(std::size_t count, const std::function<Json(std::size_t)>& entry, int indent, std::string& out) {
+  if (count == 0) {
+    out += "[]";
+    return;
+  }
+  const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
+  out += '[';
+  for (std::size_t i = 0; i < count; ++i) {
+    out += i == 0 ? "\n" : ",\n";
+    out += inner;
+    layOut(entry(i), indent + 2, out);
+  }
+  out += '\n';
+  out.append(static_cast<std::size_t>(indent), ' ');
+  out += ']';
+}
+
+// `"key": ` on a line of its own within an object at `indent`.
+void key(const char* name, bool first, int indent, std::string& out) {
+  out += first ? "\n" : ",\n";
+  out.append(static_cast<std::size_t>(indent + 2), ' ');
+  out += Json(name).dump();
+  out += ": ";
+}
 
 std::string contactName(const std::string& node, std::size_t contact) {
   return node + ".contacts[" + std::to_string(contact) + "]";
 }
 
-void writeStatistics(Json& json, const PlanStatistics& s) {
-  json.raw("{\n    ").key("success").boolean(s.success);
-  json.raw(",\n    ").key("stop_reason").string(toString(s.stopReason));
-  json.raw(",\n    ").key("nodes_generated").integer(s.nodesGenerated);
-  json.raw(",\n    ").key("posture_generations").integer(s.postureGenerations);
-  json.raw(",\n    ").key("posture_successes").integer(s.postureSuccesses);
-  json.raw(",\n    ").key("transitions_refused").integer(s.transitionsRefused);
-  json.raw(",\n    ").key("motion_steps").integer(s.motionSteps);
-  json.raw(",\n    ").key("witnesses_repaired").integer(s.witnessesRepaired);
-  json.raw(",\n    ").key("motion_refused").integer(s.motionRefused);
-  json.raw(",\n    ").key("discarded_too_close").integer(s.discardedTooClose);
-  json.raw(",\n    ").key("duplicates_skipped").integer(s.duplicatesSkipped);
-  json.raw(",\n    ").key("speculation_hits").integer(s.speculationHits);
-  json.raw(",\n    ").key("speculative_generations").integer(s.speculativeGenerations);
-  json.raw(",\n    ").key("worker_seconds").number(s.workerSeconds, "statistics.worker_seconds");
-  json.raw(",\n    ").key("tree_size").integer(s.treeSize);
-  json.raw(",\n    ").key("best_potential").number(s.bestPotential, "statistics.best_potential");
-  json.raw(",\n    ").key("seconds").number(s.seconds, "statistics.seconds");
-  json.raw(",\n    ").key("threads").integer(s.threads);
-  json.raw(",\n    ").key("seed").integer(s.seed);
-  json.raw(",\n    ").key("body_fields").boolean(s.bodyFields);
-  json.raw("\n  }");
+Json statistics(const PlanStatistics& s, const Checked& check) {
+  Json out;
+  out["success"] = s.success;
+  out["stop_reason"] = toString(s.stopReason);
+  out["nodes_generated"] = s.nodesGenerated;
+  out["posture_generations"] = s.postureGenerations;
+  out["posture_successes"] = s.postureSuccesses;
+  out["transitions_refused"] = s.transitionsRefused;
+  out["motion_steps"] = s.motionSteps;
+  out["witnesses_repaired"] = s.witnessesRepaired;
+  out["motion_refused"] = s.motionRefused;
+  out["discarded_too_close"] = s.discardedTooClose;
+  out["duplicates_skipped"] = s.duplicatesSkipped;
+  out["speculation_hits"] = s.speculationHits;
+  out["speculative_generations"] = s.speculativeGenerations;
+  out["worker_seconds"] = check.number(s.workerSeconds, "statistics.worker_seconds");
+  out["tree_size"] = s.treeSize;
+  out["best_potential"] = check.number(s.bestPotential, "statistics.best_potential");
+  out["seconds"] = check.number(s.seconds, "statistics.seconds");
+  out["threads"] = s.threads;
+  out["seed"] = s.seed;
+  out["body_fields"] = s.bodyFields;
+  return out;
 }
 
-// The static joint torques by joint name, as `"torques": {...}` after `separator`;
-// nothing when there are none (a plan made without them).
-void writeTorques(Json& json, const Eigen::VectorXd& torques, const Robot& robot, const std::string& name,
-                  const std::string& path, const char* separator) {
+// The static joint torques by joint name into `out["torques"]`; nothing when there
+// are none (a plan made without them).
+void addTorques(Json& out, const Eigen::VectorXd& torques, const Robot& robot, const std::string& name,
+                const Checked& check) {
   const kinematics::Model& model = robot.model;
   if (torques.size() == 0) return;
   if (torques.size() != model.nv) {
-    throw std::runtime_error(path + ": refusing to write the plan: " + name + ".torques has " +
-                             std::to_string(torques.size()) + " entries, robot '" + robot.name +
-                             "' has nv = " + std::to_string(model.nv));
+    check.refuse(name + ".torques has " + std::to_string(torques.size()) + " entries, robot '" + robot.name +
+                 "' has nv = " + std::to_string(model.nv));
   }
-  json.raw(separator).key("torques").raw("{");
+  Json named = Json::object();
   for (Index b = 1; b < model.bodyCount(); ++b) {
-    json.raw(b == 1 ? "" : ", ").key(model.jointNames[b].c_str());
-    json.number(torques[model.vIndex[b]], name + ".torques." + model.jointNames[b]);
+    named[model.jointNames[b]] = check.number(torques[model.vIndex[b]], name + ".torques." + model.jointNames[b]);
   }
-  json.raw("}");
+  out["torques"] = std::move(named);
 }
 
-void writeNode(Json& json, const PlanNode& node, std::size_t index, const Scenario& scenario, kinematics::Data& data,
-               const std::string& path) {
+// The names of a contact's two surfaces; refused when it names none of the scenario's.
+void addSurfaceNames(Json& out, const Contact& contact, const Scenario& scenario, const std::string& what,
+                     const Checked& check) {
+  const Robot& robot = *scenario.robot;
+  const Environment& environment = scenario.scene.environment;
+  if (contact.robotSurface < 0 || contact.robotSurface >= static_cast<int>(robot.surfaces.size()) ||
+      contact.environmentSurface < 0 || contact.environmentSurface >= static_cast<int>(environment.surfaces().size())) {
+    check.refuse(what + " names no surface of the scenario");
+  }
+  out["robot_surface"] = robot.surfaces[static_cast<std::size_t>(contact.robotSurface)].name;
+  out["environment_surface"] = environment.surfaces()[static_cast<std::size_t>(contact.environmentSurface)].name;
+}
+
+void checkConfiguration(const Eigen::VectorXd& q, const Robot& robot, const std::string& what, const Checked& check) {
+  if (q.size() != robot.model.nq) {
+    check.refuse(what + ".q has " + std::to_string(q.size()) + " entries, robot '" + robot.name +
+                 "' has nq = " + std::to_string(robot.model.nq));
+  }
+}
+
+Json node(const PlanNode& node, std::size_t index, const Scenario& scenario, kinematics::Data& data,
+          const Checked& check) {
   const Robot& robot = *scenario.robot;
   const kinematics::Model& model = robot.model;
-  const Environment& environment = scenario.scene.environment;
   const std::string name = "nodes[" + std::to_string(index) + "]";
-  if (node.q.size() != model.nq) {
-    throw std::runtime_error(path + ": refusing to write the plan: " + name + ".q has " + std::to_string(node.q.size()) +
-                             " entries, robot '" + robot.name + "' has nq = " + std::to_string(model.nq));
-  }
+  checkConfiguration(node.q, robot, name, check);
   if (!node.vertexForces.empty() && node.vertexForces.size() != node.contacts.size()) {
-    throw std::runtime_error(path + ": refusing to write the plan: " + name + " has forces for " +
-                             std::to_string(node.vertexForces.size()) + " contacts but " +
-                             std::to_string(node.contacts.size()) + " contacts");
+    check.refuse(name + " has forces for " + std::to_string(node.vertexForces.size()) + " contacts but " +
+                 std::to_string(node.contacts.size()) + " contacts");
   }
-  json.raw("    {").key("id").integer(node.id);
-  json.raw(", ").key("parent").integer(node.parent);
-  json.raw(", ").key("potential").number(node.potential, name + ".potential");
-  json.raw(",\n     ").key("contacts").raw("[");
+  Json out;
+  out["id"] = node.id;
+  out["parent"] = node.parent;
+  out["potential"] = check.number(node.potential, name + ".potential");
+  Json contacts = Json::array();
   for (std::size_t c = 0; c < node.contacts.size(); ++c) {
     const Contact& contact = node.contacts[c];
     const std::string what = contactName(name, c);
-    if (contact.robotSurface < 0 || contact.robotSurface >= static_cast<int>(robot.surfaces.size()) ||
-        contact.environmentSurface < 0 ||
-        contact.environmentSurface >= static_cast<int>(environment.surfaces().size())) {
-      throw std::runtime_error(path + ": refusing to write the plan: " + what + " names no surface of the scenario");
-    }
-    json.raw(c == 0 ? "\n       {" : ",\n       {");
-    json.key("robot_surface").string(robot.surfaces[contact.robotSurface].name);
-    json.raw(", ").key("environment_surface").string(environment.surfaces()[contact.environmentSurface].name);
-    json.raw(", ").key("fixed").boolean(contact.fixed);
-    json.raw(", ").key("placement").raw("{");
-    json.key("position").numbers(contact.worldFromRobotSurface.translation, what + ".placement.position");
-    json.raw(", ").key("quaternion").quaternion(contact.worldFromRobotSurface.rotation, what + ".placement.quaternion");
-    json.raw("}}");
+    Json entry;
+    addSurfaceNames(entry, contact, scenario, what, check);
+    entry["fixed"] = contact.fixed;
+    entry["placement"] = {
+        {"position", check.numbers(contact.worldFromRobotSurface.translation, what + ".placement.position")},
+        {"quaternion", check.quaternion(contact.worldFromRobotSurface.rotation, what + ".placement.quaternion")}};
+    contacts.push_back(std::move(entry));
   }
-  json.raw("],\n     ").key("q").numbers(node.q, name + ".q");
-  json.raw(",\n     ").key("com").numbers(node.centerOfMass, name + ".com");
-
+  out["contacts"] = std::move(contacts);
+  out["q"] = check.numbers(node.q, name + ".q");
+  out["com"] = check.numbers(node.centerOfMass, name + ".com");
   kinematics::forwardKinematics(model, data, node.q);
-  json.raw(",\n     ").key("surfaces").raw("{");
-  for (std::size_t s = 0; s < robot.surfaces.size(); ++s) {
-    const RobotSurface& surface = robot.surfaces[s];
+  Json surfaces = Json::object();
+  for (const RobotSurface& surface : robot.surfaces) {
     const Transform world = kinematics::frameTransform(model, data, surface.frame);
     const std::string what = name + ".surfaces." + surface.name;
-    json.raw(s == 0 ? "\n       " : ",\n       ").key(surface.name.c_str()).raw("{");
-    json.key("position").numbers(world.act(Vector3(surface.centre.x(), surface.centre.y(), 0.0)), what + ".position");
-    json.raw(", ").key("normal").numbers(world.rotation.col(2), what + ".normal");
-    json.raw("}");
+    surfaces[surface.name] = {
+        {"position", check.numbers(world.act(Vector3(surface.centre.x(), surface.centre.y(), 0.0)), what + ".position")},
+        {"normal", check.numbers(world.rotation.col(2), what + ".normal")}};
   }
-  json.raw("},\n     ").key("forces").raw("[");
+  out["surfaces"] = std::move(surfaces);
+  Json forces = Json::array();
   for (std::size_t c = 0; c < node.vertexForces.size(); ++c) {
-    json.raw(c == 0 ? "[" : ", [");
+    Json perVertex = Json::array();
     for (std::size_t v = 0; v < node.vertexForces[c].size(); ++v) {
-      if (v > 0) json.raw(", ");
-      json.numbers(node.vertexForces[c][v], contactName(name, c) + ".forces[" + std::to_string(v) + "]");
+      perVertex.push_back(
+          check.numbers(node.vertexForces[c][v], contactName(name, c) + ".forces[" + std::to_string(v) + "]"));
     }
-    json.raw("]");
+    forces.push_back(std::move(perVertex));
   }
-  json.raw("]");
-  writeTorques(json, node.torques, robot, name, path, ",\n     ");
-  json.raw("}");
+  out["forces"] = std::move(forces);
+  addTorques(out, node.torques, robot, name, check);
+  return out;
 }
 
-// The motion between the nodes: per transition its samples (time, q, CoM, the contacts
-// held there).
-void writeMotion(Json& json, const Motion& motion, const Scenario& scenario, const std::string& path) {
+// One transition of the motion between the nodes: its samples (time, q, CoM, the
+// contacts held there).
+Json transition(const Transition& t, std::size_t i, const Scenario& scenario, const Checked& check) {
   const Robot& robot = *scenario.robot;
-  const Environment& environment = scenario.scene.environment;
-  json.raw("{\n    ").key("complete").boolean(motion.complete);
-  json.raw(", ").key("duration").number(motion.duration, "motion.duration");
-  json.raw(", ").key("seconds").number(motion.seconds, "motion.seconds");
-  json.raw(",\n    ").key("transitions").raw("[");
-  for (std::size_t i = 0; i < motion.transitions.size(); ++i) {
-    const Transition& t = motion.transitions[i];
-    const std::string name = "motion.transitions[" + std::to_string(i) + "]";
-    json.raw(i == 0 ? "\n     {" : ",\n     {");
-    json.key("from").integer(t.fromNode);
-    json.raw(", ").key("to").integer(t.toNode);
-    json.raw(", ").key("ok").boolean(t.ok);
-    if (!t.ok) json.raw(", ").key("failure").string(t.failure);
-    if (t.ok) {
-      json.raw(", ").key("proven_clearance").number(t.provenClearance, name + ".proven_clearance");
-      json.raw(", ").key("contact_drift").number(t.contactDrift, name + ".contact_drift");
-    }
-    json.raw(",\n      ").key("samples").raw("[");
-    for (std::size_t k = 0; k < t.samples.size(); ++k) {
-      const MotionSample& s = t.samples[k];
-      const std::string what = name + ".samples[" + std::to_string(k) + "]";
-      if (s.q.size() != robot.model.nq) {
-        throw std::runtime_error(path + ": refusing to write the plan: " + what + ".q has " + std::to_string(s.q.size()) +
-                                 " entries, robot '" + robot.name + "' has nq = " + std::to_string(robot.model.nq));
-      }
-      json.raw(k == 0 ? "\n       {" : ",\n       {");
-      json.key("t").number(s.time, what + ".t");
-      json.raw(", ").key("q").numbers(s.q, what + ".q");
-      json.raw(", ").key("com").numbers(s.centerOfMass, what + ".com");
-      json.raw(", ").key("contacts").raw("[");
-      for (std::size_t c = 0; c < s.contacts.size(); ++c) {
-        const Contact& contact = s.contacts[c];
-        if (contact.robotSurface < 0 || contact.robotSurface >= static_cast<int>(robot.surfaces.size()) ||
-            contact.environmentSurface < 0 ||
-            contact.environmentSurface >= static_cast<int>(environment.surfaces().size())) {
-          throw std::runtime_error(path + ": refusing to write the plan: " + what + " holds a contact on no surface");
-        }
-        json.raw(c == 0 ? "{" : ", {");
-        json.key("robot_surface").string(robot.surfaces[contact.robotSurface].name);
-        json.raw(", ").key("environment_surface").string(environment.surfaces()[contact.environmentSurface].name);
-        json.raw(", ").key("loaded").boolean(contact.loaded);
-        json.raw(", ").key("clearance").number(contact.clearance, what + ".contacts.clearance");
-        json.raw(", ").key("fixed").boolean(contact.fixed);
-        json.raw("}");
-      }
-      json.raw("]");
-      writeTorques(json, s.torques, robot, what, path, ", ");
-      json.raw("}");
-    }
-    json.raw("]}");
+  const std::string name = "motion.transitions[" + std::to_string(i) + "]";
+  Json out;
+  out["from"] = t.fromNode;
+  out["to"] = t.toNode;
+  out["ok"] = t.ok;
+  if (!t.ok) out["failure"] = t.failure;
+  if (t.ok) {
+    out["proven_clearance"] = check.number(t.provenClearance, name + ".proven_clearance");
+    out["contact_drift"] = check.number(t.contactDrift, name + ".contact_drift");
   }
-  json.raw("]\n  }");
+  Json samples = Json::array();
+  for (std::size_t k = 0; k < t.samples.size(); ++k) {
+    const MotionSample& s = t.samples[k];
+    const std::string what = name + ".samples[" + std::to_string(k) + "]";
+    checkConfiguration(s.q, robot, what, check);
+    Json sample;
+    sample["t"] = check.number(s.time, what + ".t");
+    sample["q"] = check.numbers(s.q, what + ".q");
+    sample["com"] = check.numbers(s.centerOfMass, what + ".com");
+    Json held = Json::array();
+    for (const Contact& contact : s.contacts) {
+      Json entry;
+      addSurfaceNames(entry, contact, scenario, what + " holds a contact that", check);
+      entry["loaded"] = contact.loaded;
+      entry["clearance"] = check.number(contact.clearance, what + ".contacts.clearance");
+      entry["fixed"] = contact.fixed;
+      held.push_back(std::move(entry));
+    }
+    sample["contacts"] = std::move(held);
+    addTorques(sample, s.torques, robot, what, check);
+    samples.push_back(std::move(sample));
+  }
+  out["samples"] = std::move(samples);
+  return out;
 }
 
-void writeEnvironment(Json& json, const Environment& environment) {
-  json.raw("{\n    ").key("objects").raw("[");
+Json environment(const Environment& environment, const Checked& check) {
+  Json objects = Json::array();
   for (std::size_t i = 0; i < environment.objects().size(); ++i) {
     const EnvironmentObject& object = environment.objects()[i];
     const std::string what = "environment.objects[" + std::to_string(i) + "]";
-    json.raw(i == 0 ? "\n      {" : ",\n      {");
-    json.key("name").string(object.name);
-    json.raw(", ").key("kind").string(object.kind == ObjectKind::Floor ? "floor" : "box");
-    json.raw(", ").key("position").numbers(object.worldFromObject.translation, what + ".position");
-    json.raw(", ").key("quaternion").quaternion(object.worldFromObject.rotation, what + ".quaternion");
-    json.raw(", ").key("size").numbers(object.size, what + ".size");
-    json.raw("}");
+    objects.push_back({{"name", object.name},
+                       {"kind", object.kind == ObjectKind::Floor ? "floor" : "box"},
+                       {"position", check.numbers(object.worldFromObject.translation, what + ".position")},
+                       {"quaternion", check.quaternion(object.worldFromObject.rotation, what + ".quaternion")},
+                       {"size", check.numbers(object.size, what + ".size")}});
   }
-  json.raw("],\n    ").key("surfaces").raw("[");
+  Json surfaces = Json::array();
   for (std::size_t i = 0; i < environment.surfaces().size(); ++i) {
     const EnvironmentSurface& surface = environment.surfaces()[i];
     const std::string what = "environment.surfaces[" + std::to_string(i) + "]";
-    json.raw(i == 0 ? "\n      {" : ",\n      {");
-    json.key("name").string(surface.name);
-    json.raw(", ").key("object").string(surface.object >= 0 ? environment.objects()[surface.object].name : "");
-    json.raw(", ").key("position").numbers(surface.worldFromSurface.translation, what + ".position");
-    json.raw(", ").key("quaternion").quaternion(surface.worldFromSurface.rotation, what + ".quaternion");
-    json.raw(", ").key("normal").numbers(surface.normal(), what + ".normal");
-    json.raw(", ").key("friction").number(surface.friction, what + ".friction");
-    json.raw(", ").key("polygon").raw("[");
+    Json polygon = Json::array();
     for (std::size_t v = 0; v < surface.polygon.size(); ++v) {
-      if (v > 0) json.raw(", ");
-      json.numbers(surface.polygon[v], what + ".polygon[" + std::to_string(v) + "]");
+      polygon.push_back(check.numbers(surface.polygon[v], what + ".polygon[" + std::to_string(v) + "]"));
     }
-    json.raw("]}");
+    surfaces.push_back(
+        {{"name", surface.name},
+         {"object", surface.object >= 0 ? environment.objects()[static_cast<std::size_t>(surface.object)].name : ""},
+         {"position", check.numbers(surface.worldFromSurface.translation, what + ".position")},
+         {"quaternion", check.quaternion(surface.worldFromSurface.rotation, what + ".quaternion")},
+         {"normal", check.numbers(surface.normal(), what + ".normal")},
+         {"friction", check.number(surface.friction, what + ".friction")},
+         {"polygon", std::move(polygon)}});
   }
-  json.raw("]\n  }");
+  return {{"objects", std::move(objects)}, {"surfaces", std::move(surfaces)}};
 }
 
 std::string planText(const Plan& plan, const Scenario& scenario, const std::string& path) {
-  if (!scenario.robot) throw std::runtime_error(path + ": refusing to write the plan: the scenario has no robot");
+  const Checked check(path);
+  if (!scenario.robot) check.refuse("the scenario has no robot");
   const Robot& robot = *scenario.robot;
   const kinematics::Model& model = robot.model;
-  Json json(path);
-  json.raw("{\n  ").key("format").string("stance-plan");
-  json.raw(",\n  ").key("version").integer(1);
-  json.raw(",\n  ").key("scenario").string(plan.scenario);
-  json.raw(",\n  ").key("robot").string(robot.name);
-  json.raw(",\n  ").key("root").string(model.hasFreeFlyer() ? "free_flyer" : "fixed");
+  Json header;  // the short members, in order
+  header["format"] = "stance-plan";
+  header["version"] = 1;
+  header["scenario"] = plan.scenario;
+  header["robot"] = robot.name;
+  header["root"] = model.hasFreeFlyer() ? "free_flyer" : "fixed";
   // One name per entry of q: the free-flyer's seven, then the joints in q order.
-  std::vector<std::string> qNames(model.nq);
+  std::vector<std::string> qNames(static_cast<std::size_t>(model.nq));
   if (model.hasFreeFlyer()) {
-    const char* root[] = {"root_x", "root_y", "root_z", "root_qx", "root_qy", "root_qz", "root_qw"};
-    for (int i = 0; i < 7; ++i) qNames[i] = root[i];
+    const char* names[] = {"root_x", "root_y", "root_z", "root_qx", "root_qy", "root_qz", "root_qw"};
+    for (std::size_t i = 0; i < 7; ++i) qNames[i] = names[i];
   }
-  for (Index body = 1; body < model.bodyCount(); ++body) qNames[model.qIndex[body]] = model.jointNames[body];
-  json.raw(",\n  ").key("q_names").raw("[");
-  for (std::size_t i = 0; i < qNames.size(); ++i) {
-    if (i > 0) json.raw(", ");
-    json.string(qNames[i]);
+  for (Index body = 1; body < model.bodyCount(); ++body) {
+    qNames[static_cast<std::size_t>(model.qIndex[body])] = model.jointNames[body];
   }
-  json.raw("],\n  ").key("held_tools").raw("[");
-  bool firstTool = true;
+  header["q_names"] = qNames;
+  Json tools = Json::array();
   for (const auto& task : scenario.tasks) {
-    if (const Tool* tool = task->heldTool()) {
-      if (!firstTool) json.raw(", ");
-      json.string(tool->name);
-      firstTool = false;
-    }
+    if (const Tool* tool = task->heldTool()) tools.push_back(tool->name);
   }
-  json.raw("],\n  ").key("statistics");
-  writeStatistics(json, plan.statistics);
-  json.raw(",\n  ").key("nodes").raw("[");
+  header["held_tools"] = std::move(tools);
+  header["statistics"] = statistics(plan.statistics, check);
+  std::string text = "{";
+  bool first = true;
+  for (auto it = header.begin(); it != header.end(); ++it, first = false) {
+    key(it.key().c_str(), first, 0, text);
+    layOut(*it, 2, text);
+  }
   kinematics::Data data(model);
-  for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
-    json.raw(i == 0 ? "\n" : ",\n");
-    writeNode(json, plan.nodes[i], i, scenario, data, path);
-  }
-  json.raw("]");
+  key("nodes", false, 0, text);
+  layOutList(plan.nodes.size(), [&](std::size_t i) { return node(plan.nodes[i], i, scenario, data, check); }, 2, text);
   if (!plan.exploration.empty()) {
-    json.raw(",\n  ").key("exploration").raw("[");
-    for (std::size_t i = 0; i < plan.exploration.size(); ++i) {
-      json.raw(i == 0 ? "\n    {" : ",\n    {");
-      json.key("waist").numbers(plan.exploration[i].waist, "exploration[" + std::to_string(i) + "].waist");
-      json.raw(", ").key("kept").boolean(plan.exploration[i].kept);
-      json.raw("}");
-    }
-    json.raw("]");
+    key("exploration", false, 0, text);
+    layOutList(
+        plan.exploration.size(),
+        [&](std::size_t i) -> Json {
+          return {{"waist", check.numbers(plan.exploration[i].waist, "exploration[" + std::to_string(i) + "].waist")},
+                  {"kept", plan.exploration[i].kept}};
+        },
+        2, text);
   }
   if (!plan.motion.transitions.empty()) {
-    json.raw(",\n  ").key("motion");
-    writeMotion(json, plan.motion, scenario, path);
+    const Motion& m = plan.motion;
+    key("motion", false, 0, text);
+    text += '{';
+    key("complete", true, 2, text);
+    text += Json(m.complete).dump();
+    key("duration", false, 2, text);
+    text += Json(check.number(m.duration, "motion.duration")).dump();
+    key("seconds", false, 2, text);
+    text += Json(check.number(m.seconds, "motion.seconds")).dump();
+    key("transitions", false, 2, text);
+    layOutList(m.transitions.size(), [&](std::size_t i) { return transition(m.transitions[i], i, scenario, check); },
+               4, text);
+    text += "\n  }";
   }
-  json.raw(",\n  ").key("environment");
-  writeEnvironment(json, scenario.scene.environment);
-  json.raw("\n}\n");
-  return json.text();
+  key("environment", false, 0, text);
+  layOut(environment(scenario.scene.environment, check), 2, text);
+  text += "\n}\n";
+  return text;
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
     plan = stance.plan(scenario, progress=lambda p: print(p.nodes_generated))
     if plan.success:
         plan.write("stairs.json")
+    again = stance.read_plan("stairs.json")
 """
-from ._stance import Plan, Progress, Robot, Scenario, StopSource, __version__, load_scenario, plan
+from ._stance import Plan, PlanFile, Progress, Robot, Scenario, StopSource, __version__, load_scenario, plan, read_plan
 
-__all__ = ["Plan", "Progress", "Robot", "Scenario", "StopSource", "load_scenario", "plan", "__version__"]
+__all__ = ["Plan", "PlanFile", "Progress", "Robot", "Scenario", "StopSource", "load_scenario", "plan", "read_plan",
+           "__version__"]

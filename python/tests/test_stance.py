@@ -114,7 +114,26 @@ def test_plan_with_progress_and_writing(tmp_path):
     assert len(times) == len(qs) > len(plan) and times == sorted(times)
     path = tmp_path / "stairs.json"
     plan.write(str(path))
-    assert path.read_text().startswith("{")
+    again = stance.read_plan(str(path))
+    assert again.scenario == "stairs" and again.robot == "hrp2c" and len(again) == len(plan)
+    assert len(again.q_names) == 37 and again.q_names[0] == "root_x"
+    assert again.contacts == plan.contacts
+    for read, planned in zip(again.configurations, plan.configurations):
+        assert np.array_equal(read, planned)  # shortest round-trip numbers: the same bits
+    read_times, read_qs = again.motion
+    assert again.motion_complete and read_times == sorted(set(times)) and len(read_qs) == len(read_times)
+
+
+def test_reading_a_bad_plan_names_the_file_and_the_field(tmp_path):
+    with pytest.raises(RuntimeError, match="nowhere.json"):
+        stance.read_plan(str(tmp_path / "nowhere.json"))
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"format": "stance-plan", "version": 1, "nodes": [}')
+    with pytest.raises(RuntimeError, match="bad.json.*line 1"):
+        stance.read_plan(str(bad))
+    bad.write_text('{"format": "stance-plan", "version": 2}')
+    with pytest.raises(RuntimeError, match="bad.json: version: expected 1, got 2"):
+        stance.read_plan(str(bad))
 
 
 def test_a_callback_that_raises_ends_the_search_with_its_exception():

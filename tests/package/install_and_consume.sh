@@ -8,6 +8,9 @@ build_dir=$1 source_dir=$2
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build_dir" --prefix "$scratch/prefix" > /dev/null
+# What the modules share but users do not see stays out of the install.
+[[ -e $scratch/prefix/include/stance/planner/contact_planner.hpp ]]
+[[ ! -e $scratch/prefix/include/stance/collision/detail ]]
 for consumer in consumer planner_consumer; do
   cmake -S "$source_dir/tests/package/$consumer" -B "$scratch/$consumer" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
         -DCMAKE_BUILD_TYPE=Release > /dev/null

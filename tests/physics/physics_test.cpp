@@ -18,7 +18,7 @@
 #include "stance/physics/plan_simulation.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
-#include "stance/viewer/plan_file.hpp"
+#include "stance/planner/plan_file.hpp"
 
 namespace stance::physics {
 namespace {
@@ -31,7 +31,7 @@ struct PlannedDefault {
   planner::Scenario scenario = planner::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/default.yaml");
   const planner::Robot& robot = *scenario.robot;
   collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, robot.sidecarPath);
-  viewer::PlanFile file;
+  planner::PlanFile file;
   PlanReference reference;
 
   PlannedDefault() {
@@ -41,7 +41,7 @@ struct PlannedDefault {
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("stance_physics_test_" + std::to_string(::getpid()) + ".json")).string();
     planner::writePlanJson(plan, scenario, path);
-    file = viewer::readPlanFile(path);
+    file = planner::readPlanFile(path);
     std::filesystem::remove(path);
     reference = planReference(file, robot);
   }
@@ -195,7 +195,7 @@ TEST(PlanSimulation, OnIceThePushedFeetSlip) {
 
 TEST(PlanSimulation, APlanWithoutMotionIsRefusedNamingTheFileAndField) {
   const PlannedDefault& p = plannedDefault();
-  viewer::PlanFile file = p.file;
+  planner::PlanFile file = p.file;
   file.hasMotion = false;
   file.motion.clear();
   try {
@@ -208,7 +208,7 @@ TEST(PlanSimulation, APlanWithoutMotionIsRefusedNamingTheFileAndField) {
 
 TEST(PlanSimulation, AReferenceNamingAnUnknownSurfaceOrJointIsRefused) {
   const PlannedDefault& p = plannedDefault();
-  viewer::PlanFile file = p.file;
+  planner::PlanFile file = p.file;
   file.nodes[0].contacts[0].robotSurface = "tail";
   EXPECT_THROW(
       {

@@ -17,7 +17,7 @@ class Figures : public testing::ScratchDirectory {};
 
 TEST_F(Figures, ScatterIsAnSvgOfEveryRun) {
   const FigureTools tools = figureToolsFromEnvironment(STANCE_SOURCE_DIR);
-  const PlanFile plan = readPlanFile(testing::glassPlanPath());
+  const planner::PlanFile plan = planner::readPlanFile(testing::glassPlanPath());
   const std::string svg = (directory_ / "scatter.svg").string();
   writeExplorationScatter("glass", {{"first run", plan.exploration}, {"second run", plan.exploration}}, plan.objects,
                           svg, tools);

@@ -18,8 +18,8 @@ using testing::hrp2c;
 using testing::hrp2cCollision;
 using Json = nlohmann::json;
 
-const PlanFile& glassPlan() {
-  static const PlanFile plan = readPlanFile(glassPlanPath());
+const planner::PlanFile& glassPlan() {
+  static const planner::PlanFile plan = planner::readPlanFile(glassPlanPath());
   return plan;
 }
 
@@ -168,7 +168,7 @@ std::string sceneError(void (*edit)(Json&)) {
   Json text = Json::parse(glassPlanText());
   edit(text);
   try {
-    const PlanFile plan = parsePlanText(text.dump(), "edited.json");
+    const planner::PlanFile plan = planner::parsePlanText(text.dump(), "edited.json");
     buildViewScene(plan, hrp2c(), hrp2cCollision());
   } catch (const std::runtime_error& e) {
     return e.what();

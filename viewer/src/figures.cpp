@@ -51,7 +51,7 @@ void writeFilmstrip(const std::string& planPath, const std::string& pngPath, con
     throw std::invalid_argument(pngPath + ": filmstrip: every, columns and the tile size must be positive");
   }
   requireProgram(tools.chromium, pngPath, "STANCE_CHROMIUM", "chromium");
-  const int nodes = static_cast<int>(readPlanFile(planPath).nodes.size());
+  const int nodes = static_cast<int>(planner::readPlanFile(planPath).nodes.size());
   const int tiles = filmstripTiles(nodes, filmstrip.every);
   const int columns = std::min(filmstrip.columns, tiles);
   const int rows = (tiles + columns - 1) / columns;
@@ -76,16 +76,16 @@ void writeFilmstrip(const std::string& planPath, const std::string& pngPath, con
 }
 
 void writeExplorationScatter(const std::string& title, const std::vector<ExplorationRun>& runs,
-                             const std::vector<PlanFileObject>& objects, const std::string& outputPath,
+                             const std::vector<planner::PlanFileObject>& objects, const std::string& outputPath,
                              const FigureTools& tools) {
   requireProgram(tools.python, outputPath, "STANCE_PYTHON", "python3-matplotlib");
   nlohmann::json input{{"title", title}, {"runs", nlohmann::json::array()}, {"boxes", nlohmann::json::array()}};
   for (const ExplorationRun& run : runs) {
     nlohmann::json points = nlohmann::json::array();
-    for (const ExploredWaist& w : run.waists) points.push_back({w.waist.x(), w.waist.y(), w.waist.z(), w.kept});
+    for (const planner::ExploredWaist& w : run.waists) points.push_back({w.waist.x(), w.waist.y(), w.waist.z(), w.kept});
     input["runs"].push_back({{"label", run.label}, {"points", points}});
   }
-  for (const PlanFileObject& object : objects) {
+  for (const planner::PlanFileObject& object : objects) {
     if (object.floor) continue;
     // Axis-aligned extent of the box, enough for outlines in the two views.
     const Eigen::Vector3d half = object.worldFromObject.rotation.cwiseAbs() * (0.5 * object.size);

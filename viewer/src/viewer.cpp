@@ -66,7 +66,7 @@ std::string viewerPage(const std::string& sceneJson, const std::string& title) {
 }
 
 std::string viewerPageForPlan(const std::string& planPath, const ViewOptions& options) {
-  const PlanFile plan = readPlanFile(planPath);
+  const planner::PlanFile plan = planner::readPlanFile(planPath);
   const planner::Robot robot = planner::loadRobot(robotSidecarPath(options.robotsDirectory, plan.robot, planPath));
   const collision::CollisionModel collision = collision::loadCollisionModel(robot.model, robot.sidecarPath);
   const ViewScene scene = buildViewScene(plan, robot, collision);

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "stance/viewer/plan_file.hpp"
+#include "stance/planner/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 
 namespace stance::viewer {
@@ -36,13 +36,13 @@ void writeFilmstrip(const std::string& planPath, const std::string& pngPath, con
 /// One search for the scatter: its label and every generated node's waist.
 struct ExplorationRun {
   std::string label;
-  std::vector<ExploredWaist> waists;
+  std::vector<planner::ExploredWaist> waists;
 };
 
 /// Writes the scatter (top and side views, one row per run, the environment's boxes
 /// outlined) as SVG or PNG, by the output's extension.
 void writeExplorationScatter(const std::string& title, const std::vector<ExplorationRun>& runs,
-                             const std::vector<PlanFileObject>& objects, const std::string& outputPath,
+                             const std::vector<planner::PlanFileObject>& objects, const std::string& outputPath,
                              const FigureTools& tools);
 
 }  // namespace stance::viewer

@@ -1,6 +1,6 @@
-// Reads PLAN.json with nlohmann::json. Every access goes through Reader, so an
+// Reads PLAN.json with nlohmann::json, as plan_writer.cpp writes it. Every access goes through Reader, so an
 // error always names the file and the field's path (nodes[3].q[7]).
-#include "stance/viewer/plan_file.hpp"
+#include "stance/planner/plan_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace stance::viewer {
+namespace stance::planner {
 namespace {
 
 using Json = nlohmann::json;
@@ -294,4 +294,4 @@ PlanFile readPlanFile(const std::string& path) {
   return parsePlanText(text.str(), path);
 }
 
-}  // namespace stance::viewer
+}  // namespace stance::planner

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
-/// A plan file (docs/plan-schema.md) as the viewer reads it back: only what the
-/// viewer and the figures draw, with every field checked on the way in.
+/// A plan file (docs/plan-schema.md) read back, every field checked on the way in:
+/// what the viewer, the figures, `stance export` and `stance simulate` use, by name
+/// (surfaces, joints) as the file holds it. writePlanJson (plan.hpp) writes it; both
+/// ends use the same JSON library.
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,7 +12,7 @@
 
 #include "stance/kinematics/spatial.hpp"
 
-namespace stance::viewer {
+namespace stance::planner {
 
 using kinematics::Transform;
 using kinematics::Vector3;
@@ -99,4 +101,4 @@ struct PlanFile {
 PlanFile readPlanFile(const std::string& path);
 PlanFile parsePlanText(const std::string& text, const std::string& path);
 
-}  // namespace stance::viewer
+}  // namespace stance::planner
