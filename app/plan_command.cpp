@@ -23,7 +23,7 @@ struct PlanOptions {
   long long seed = -1;
   int maxNodes = -1;
   double maxSeconds = -1.0;
-  bool noBodyFields = false, quiet = false, recordExploration = false, noMotion = false;
+  bool noBodyFields = false, quiet = false, recordExploration = false, noMotion = false, partial = false;
 };
 
 void printProgress(const PlannerProgress& p) {
@@ -74,21 +74,32 @@ int plan(const PlanOptions& o) {
   if (o.noMotion && scenario.planner.transitions == TransitionCheck::Motion) {
     scenario.planner.transitions = TransitionCheck::KeyPostures;
   }
-  // Ctrl-C or SIGTERM: the search (or the motion) stops, nothing is written.
+  // Ctrl-C or SIGTERM: the search (or the motion) stops; nothing is written, or with
+  // --partial the path to the best node found.
   const SignalStop signalStop;
+  PlanControl control;
+  if (!o.quiet) control.progress = printProgress;
+  control.stop = signalStop.token();
+  control.partialOnStop = o.partial;
+  Plan result = planContacts(scenario, control);
+  printSummary(result);
+  // The plan of a search stopped short of the goal: written when asked and not empty.
+  auto stoppedShort = [&](const std::string& why, int status) {
+    const bool write = result.statistics.partial && !result.nodes.empty();
+    if (write) writePlanJson(result, scenario, o.output);
+    std::cerr << "stance: " << why << "; "
+              << (write ? "partial plan of " + std::to_string(result.nodes.size()) + " nodes written to "
+                        : std::string("nothing written to "))
+              << o.output << "\n";
+    return status;
+  };
   auto interrupted = [&] {
     const int number = signalStop.signal();
-    std::cerr << "stance: interrupted by " << (number == SIGINT ? "SIGINT" : "SIGTERM") << "; nothing written to "
-              << o.output << "\n";
-    return 128 + number;
+    return stoppedShort(std::string("interrupted by ") + (number == SIGINT ? "SIGINT" : "SIGTERM"), 128 + number);
   };
-  Plan result = planContacts(scenario, {o.quiet ? ProgressCallback{} : ProgressCallback(printProgress), signalStop.token()});
-  printSummary(result);
   if (result.statistics.stopReason == StopReason::Cancelled) return interrupted();
   if (!result.statistics.success) {
-    std::cerr << "stance: no plan found (" << toString(result.statistics.stopReason) << "); nothing written to "
-              << o.output << "\n";
-    return 1;
+    return stoppedShort(std::string("no plan found (") + toString(result.statistics.stopReason) + ")", 1);
   }
   if (!o.noMotion) {
     // check_transitions: motion made it in the search already.
@@ -129,7 +140,11 @@ void addPlanCommand(CLI::App& app, int& status) {
   c->add_flag("--no-motion", o->noMotion,
               "make and write no motion (a scenario that checks the motion in the search, the default, then "
               "checks its transition postures only)");
-  c->footer("Ctrl-C or SIGTERM stops the search; nothing is written, the exit status is 128 + the signal.");
+  c->add_flag("--partial", o->partial,
+              "when the search stops short of the goal (a limit, Ctrl-C, SIGTERM), write the path to the best "
+              "node found, marked partial (no motion); the exit status still says the goal was not reached");
+  c->footer("Ctrl-C or SIGTERM stops the search; nothing is written (or the partial plan, with --partial), the "
+            "exit status is 128 + the signal.");
   c->callback([o, &status] { status = plan(*o); });
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "byte_stream.hpp"
 #include "stance/collision/distance.hpp"
 
 namespace {
@@ -19,15 +20,7 @@ using stance::kinematics::Matrix3;
 using stance::kinematics::Transform;
 using stance::kinematics::Vector3;
 
-// Reads the input as a stream of bytes, 0 past its end.
-struct Bytes {
-  const std::uint8_t* data;
-  std::size_t size, at = 0;
-  std::uint8_t byte() { return at < size ? data[at++] : 0; }
-  double unit() { return (byte() * 256.0 + byte()) / 65535.0; }            // [0, 1]
-  double signedUnit() { return 2.0 * unit() - 1.0; }                      // [-1, 1]
-  double scale() { return std::pow(10.0, -9.0 + 15.0 * unit()); }          // 1e-9 .. 1e6
-};
+using Bytes = stance::fuzz::ByteStream;
 
 Shape shapeFrom(Bytes& in, std::vector<std::unique_ptr<ConvexHull>>& hulls) {
   const double size = in.scale();

@@ -225,6 +225,8 @@ PYBIND11_MODULE(_stance, m) {
   py::class_<PyPlan>(m, "Plan", "A contact plan and its motion.")
       .def_property_readonly("success", [](const PyPlan& p) { return p.plan.statistics.success; })
       .def_property_readonly("stop_reason", [](const PyPlan& p) { return std::string(toString(p.plan.statistics.stopReason)); })
+      .def_property_readonly("partial", [](const PyPlan& p) { return p.plan.statistics.partial; },
+                             "the nodes end short of the goal (plan(..., partial=True))")
       .def_property_readonly("nodes_generated", [](const PyPlan& p) { return p.plan.statistics.nodesGenerated; })
       .def_property_readonly("seconds", [](const PyPlan& p) { return p.plan.statistics.seconds; })
       .def_property_readonly("configurations", [](const PyPlan& p) {
@@ -270,6 +272,7 @@ PYBIND11_MODULE(_stance, m) {
         }
         return out;
       }, "each node's contacts, (robot surface, environment surface)")
+      .def_readonly("partial", &planner::PlanFile::partial)
       .def_readonly("motion_complete", &planner::PlanFile::motionComplete)
       .def_property_readonly("motion", [](const planner::PlanFile& p) {
         std::vector<double> times;
@@ -286,9 +289,10 @@ PYBIND11_MODULE(_stance, m) {
 
   m.def("plan",
         [](std::shared_ptr<Scenario> scenario, std::function<void(const planner::PlannerProgress&)> progress,
-           std::stop_source* stop) {
+           std::stop_source* stop, bool partial) {
           planner::PlanControl control;
           if (stop) control.stop = stop->get_token();
+          control.partialOnStop = partial;
           if (progress) {
             control.progress = [progress](const planner::PlannerProgress& p) {
               py::gil_scoped_acquire acquire;
@@ -302,7 +306,8 @@ PYBIND11_MODULE(_stance, m) {
           }
           return out;
         },
-        py::arg("scenario"), py::arg("progress") = nullptr, py::arg("stop") = nullptr,
+        py::arg("scenario"), py::arg("progress") = nullptr, py::arg("stop") = nullptr, py::arg("partial") = false,
         "Plans the scenario. `progress(p)` is called after every expansion; `stop.request_stop()` from any thread "
-        "ends the search within milliseconds (stop_reason 'cancelled').");
+        "ends the search within milliseconds (stop_reason 'cancelled'). With `partial`, a search that ends short "
+        "of the goal gives the path to its best node (plan.partial, no motion).");
 }

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Builds the readers' libFuzzer targets with clang (AddressSanitizer and
-# UndefinedBehaviorSanitizer on) and runs each for STANCE_FUZZ_SECONDS (default 20) on
-# the corpus kept in fuzz/corpus/<target>, new inputs going to a scratch copy. A crash,
-# a sanitizer report, a leak or a hang (STANCE_FUZZ_TIMEOUT s for one input, default
-# 10) fails, and the input that did it is left in build-fuzz/fuzz/ to become a
-# regression test.
+# Builds the libFuzzer targets (the readers, the distance queries, the QP and SQP
+# solvers) with clang (AddressSanitizer and UndefinedBehaviorSanitizer on) and runs
+# each for STANCE_FUZZ_SECONDS (default 20) on the corpus kept in
+# fuzz/corpus/<target>, new inputs going to a scratch copy. A crash, a sanitizer
+# report, a leak or a hang (STANCE_FUZZ_TIMEOUT s for one input, default 10) fails,
+# and the input that did it is left in build-fuzz/fuzz/ to become a regression test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -14,9 +14,10 @@ seconds=${STANCE_FUZZ_SECONDS:-20}
 # STANCE_FUZZ_SEED=0 draws one).
 seed=${STANCE_FUZZ_SEED:-1}
 CC=clang-15 CXX=clang++-15 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANCE_BUILD_FUZZERS=ON \
-  -DSTANCE_BUILD_TESTS=OFF -DSTANCE_BUILD_VIEWER=ON > /dev/null
-cmake --build build-fuzz -j"$jobs" --target fuzz_urdf fuzz_sidecar fuzz_scenario fuzz_plan_file fuzz_distance
-for target in urdf sidecar scenario plan_file distance; do
+  -DSTANCE_BUILD_TESTS=OFF -DSTANCE_BUILD_VIEWER=OFF > /dev/null
+targets=(urdf sidecar scenario plan_file distance qp sqp)
+cmake --build build-fuzz -j"$jobs" --target "${targets[@]/#/fuzz_}"
+for target in "${targets[@]}"; do
   corpus=$PWD/fuzz/corpus/${target%_file}
   scratch=$(mktemp -d)
   log=build-fuzz/fuzz/fuzz_$target.log

@@ -8,7 +8,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  g++ make cmake           # a compiler and the build (build-essential would add dpkg-dev and perl)
   libeigen3-dev            # fixed-size spatial algebra, dense linear algebra
   libsuitesparse-dev       # LDL / AMD / CHOLMOD for the KKT systems (sqp/)
   libccd-dev               # GJK / MPR / EPA support-function queries (collision/)
@@ -27,6 +27,7 @@ if ((everything)); then
   packages+=(
     libgtest-dev libgmock-dev
     libbenchmark-dev
+    pkg-config               # finds IPOPT for the benchmarks' peers
     # Peers measured side by side in bench/
     libmujoco-dev liborocos-kdl-dev libkdl-parser-dev
     libfcl-dev coinor-libipopt-dev libnlopt-dev

@@ -198,6 +198,8 @@ Plan planContacts(const Scenario& scenario, const PlanControl& control) {
     stats.stopReason = StopReason::GoalReached;
     detail::extractPlan(scenario, tree, goal, pathMotion.takeTransitionsAlong(tree.pathTo(goal)),
                         pathMotion.seconds(), plan);
+  } else if (control.partialOnStop) {
+    detail::extractPartialPlan(scenario, tree, plan);
   }
   return plan;
 }

@@ -24,10 +24,28 @@ PlanNode NodeExtraction::node(const SearchTree& tree, int id) {
   return out;
 }
 
+namespace {
+
+void extractPath(const Scenario& scenario, const SearchTree& tree, int last, Plan& plan) {
+  NodeExtraction nodes(scenario);
+  for (int id : tree.pathTo(last)) plan.nodes.push_back(nodes.node(tree, id));
+}
+
+}  // namespace
+
+void extractPartialPlan(const Scenario& scenario, const SearchTree& tree, Plan& plan) {
+  int best = -1;
+  for (int id = 0; id < tree.size(); ++id) {
+    if (!tree[id].dead && (best < 0 || tree[id].potential < tree[best].potential)) best = id;
+  }
+  if (best < 0) return;
+  extractPath(scenario, tree, best, plan);
+  plan.statistics.partial = true;
+}
+
 void extractPlan(const Scenario& scenario, const SearchTree& tree, int goal, std::vector<Transition> transitions,
                  double motionSeconds, Plan& plan) {
-  NodeExtraction nodes(scenario);
-  for (int id : tree.pathTo(goal)) plan.nodes.push_back(nodes.node(tree, id));
+  extractPath(scenario, tree, goal, plan);
   if (scenario.planner.transitions != TransitionCheck::Motion) return;
   plan.motion = motionOf(scenario, MotionSettings{}, std::move(transitions));
   plan.motion.seconds = motionSeconds;

@@ -25,5 +25,8 @@ class NodeExtraction {
 // checks the motion: `transitions`, one per step, and the seconds spent on them).
 void extractPlan(const Scenario& scenario, const SearchTree& tree, int goal, std::vector<Transition> transitions,
                  double motionSeconds, Plan& plan);
+// The nodes from the root to the node of lowest potential still in the search (the
+// first of equals), without a motion: the plan of a search stopped short of the goal.
+void extractPartialPlan(const Scenario& scenario, const SearchTree& tree, Plan& plan);
 
 }  // namespace stance::planner::detail

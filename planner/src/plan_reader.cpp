@@ -224,6 +224,9 @@ PlanFile parsePlanText(const std::string& text, const std::string& path) {
   }
   const Json& statistics = r.member(root, "", "statistics");
   plan.bodyFields = r.boolean(r.member(statistics, "statistics", "body_fields"), "statistics.body_fields");
+  if (const Json* partial = r.optional(statistics, "partial")) {  // absent in plans written before it existed
+    plan.partial = r.boolean(*partial, "statistics.partial");
+  }
   plan.nodesGenerated = r.integer(r.member(statistics, "statistics", "nodes_generated"), "statistics.nodes_generated");
   plan.seconds = r.number(r.member(statistics, "statistics", "seconds"), "statistics.seconds");
 

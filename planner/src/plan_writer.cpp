@@ -68,11 +68,13 @@ class Checked {
 // laid out for people and diffs as one entry per line down to `depth` levels below
 // the value given (a node, its contacts, then each contact on a line of its own; a
 // transition, its samples, then each sample on one line), except for values that hold
-// no list or object (a posture, a position, the statistics), always on one line.
+// no list or object (a posture, a position, the torques by joint), always on one line
+// unless they are a record of many fields at the top (the statistics).
 void layOut(const Json& j, int indent, std::string& out, int depth = 2) {
   const bool flat =
       !j.is_structured() || std::none_of(j.begin(), j.end(), [](const Json& e) { return e.is_structured(); });
-  if (flat || depth <= 0) {
+  const bool record = j.is_object() && j.size() > 4 && depth == 2;
+  if ((flat && !record) || depth <= 0) {
     out += j.dump();
     return;
   }
@@ -128,6 +130,7 @@ std::string contactName(const std::string& node, std::size_t contact) {
 Json statistics(const PlanStatistics& s, const Checked& check) {
   Json out;
   out["success"] = s.success;
+  out["partial"] = s.partial;
   out["stop_reason"] = toString(s.stopReason);
   out["nodes_generated"] = s.nodesGenerated;
   out["posture_generations"] = s.postureGenerations;

@@ -166,3 +166,16 @@ def test_invalid_settings_raise_value_error():
         stance.plan(s)
     with pytest.raises(TypeError):
         s.threads = "two"
+
+
+def test_a_search_stopped_short_gives_its_best_path_when_asked(tmp_path):
+    s = scenario("under_table")
+    s.max_nodes = 40
+    assert len(stance.plan(s)) == 0  # not asked: no plan
+    plan = stance.plan(s, partial=True)
+    assert not plan.success and plan.partial and plan.stop_reason == "node limit"
+    assert len(plan) >= 2 and len(plan.motion[0]) == 0
+    path = tmp_path / "partial.json"
+    plan.write(str(path))
+    again = stance.read_plan(str(path))
+    assert again.partial and len(again) == len(plan)

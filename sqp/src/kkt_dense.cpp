@@ -19,16 +19,23 @@ void DenseKkt::reserve(int variables, int equalities) {
 }
 
 bool DenseKkt::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
-                         const Eigen::Ref<const RowMatrix>& equalityRows, double regularization) {
+                         const Eigen::Ref<const RowMatrix>& equalityRows,
+                         const Eigen::Ref<const Vector>& regularization) {
   hessianFactor_.compute(hessian);
   if (hessianFactor_.info() != Eigen::Success) return false;
   const auto& lower = hessianFactor_.matrixL();
   if (!std::isfinite(hessianFactor_.matrixLLT().diagonal().sum())) return false;
+  // A squared pivot near round-off level (below 1e-10 of H's largest diagonal entry):
+  // H is singular, not definite (as SparseKkt::factorize).
+  if (n_ > 0 && hessianFactor_.matrixLLT().diagonal().cwiseAbs2().minCoeff() <=
+                    1e-10 * hessian.diagonal().cwiseAbs().maxCoeff()) {
+    return false;
+  }
   if (m_ == 0) return true;
   rowsOverL_ = equalityRows.transpose();
   lower.solveInPlace(rowsOverL_);
   schur_.noalias() = rowsOverL_.transpose() * rowsOverL_;
-  schur_.diagonal().array() += regularization;
+  schur_.diagonal() += regularization;
   schurFactor_.compute(schur_);
   return schurFactor_.info() == Eigen::Success;
 }

@@ -32,7 +32,7 @@ bool KktFactorization::prefersSparse(const Eigen::Ref<const Eigen::MatrixXd>& he
 
 bool KktFactorization::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
                                  const Eigen::Ref<const RowMatrix>& equalityRows,
-                                 double regularization) {
+                                 const Eigen::Ref<const Vector>& regularization) {
   if (backend_ == KktBackend::Automatic) {
     const Eigen::Index rows = hessian.rows() + equalityRows.rows();
     useSparse_ = !sparseTooDense_ && rows >= kSparseFromRows &&

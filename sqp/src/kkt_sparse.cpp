@@ -12,6 +12,7 @@
 // which on humanoid rows (all touching the free flyer) is small anyway.
 #include <stance/sqp/kkt.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 extern "C" {
@@ -93,26 +94,35 @@ void SparseKkt::analyse(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
 }
 
 bool SparseKkt::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
-                          const Eigen::Ref<const RowMatrix>& rows, double regularization) {
+                          const Eigen::Ref<const RowMatrix>& rows, const Eigen::Ref<const Vector>& regularization) {
   if (!analysed_ || !patternFits(hessian, rows)) analyse(hessian, rows);
   for (int j = 0; j < size_; ++j) {
     for (int p = ap_[j]; p < ap_[j + 1]; ++p) {
       const int i = ai_[p];
       ax_[p] = kktEntry(hessian, rows, n_, std::max(i, j), std::min(i, j));
     }
-    if (j >= n_) ax_[position_[static_cast<std::size_t>(j) * size_ + j]] = -regularization;
+    if (j >= n_) ax_[position_[static_cast<std::size_t>(j) * size_ + j]] = -regularization[j - n_];
   }
   const int done = ldl_numeric(size_, ap_.data(), ai_.data(), ax_.data(), lp_.data(),
                                parent_.data(), lnz_.data(), li_.data(), lx_.data(), d_.data(),
                                y_.data(), pattern_.data(), flag_.data(), perm_.data(),
                                permInverse_.data());
   if (done != size_) return false;
+  // Inertia (n, m): H positive definite. In a quasi-definite K every positive pivot is
+  // at least H's least eigenvalue (eliminating a row of the negative block only adds
+  // A' D^-1 A to the rest of H), so a positive pivot at round-off level means H is
+  // singular, not definite: below 1e-10 of H's largest diagonal entry it does not count
+  // (a factor of condition beyond 1e10; pivots do not track eigenvalues, and one of
+  // 1e-13 relative was seen on an H with an eigenvalue of -2e-15).
+  double hessianScale = 0.0;
+  for (int j = 0; j < n_; ++j) hessianScale = std::max(hessianScale, std::abs(hessian(j, j)));
+  const double smallest = 1e-10 * hessianScale;
   int positive = 0;
   for (int k = 0; k < size_; ++k) {
     if (!std::isfinite(d_[k])) return false;
-    positive += d_[k] > 0.0;
+    positive += d_[k] > smallest;
   }
-  return positive == n_;  // inertia (n, m); with x ordered first: H positive definite
+  return positive == n_;
 }
 
 void SparseKkt::solve(Eigen::Ref<Vector> top, Eigen::Ref<Vector> bottom) {

@@ -231,10 +231,16 @@ QpNullSpace::Outcome QpNullSpace::factorReducedHessian(const Eigen::Ref<const Ei
   }
   for (int c = 0; c < r; ++c)
     if (!reduced.col(c).tail(r - c).allFinite()) return Outcome::NumericalFailure;
-  const double scale = std::max(reduced.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+  // Relative to H's own scale too: a reduced Hessian made of round-off alone (H has no
+  // curvature left on the null space of A_E) is singular, however its entries compare.
+  const double scale = std::max({reduced.diagonal().cwiseAbs().maxCoeff(),
+                                 symmetricHessian_.diagonal().cwiseAbs().maxCoeff(), 1e-300});
   {
     // In place, blocked (Eigen's LLT on a Ref); a pivot below 1e-14 of the
-    // largest diagonal entry counts as singular, i.e. not positive definite.
+    // largest diagonal entry counts as singular, i.e. not positive definite. (Pivots
+    // do not track eigenvalues: a reduced Hessian with an eigenvalue of -4e-15 against
+    // 39 can pass with a last squared pivot of 7e-11; the solution's equalities are
+    // checked in QpSolver::finish.)
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factor(reduced);
     if (factor.info() != Eigen::Success) return Outcome::NonConvex;
     if (r > 0 && reduced.diagonal().minCoeff() <= std::sqrt(1e-14 * scale)) return Outcome::NonConvex;

@@ -66,6 +66,7 @@ void QpSolver::setup(int variables, int equalities, int inequalities, const QpSe
   scratchY_.setZero(me_);
   unconstrainedX_.setZero(n_);
   unconstrainedY_.setZero(me_);
+  regularization_.setZero(me_);
   result_ = QpResult{};
   result_.x.setZero(n_);
   result_.equalityMultipliers.setZero(me_);
@@ -260,7 +261,7 @@ int QpSolver::mostViolated() {
       threshold = (x_ - referenceX_).norm() - tolerance;
       candidates = 0;
       for (int i = 0; i < mi_; ++i)
-        candidates += (referenceLower_[i] < threshold) | (referenceUpper_[i] < threshold);
+        candidates += static_cast<int>(referenceLower_[i] < threshold) | static_cast<int>(referenceUpper_[i] < threshold);
     }
     if (4 * candidates > mi_) {
       rowActivity_.noalias() = problem_->inequalityRows * x_;
@@ -287,14 +288,19 @@ int QpSolver::mostViolated() {
   return violated;
 }
 
-// The range-space form's regularised equalities, checked where it takes a point for
-// their solution: a residual beyond round-off means they are inconsistent.
+// The range-space form's regularised equalities, checked row by row where it takes a
+// point for their solution: a residual beyond round-off of that row's own terms means
+// they are inconsistent.
 bool QpSolver::equalitiesHold(const QpProblem& problem, const Vector& x) {
   if (me_ == 0) return true;
-  const double bScale = 1.0 + problem.equalityValues.cwiseAbs().maxCoeff();
+  const double xScale = x.cwiseAbs().maxCoeff();
   scratchY_.noalias() = problem.equalityRows * x;
   scratchY_ -= problem.equalityValues;
-  return scratchY_.cwiseAbs().maxCoeff() <= 1e-6 * bScale;
+  for (int i = 0; i < me_; ++i) {
+    const double terms = std::abs(problem.equalityValues[i]) + problem.equalityRows.row(i).cwiseAbs().sum() * xScale;
+    if (!(std::abs(scratchY_[i]) <= 1e-6 * (1.0 + terms))) return false;
+  }
+  return true;
 }
 
 void QpSolver::finish(QpStatus status) {
@@ -345,6 +351,13 @@ void QpSolver::finish(QpStatus status) {
     }
   } else {
     r.equalityMultipliers = equalityWeights_;
+  }
+  // A solution whose objective or multipliers overflow (data near the largest double)
+  // is no solution to use.
+  if (r.status == QpStatus::Solved &&
+      (!std::isfinite(r.objective) || !r.equalityMultipliers.allFinite() || !r.inequalityMultipliers.allFinite() ||
+       !r.boundMultipliers.allFinite())) {
+    r.status = QpStatus::NumericalFailure;
   }
   if (r.status == QpStatus::Solved) {
     std::copy(active_.begin(), active_.begin() + activeSize_, previousActive_.begin());
@@ -415,11 +428,16 @@ void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpac
     maxActive_ = nullSpaceFactor_.reducedDimension();
   } else {
     maxActive_ = n_;
-    // d relative to the entries of A H^-1 A' (~ |a|^2 / |H|), the block it regularises.
+    // d_i relative to row i's entry of A H^-1 A' (~ |a_i|^2 / |H|): as if every row
+    // were scaled to unit norm. One d for all rows, relative to the largest, made the
+    // equalities of much shorter rows soft: a row of norm 3 beside rows of 1e6 was
+    // held only to 0.2.
     const double hessianScale = std::max(problem.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
-    const double rowScale = me_ > 0 ? problem.equalityRows.rowwise().squaredNorm().maxCoeff() : 1.0;
-    const double regularization = settings_.kktRegularization * std::max(rowScale / hessianScale, 1e-200);
-    if (!kkt_.factorize(problem.hessian, problem.equalityRows, regularization)) {
+    for (int i = 0; i < me_; ++i) {
+      regularization_[i] =
+          settings_.kktRegularization * std::max(problem.equalityRows.row(i).squaredNorm() / hessianScale, 1e-200);
+    }
+    if (!kkt_.factorize(problem.hessian, problem.equalityRows, regularization_)) {
       finish(problem.hessian.allFinite() && problem.equalityRows.allFinite() ? QpStatus::NonConvex
                                                                               : QpStatus::NumericalFailure);
       return;
@@ -455,7 +473,12 @@ void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpac
       // The range-space form holds the equalities through a regularised KKT matrix: when
       // they and the active set are inconsistent it returns their least-squares
       // compromise instead of failing a step. That is no solution: the QP is infeasible.
-      finish(nullSpace_ || equalitiesHold(problem, x_) ? QpStatus::Solved : QpStatus::Infeasible);
+      // The null-space form holds them by construction, unless a nearly singular
+      // reduced Hessian magnified round-off past them: no solution either.
+      if (equalitiesHold(problem, x_))
+        finish(QpStatus::Solved);
+      else
+        finish(nullSpace_ ? QpStatus::NumericalFailure : QpStatus::Infeasible);
       return;
     }
 

@@ -204,7 +204,8 @@ const QpResult* Solver::solveRelaxed(const Evaluation& e, double& relaxation) {
   relaxedGradient_.head(n) = e.objectiveGradient;
   relaxedGradient_[n] = -rho;
   relaxedEqualityRows_.leftCols(n) = e.equalityJacobian;
-  relaxedEqualityRows_.col(n) = e.equalities;
+  // (Not on an empty matrix: a column of no rows is an offset from a null pointer.)
+  if (dims_.equalities > 0) relaxedEqualityRows_.col(n) = e.equalities;
   relaxedEqualityValues_.setZero();
   relaxedInequalityRows_.leftCols(n) = e.inequalityJacobian;
   for (int i = 0; i < dims_.inequalities; ++i) {

@@ -328,6 +328,36 @@ TEST(ContactPlanner, HonoursTheNodeLimit) {
   EXPECT_TRUE(plan.nodes.empty());
 }
 
+// Asked for it, a search stopped short of the goal gives the path to its best node:
+// every node holds its contacts, each step changes one contact, the last node has the
+// lowest potential reached, and a plan file says it is partial.
+TEST(ContactPlanner, AStoppedSearchGivesThePathToItsBestNodeWhenAsked) {
+  Scenario s = scenario("under_table");
+  s.planner.maxNodes = 60;
+  PlanControl control;
+  control.partialOnStop = true;
+  const Plan plan = planContacts(s, control);
+  EXPECT_FALSE(plan.statistics.success);
+  EXPECT_TRUE(plan.statistics.partial);
+  EXPECT_EQ(plan.statistics.stopReason, StopReason::NodeLimit);
+  ASSERT_GE(plan.nodes.size(), 2u);
+  EXPECT_TRUE(plan.motion.transitions.empty());
+  EXPECT_EQ(plan.nodes.back().potential, plan.statistics.bestPotential);
+  EXPECT_EQ(plan.nodes.front().parent, -1);
+  for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
+    const PlanNode& node = plan.nodes[i];
+    PostureCheckInput input{&s.scene, &s.posture, node.contacts, node.vertexForces, s.tasks, node.q};
+    EXPECT_LE(checkPosture(input).maximum(), 1e-6) << "node " << i;
+    if (i == 0) continue;
+    EXPECT_EQ(node.parent, plan.nodes[i - 1].id);
+    const ContactSet& before = plan.nodes[i - 1].contacts;
+    EXPECT_EQ(static_cast<int>(before.size() + node.contacts.size()) - 2 * sharedContacts(before, node.contacts), 1)
+        << "node " << i;
+  }
+  // Not asked: no nodes.
+  EXPECT_TRUE(planContacts(s).nodes.empty());
+}
+
 TEST(ContactPlanner, HonoursTheTimeLimit) {
   Scenario s = scenario("walk_flat");
   s.planner.maxSeconds = 1e-9;

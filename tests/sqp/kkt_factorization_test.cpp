@@ -31,7 +31,7 @@ TEST(KktFactorization, DenseAndSparseAgreeWithDirectSolve) {
     for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
       KktFactorization kkt;
       kkt.reserve(36, 30, backend);
-      ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, regularization));
+      ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, Vector::Constant(qp.equalityRows.rows(), regularization)));
       Vector top = rhs.head(36), bottom = rhs.tail(30);
       kkt.solve(top, bottom);
       EXPECT_LT((top - reference.head(36)).cwiseAbs().maxCoeff(), 1e-9);
@@ -44,19 +44,19 @@ TEST(KktFactorization, SparseReusesSymbolicAnalysis) {
   OwnedQp qp = makeHumanoidLikeQp(36, 30, 0, 4);
   SparseKkt kkt;
   kkt.reserve(36, 30);
-  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, 1e-12));
+  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, Vector::Constant(qp.equalityRows.rows(), 1e-12)));
   EXPECT_EQ(kkt.symbolicAnalyses(), 1);
   // New values, same pattern; and a pattern that shrinks: no new analysis.
   qp.hessian *= 2.0;
   qp.equalityRows *= 0.5;
-  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, 1e-12));
+  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, Vector::Constant(qp.equalityRows.rows(), 1e-12)));
   qp.equalityRows(0, 0) = 0.0;
-  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, 1e-12));
+  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, Vector::Constant(qp.equalityRows.rows(), 1e-12)));
   EXPECT_EQ(kkt.symbolicAnalyses(), 1);
   // A new nonzero outside the pattern forces one.
   qp.equalityRows(0, 35) = 1.0;
   qp.equalityRows(0, 6) = 0.0;
-  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, 1e-12));
+  ASSERT_TRUE(kkt.factorize(qp.hessian, qp.equalityRows, Vector::Constant(qp.equalityRows.rows(), 1e-12)));
   EXPECT_EQ(kkt.symbolicAnalyses(), 2);
   // Humanoid structure: the factor stays far from dense (66*67/2 = 2211).
   EXPECT_LT(kkt.factorNonzeros(), 1500);
@@ -68,7 +68,7 @@ TEST(KktFactorization, RejectsIndefiniteHessian) {
   for (KktBackend backend : {KktBackend::Dense, KktBackend::Sparse}) {
     KktFactorization kkt;
     kkt.reserve(36, 30, backend);
-    EXPECT_FALSE(kkt.factorize(indefinite, qp.equalityRows, 1e-12));
+    EXPECT_FALSE(kkt.factorize(indefinite, qp.equalityRows, Vector::Constant(qp.equalityRows.rows(), 1e-12)));
   }
 }
 
@@ -82,13 +82,13 @@ TEST(KktFactorization, AutomaticRuleFollowsSizeAndFill) {
   KktFactorization small;
   const OwnedQp qp36 = makeHumanoidLikeQp(36, 30, 0, 1);
   small.reserve(36, 30, KktBackend::Automatic);
-  ASSERT_TRUE(small.factorize(qp36.hessian, qp36.equalityRows, 1e-12));
+  ASSERT_TRUE(small.factorize(qp36.hessian, qp36.equalityRows, Vector::Constant(qp36.equalityRows.rows(), 1e-12)));
   EXPECT_FALSE(small.usesSparse());  // 66 rows: dense
   // 240 rows of humanoid rows: the free flyer fills the factor, so dense again.
   const OwnedQp big = makeHumanoidLikeQp(130, 110, 0, 1);
   KktFactorization humanoid;
   humanoid.reserve(130, 110, KktBackend::Automatic);
-  ASSERT_TRUE(humanoid.factorize(big.hessian, big.equalityRows, 1e-12));
+  ASSERT_TRUE(humanoid.factorize(big.hessian, big.equalityRows, Vector::Constant(big.equalityRows.rows(), 1e-12)));
   EXPECT_FALSE(humanoid.usesSparse());
   // A diagonal H with local (banded) rows stays sparse.
   const int n = 150, m = 100;
@@ -97,7 +97,7 @@ TEST(KktFactorization, AutomaticRuleFollowsSizeAndFill) {
   for (int i = 0; i < m; ++i) rows(i, i) = 1.0, rows(i, i + 1) = -1.0;
   KktFactorization banded;
   banded.reserve(n, m, KktBackend::Automatic);
-  ASSERT_TRUE(banded.factorize(h, rows, 1e-12));
+  ASSERT_TRUE(banded.factorize(h, rows, Vector::Constant(rows.rows(), 1e-12)));
   EXPECT_TRUE(banded.usesSparse());
 }
 

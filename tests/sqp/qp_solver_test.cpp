@@ -515,5 +515,75 @@ TEST(QpSolver, NonConvexAndNonFiniteDataGiveAStatus) {
   EXPECT_EQ(solver.solve(qp.view()).status, QpStatus::Solved);
 }
 
+
+// Found by fuzz_qp (fuzz/corpus/qp/regression_*), each a regression test here too.
+
+OwnedQp unconstrained(int n) {
+  OwnedQp qp;
+  qp.hessian = Eigen::MatrixXd::Identity(n, n);
+  qp.gradient = Vector::Zero(n);
+  qp.equalityRows.resize(0, n);
+  qp.equalityValues.resize(0);
+  qp.inequalityRows.resize(0, n);
+  qp.inequalityLower.resize(0);
+  qp.inequalityUpper.resize(0);
+  qp.lowerBounds = Vector::Constant(n, -kInfinity);
+  qp.upperBounds = Vector::Constant(n, kInfinity);
+  return qp;
+}
+
+// The range-space form regularised every equality by one d relative to the longest
+// row: a row of norm 3 beside rows of 1e6 was held only to 0.2.
+TEST(QpSolver, AShortEqualityRowBesideLongOnesIsHeldOnBothKktPaths) {
+  OwnedQp qp = unconstrained(5);
+  Eigen::MatrixXd m(5, 5);
+  m << 2, 1, 0, 0, 1, 1, 3, 1, 0, 0, 0, 1, 4, 1, 0, 0, 0, 1, 5, 1, 1, 0, 0, 1, 6;
+  qp.hessian = m.transpose() * m;
+  qp.gradient << -3.25, -3.25, -1.15625, 3.65625, -3.15625;
+  qp.equalityRows.resize(3, 5);
+  qp.equalityRows << 0.9375, -2.15625, 0.75, 1.5, 0, -1e6, -1e6, 3.15625, -0.5625, -3.0625, 1e6, 1e6, 1e6, 1e6, 1e6;
+  qp.equalityValues.resize(3);
+  qp.equalityValues << -1.3125, 0, 1e6;
+  for (KktBackend backend : {KktBackend::Sparse, KktBackend::Dense}) {
+    QpSolver solver = solverFor(qp, backend);
+    const QpResult& r = solver.solve(qp.view());
+    ASSERT_EQ(r.status, QpStatus::Solved);
+    const Vector residual = qp.equalityRows * r.x - qp.equalityValues;
+    EXPECT_LT(std::abs(residual[0]), 1e-8);
+    EXPECT_LT(std::abs(residual[1]), 1e-8 * 1e6);
+    EXPECT_LT(std::abs(residual[2]), 1e-8 * 1e6);
+  }
+}
+
+// H = c 11' is positive semi-definite and has no curvature at all across rows that
+// span 1: the reduced Hessian is round-off, which the null-space form took for a
+// positive definite matrix (and "solved" with the equalities off by 12).
+TEST(QpSolver, AReducedHessianOfRoundOffIsNotConvex) {
+  OwnedQp qp = unconstrained(5);
+  qp.hessian = Eigen::MatrixXd::Constant(5, 5, 2.8125);
+  qp.gradient = Vector::Constant(5, 2.8125);
+  qp.equalityRows.resize(3, 5);
+  qp.equalityRows << 2.8125, 2.8125, 2.8125, 2.8125, 2.8125, 2.8125, 2.8125, 2.8125, 2.8125, 2.8125, 2.8125, 1.5625,
+      -1.1875, -1.78125, 0.71875;
+  qp.equalityValues.resize(3);
+  qp.equalityValues << 2.8125, 2.8125, -2.625;
+  QpSolver solver = solverFor(qp, KktBackend::Dense);
+  EXPECT_EQ(solver.solve(qp.view()).status, QpStatus::NonConvex);
+}
+
+// Right-hand sides near the largest double: x is finite, its objective overflows.
+TEST(QpSolver, AnObjectiveThatOverflowsIsANumericalFailure) {
+  OwnedQp qp = unconstrained(2);
+  qp.hessian << 2.84375, -0.96875, -0.96875, 1.0;
+  qp.equalityRows.resize(2, 2);
+  qp.equalityRows << -0.96875, 3.84375, -2.90625, -3.34375;
+  qp.equalityValues.resize(2);
+  qp.equalityValues << -1e300, -1.53125;
+  QpSolver solver = solverFor(qp, KktBackend::Dense);
+  const QpResult& r = solver.solve(qp.view());
+  EXPECT_EQ(r.status, QpStatus::NumericalFailure);
+  EXPECT_TRUE(r.x.allFinite());
+}
+
 }  // namespace
 }  // namespace stance::sqp

@@ -50,6 +50,11 @@ struct PlanControl {
   /// Where the search's workers (PlannerSettings::threads - 1 of them) come from;
   /// nullptr: the process's pool (thread_pool.hpp). The plan is the same whichever.
   ThreadPool* pool = nullptr;
+  // When the search ends without reaching the goal (a stop, a limit, the tree
+  // exhausted), the plan holds the path from the root to the best node found (the
+  // lowest potential): PlanStatistics::partial, success false, no motion. Its nodes
+  // and steps are as valid as a full plan's; they only end short of the goal.
+  bool partialOnStop = false;
 };
 
 /// Runs the search of a scenario. Throws std::invalid_argument naming the field when

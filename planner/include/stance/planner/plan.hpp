@@ -44,6 +44,9 @@ const char* toString(StopReason reason);
 
 struct PlanStatistics {
   bool success = false;
+  // The nodes end short of the goal: the path to the best node of a search that
+  // stopped (PlanControl::partialOnStop).
+  bool partial = false;
   StopReason stopReason = StopReason::NotRun;
   int nodesGenerated = 0;   ///< successful posture generations that became tree nodes
   int postureGenerations = 0;  ///< posture generator calls
@@ -114,7 +117,7 @@ struct Motion {
 
 struct Plan {
   std::string scenario;
-  std::vector<PlanNode> nodes;  ///< from the start to the goal
+  std::vector<PlanNode> nodes;  ///< from the start to the goal (or to the best node: PlanStatistics::partial)
   PlanStatistics statistics;
   std::vector<ExploredNode> exploration;  ///< when PlannerSettings::recordExploration
   Motion motion;  ///< no transitions: not computed

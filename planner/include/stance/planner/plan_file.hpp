@@ -82,6 +82,7 @@ struct PlanFile {
   std::vector<std::string> qNames;
   std::vector<std::string> heldTools;
   bool bodyFields = true;
+  bool partial = false;  ///< the nodes end short of the goal (PlanStatistics::partial)
   int nodesGenerated = 0;
   double seconds = 0.0;
   std::vector<PlanFileNode> nodes;

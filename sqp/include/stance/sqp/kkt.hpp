@@ -30,9 +30,10 @@ enum class KktBackend { Automatic, Dense, Sparse };
 class DenseKkt {
  public:
   void reserve(int variables, int equalities);
-  /// False when H is not positive definite (or not finite).
+  /// False when H is not positive definite (or not finite). `regularization` holds
+  /// d_i > 0 for each equality row: K = [H A'; A -diag(d)].
   bool factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
-                 const Eigen::Ref<const RowMatrix>& equalityRows, double regularization);
+                 const Eigen::Ref<const RowMatrix>& equalityRows, const Eigen::Ref<const Vector>& regularization);
   /// Solves K [top; bottom] = [top; bottom] in place.
   void solve(Eigen::Ref<Vector> top, Eigen::Ref<Vector> bottom);
 
@@ -41,7 +42,7 @@ class DenseKkt {
   Eigen::LLT<Eigen::MatrixXd> hessianFactor_;
   Eigen::LLT<Eigen::MatrixXd> schurFactor_;
   Eigen::MatrixXd rowsOverL_;  ///< W = L^-1 A'  (n x m)
-  Eigen::MatrixXd schur_;      ///< S = W'W + dI (m x m)
+  Eigen::MatrixXd schur_;      ///< S = W'W + diag(d) (m x m)
   Vector scratch_;
 };
 
@@ -51,7 +52,7 @@ class SparseKkt {
   void reserve(int variables, int equalities);
   /// False when K is numerically singular or H is not positive definite.
   bool factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
-                 const Eigen::Ref<const RowMatrix>& equalityRows, double regularization);
+                 const Eigen::Ref<const RowMatrix>& equalityRows, const Eigen::Ref<const Vector>& regularization);
   void solve(Eigen::Ref<Vector> top, Eigen::Ref<Vector> bottom);
 
   /// The next factorize() analyses its own pattern (the ordering, hence the rounding,
@@ -84,7 +85,7 @@ class KktFactorization {
  public:
   void reserve(int variables, int equalities, KktBackend backend);
   bool factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
-                 const Eigen::Ref<const RowMatrix>& equalityRows, double regularization);
+                 const Eigen::Ref<const RowMatrix>& equalityRows, const Eigen::Ref<const Vector>& regularization);
   void solve(Eigen::Ref<Vector> top, Eigen::Ref<Vector> bottom);
   bool usesSparse() const { return useSparse_; }
   /// Whether factorize() would take (or try) the sparse path for this data; the QP

@@ -166,6 +166,7 @@ class QpSolver {
 
   /// Current iterate and step.
   Vector x_, equalityWeights_;  ///< range space: w with K [x; w] = [-g; b_E] plus the active part
+  Vector regularization_;  ///< d_i of the range-space form's KKT matrix, per equality row
   Vector normal_, stepX_, stepY_, stepDual_, schurRhs_, scratchX_, scratchY_, unconstrainedX_,
       unconstrainedY_;
   double stepCurvature_ = 0.0, baseCurvature_ = 0.0;

@@ -58,8 +58,8 @@ struct Settings {
   /// max |lambda_i c_i| over inequalities and bounds, scaled like stationarity.
   double complementarityTolerance = 1e-6;
   /// IPOPT's "acceptable level": stop as converged after this many consecutive
-  /// iterations that are feasible (feasibilityTolerance), within acceptableFactor x
-  /// the stationarity and complementarity tolerances, and over which the objective
+  /// iterations within acceptableFactor x the feasibility, stationarity and
+  /// complementarity tolerances (as IPOPT's acceptable_*_tol), over which the objective
   /// moved by at most acceptableObjectiveChange x max(1, |f|). At a kink of the
   /// problem (box distances, a nearest-segment potential) the quasi-Newton model
   /// stiffens, the steps vanish and stationarity stays at the gradient's jump: full
