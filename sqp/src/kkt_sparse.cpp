@@ -112,8 +112,8 @@ bool SparseKkt::factorize(const Eigen::Ref<const Eigen::MatrixXd>& hessian,
   // at least H's least eigenvalue (eliminating a row of the negative block only adds
   // A' D^-1 A to the rest of H), so a positive pivot at round-off level means H is
   // singular, not definite: below 1e-10 of H's largest diagonal entry it does not count
-  // (a factor of condition beyond 1e10; pivots do not track eigenvalues, and one of
-  // 1e-13 relative was seen on an H with an eigenvalue of -2e-15).
+  // (a factor of condition beyond 1e10; pivots do not track eigenvalues: an H with an
+  // eigenvalue of -2e-15 can give a positive pivot of 1e-13 of its scale).
   double hessianScale = 0.0;
   for (int j = 0; j < n_; ++j) hessianScale = std::max(hessianScale, std::abs(hessian(j, j)));
   const double smallest = 1e-10 * hessianScale;

@@ -429,9 +429,9 @@ void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpac
   } else {
     maxActive_ = n_;
     // d_i relative to row i's entry of A H^-1 A' (~ |a_i|^2 / |H|): as if every row
-    // were scaled to unit norm. One d for all rows, relative to the largest, made the
-    // equalities of much shorter rows soft: a row of norm 3 beside rows of 1e6 was
-    // held only to 0.2.
+    // were scaled to unit norm. One d for all rows, relative to the largest, would make
+    // the equalities of much shorter rows soft (a row of norm 3 beside rows of 1e6
+    // held only to 0.2).
     const double hessianScale = std::max(problem.hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
     for (int i = 0; i < me_; ++i) {
       regularization_[i] =
