@@ -10,8 +10,8 @@ namespace stance::planner::detail {
 // calling thread on `progress` (a worker finished a job or its idle call, or left).
 // A chain-shaped search, whose rounds have one job that the calling thread runs,
 // then wakes no worker at all: with one condition variable for both, every job the
-// calling thread finished woke the sleeping worker for nothing, which cost it ~17 us
-// a round (7 % of 0.25 ms jobs, measured on the queue alone).
+// calling thread finished would wake the sleeping worker for nothing, tens of
+// microseconds a round against jobs of a quarter of a millisecond.
 struct JobQueue::Core {
   Job warmUp;
   mutable std::mutex mutex;
@@ -31,7 +31,7 @@ struct JobQueue::Core {
   // it over: in a chain-shaped search (one job a round) the calling thread would then
   // wait for a generation run on another core, in another thread's cold workspace.
   // (A worker borrowed from the pool checks for work as it starts, without a wake-up:
-  // on the walks it used to take the second round's job in 99 plans of 100.)
+  // on the walks it would otherwise take the second round's job almost every time.)
   bool roundJobForWorkers() const { return round.size() > (callerRunning ? 0u : 1u); }
   int speculativeRuns = 0;
   double busySeconds = 0.0;
@@ -76,9 +76,8 @@ JobQueue::~JobQueue() {
   core_->speculation.clear();
   core_->work.notify_all();
   // Only the workers inside a job or the warm-up are waited for: an idle one needs a
-  // wake-up to leave, which on this host's virtual cores took about 0.35 ms at the end
-  // of every two-thread plan (measured: 0.5 ms between a plan's end and the return of
-  // planContacts, 0.14 ms with one thread), 2-3 % of a walk. It leaves on its own; the
+  // wake-up to leave, which on virtual cores can take a third of a millisecond at the
+  // end of every two-thread plan, a few percent of a walk. It leaves on its own; the
   // state it still touches is shared, and the pool counts it as returning.
   core_->progress.wait(lock, [&] { return core_->busyWorkers == 0; });
   pool_->expectReturns(core_->working);
