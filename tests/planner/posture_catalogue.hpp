@@ -1,5 +1,5 @@
 #pragma once
-// The stance catalogue of issue 5 (shared by tests/planner and bench/posture, so it
+// The stance catalogue of posture problems (shared by tests/planner and bench/posture, so it
 // does not depend on GoogleTest): hrp2c in a small world with a floor, a table, a
 // chair and a low table, feasible contact sets with a start guess each, infeasible
 // ones, and planner-shaped transitions (the parent's witness posture as the start,

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Generated QPs shaped like the posture generator's subproblems, for tests and
-/// benchmarks (QP36 in issue 4).
+/// Generated QPs shaped like the posture generator's subproblems (QP36: 36 variables,
+/// the humanoid-like shape), for tests and benchmarks.
 #include <stance/sqp/qp.hpp>
 
 #include <cstdint>
