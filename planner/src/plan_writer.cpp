@@ -58,7 +58,6 @@ class Checked {
   [[noreturn]] void refuse(const std::string& why) const {
     throw std::runtime_error(path_ + ": refusing to write the plan: " + why);
   }
-  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
