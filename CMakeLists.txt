@@ -52,7 +52,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # One library per module folder, in dependency order; a folder that does not
 # exist yet is skipped so the tree builds at every stage of the project.
-set(STANCE_MODULES kinematics collision sqp planner)
+set(STANCE_MODULES kinematics collision sqp planner formats)
 if(STANCE_BUILD_VIEWER)
   list(APPEND STANCE_MODULES viewer)
 endif()
@@ -67,6 +67,10 @@ foreach(module IN LISTS STANCE_MODULES)
   endif()
 endforeach()
 
+# Tools of the stance program beside app/, not installed as libraries.
+if(STANCE_BUILD_VIEWER)
+  add_subdirectory(tools/figures)
+endif()
 add_subdirectory(app)
 
 # `cmake --build build --target doc`: the API reference in build/doxygen/html.

@@ -4,10 +4,10 @@
 find_package(CLI11 2.1 REQUIRED CONFIG)
 add_executable(stance main.cpp plan_command.cpp export_command.cpp reproduce_command.cpp signal_stop.cpp
                       data_directory.cpp)
-target_link_libraries(stance PRIVATE stance::planner CLI11::CLI11)
+target_link_libraries(stance PRIVATE stance::formats CLI11::CLI11)
 if(TARGET stance_viewer)
   target_sources(stance PRIVATE view_commands.cpp reproduce_figures.cpp)
-  target_link_libraries(stance PRIVATE stance::viewer)
+  target_link_libraries(stance PRIVATE stance::viewer stance::figures)
   target_compile_definitions(stance PRIVATE STANCE_WITH_VIEWER)
 endif()
 if(TARGET stance_physics)
@@ -23,7 +23,3 @@ install(TARGETS stance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The data it ships, in the source tree's layout (data_directory.hpp).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/scenarios
         DESTINATION ${CMAKE_INSTALL_DATADIR}/stance)
-if(TARGET stance_viewer)
-  install(FILES ${PROJECT_SOURCE_DIR}/viewer/figures/exploration_scatter.py
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/stance/viewer/figures)
-endif()

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "stance/planner/atomic_file.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/atomic_file.hpp"
+#include "stance/formats/plan_file.hpp"
 
 namespace stance::app {
 namespace {
@@ -16,7 +16,7 @@ struct ExportOptions {
 
 // The plan's motion as CSV: a header "t,<q_names>", then one row per sample.
 int exportTrajectory(const ExportOptions& o) {
-  const planner::PlanFile plan = planner::readPlanFile(o.plan);
+  const formats::PlanFile plan = formats::readPlanFile(o.plan);
   if (!plan.hasMotion) {
     std::cerr << "stance: " << o.plan << ": motion: missing (the plan was written with --no-motion); nothing written\n";
     return 1;
@@ -30,7 +30,7 @@ int exportTrajectory(const ExportOptions& o) {
   for (const std::string& name : plan.qNames) csv += "," + name;
   csv += "\n";
   char number[32];
-  for (const planner::PlanMotionSample& s : plan.motion) {
+  for (const formats::PlanMotionSample& s : plan.motion) {
     std::snprintf(number, sizeof number, "%.9g", s.time);
     csv += number;
     for (Eigen::Index i = 0; i < s.q.size(); ++i) {
@@ -39,7 +39,7 @@ int exportTrajectory(const ExportOptions& o) {
     }
     csv += "\n";
   }
-  planner::writeFileAtomically(o.output, csv);
+  formats::writeFileAtomically(o.output, csv);
   std::cerr << "trajectory of " << plan.motion.size() << " samples written to " << o.output
             << (plan.motionComplete ? "" : " (the motion is incomplete: it stops where a transition failed)") << "\n";
   return 0;

@@ -7,6 +7,8 @@
 
 #include "commands.hpp"
 #include "signal_stop.hpp"
+#include "stance/formats/scenario_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
 #include "stance/planner/plan.hpp"
@@ -63,7 +65,7 @@ void printMotionSummary(const Motion& motion) {
 }
 
 int plan(const PlanOptions& o) {
-  Scenario scenario = loadScenario(o.scenario);
+  Scenario scenario = formats::loadScenario(o.scenario);
   if (o.threads >= 0) scenario.planner.threads = o.threads;
   if (o.seed >= 0) scenario.planner.seed = static_cast<unsigned>(o.seed);
   if (o.maxNodes > 0) scenario.planner.maxNodes = o.maxNodes;
@@ -86,7 +88,7 @@ int plan(const PlanOptions& o) {
   // The plan of a search stopped short of the goal: written when asked and not empty.
   auto stoppedShort = [&](const std::string& why, int status) {
     const bool write = result.statistics.partial && !result.nodes.empty();
-    if (write) writePlanJson(result, scenario, o.output);
+    if (write) formats::writePlanJson(result, scenario, o.output);
     std::cerr << "stance: " << why << "; "
               << (write ? "partial plan of " + std::to_string(result.nodes.size()) + " nodes written to "
                         : std::string("nothing written to "))
@@ -111,7 +113,7 @@ int plan(const PlanOptions& o) {
     }
     printMotionSummary(result.motion);
   }
-  writePlanJson(result, scenario, o.output);
+  formats::writePlanJson(result, scenario, o.output);
   std::cerr << "plan written to " << o.output << "\n";
   return 0;
 }

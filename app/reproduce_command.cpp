@@ -10,7 +10,8 @@
 #include <memory>
 #include <sstream>
 
-#include "stance/planner/atomic_file.hpp"
+#include "stance/formats/scenario_file.hpp"
+#include "stance/formats/atomic_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/plan.hpp"
 #include "reproduce_figures.hpp"
@@ -61,7 +62,7 @@ int reproduce(const ReproduceOptions& o) {
   for (const Experiment& e : kExperiments) {
     if (!only.empty() && std::filesystem::path(e.scenario).stem() != only) continue;
     for (const bool paperModel : {true, false}) {
-      planner::Scenario scenario = planner::loadScenario(directory + e.scenario);
+      planner::Scenario scenario = formats::loadScenario(directory + e.scenario);
       scenario.potential.useBodyFields = e.bodyFields;
       if (paperModel) {
         scenario.posture.withPaperModel();
@@ -95,7 +96,7 @@ int reproduce(const ReproduceOptions& o) {
 #ifdef STANCE_WITH_VIEWER
   if (figures) figures->finish();
 #endif
-  planner::writeFileAtomically(o.output, table.str());
+  formats::writeFileAtomically(o.output, table.str());
   std::cerr << "table written to " << o.output << "\n";
   return 0;
 }

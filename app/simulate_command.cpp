@@ -6,11 +6,12 @@
 #include <string>
 
 #include "commands.hpp"
+#include "stance/formats/robot_file.hpp"
 #include "stance/physics/mujoco_model.hpp"
 #include "stance/physics/plan_reference.hpp"
 #include "stance/physics/plan_simulation.hpp"
-#include "stance/planner/atomic_file.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/atomic_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 
 namespace stance::app {
@@ -26,19 +27,19 @@ struct SimulateOptions {
 int simulate(SimulateOptions& o) {
   o.settings.motion = !o.noMotion;
   o.settings.nodes = !o.noNodes;
-  const planner::PlanFile plan = planner::readPlanFile(o.plan);
-  const planner::Robot robot = planner::loadRobot(viewer::robotSidecarPath(o.robots, plan.robot, o.plan));
-  const collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, robot.sidecarPath);
+  const formats::PlanFile plan = formats::readPlanFile(o.plan);
+  const planner::Robot robot = formats::loadRobot(viewer::robotSidecarPath(o.robots, plan.robot, o.plan));
+  const collision::CollisionModel& shapes = robot.collision;
   const physics::PlanReference reference = physics::planReference(plan, robot);
   const physics::MujocoModel model(robot.model, shapes, reference.obstacles, physics::contactPads(robot), o.settings.model);
   if (!o.model.empty()) {
-    planner::writeFileAtomically(o.model, model.mjcf());
+    formats::writeFileAtomically(o.model, model.mjcf());
     std::cerr << "MuJoCo model written to " << o.model << "\n";
   }
   const physics::SimulationReport report = physics::simulatePlan(model, reference, o.settings);
   std::cout << plan.scenario << " (" << o.plan << ") in MuJoCo: " << physics::briefReport(report, o.settings);
   if (!o.report.empty()) {
-    planner::writeFileAtomically(o.report, physics::reportJson(report, o.settings));
+    formats::writeFileAtomically(o.report, physics::reportJson(report, o.settings));
     std::cerr << "report written to " << o.report << "\n";
   }
   return report.passed() ? 0 : 3;

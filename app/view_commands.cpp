@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "stance/viewer/figures.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/figures/figures.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 
 namespace stance::app {
@@ -21,7 +21,7 @@ struct ViewOptions {
 struct FiguresOptions {
   std::vector<std::string> plans;
   std::string directory, format = "svg";
-  viewer::FilmstripOptions filmstrip;
+  figures::FilmstripOptions filmstrip;
   viewer::ViewOptions view;
 };
 
@@ -35,16 +35,16 @@ int view(const ViewOptions& o) {
 // its exploration (run them with and without --no-body-fields for Fig. 6).
 int figures(const FiguresOptions& o) {
   std::filesystem::create_directories(o.directory);
-  const viewer::FigureTools tools = viewer::figureToolsFromEnvironment(dataDirectory());
+  const figures::FigureTools tools = figures::figureToolsFromEnvironment(dataDirectory());
   const std::string stem = o.directory + "/" + std::filesystem::path(o.plans.front()).stem().string();
-  viewer::writeFilmstrip(o.plans.front(), stem + "-filmstrip.png", o.filmstrip, o.view, tools);
+  figures::writeFilmstrip(o.plans.front(), stem + "-filmstrip.png", o.filmstrip, o.view, tools);
   std::cerr << "filmstrip written to " << stem << "-filmstrip.png\n";
 
-  std::vector<viewer::ExplorationRun> runs;
-  std::vector<planner::PlanFileObject> objects;
+  std::vector<figures::ExplorationRun> runs;
+  std::vector<formats::PlanFileObject> objects;
   std::string title;
   for (const std::string& path : o.plans) {
-    const planner::PlanFile plan = planner::readPlanFile(path);
+    const formats::PlanFile plan = formats::readPlanFile(path);
     if (plan.exploration.empty()) continue;
     if (runs.empty()) {
       objects = plan.objects;
@@ -58,7 +58,7 @@ int figures(const FiguresOptions& o) {
     std::cerr << "no exploration scatter: no plan recorded one (stance plan --record-exploration)\n";
     return 0;
   }
-  viewer::writeExplorationScatter(title, runs, objects, stem + "-exploration." + o.format, tools);
+  figures::writeExplorationScatter(title, runs, objects, stem + "-exploration." + o.format, tools);
   std::cerr << "exploration scatter written to " << stem << "-exploration." << o.format << "\n";
   return 0;
 }

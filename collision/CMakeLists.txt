@@ -1,5 +1,4 @@
 find_package(ccd REQUIRED CONFIG)
-find_package(yaml-cpp REQUIRED)
 
 stance_add_module(collision
   SOURCES
@@ -12,7 +11,5 @@ stance_add_module(collision
     src/distance.cpp
     src/distance_jacobian.cpp
     src/collision_model.cpp
-    src/yaml_reader.cpp
-    src/sidecar_loader.cpp
   PUBLIC_DEPS stance::kinematics
-  PRIVATE_DEPS ccd yaml-cpp)
+  PRIVATE_DEPS ccd)

@@ -7,13 +7,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const stance::planner::PlanFile plan = stance::planner::parsePlanText(text, "fuzz.json");
-    for (const stance::planner::PlanFileNode& node : plan.nodes) {
+    const stance::formats::PlanFile plan = stance::formats::parsePlanText(text, "fuzz.json");
+    for (const stance::formats::PlanFileNode& node : plan.nodes) {
       if (!node.q.allFinite() || !std::isfinite(node.potential)) __builtin_trap();
     }
   } catch (const std::runtime_error&) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "stance/formats/scenario_file.hpp"
 #include "stance/planner/scenario.hpp"
 
 namespace {
@@ -31,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     file.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    const stance::planner::Scenario scenario = stance::planner::loadScenario(path);
+    const stance::planner::Scenario scenario = stance::formats::loadScenario(path);
     if (const std::string wrong = scenario.validate(); !wrong.empty()) {
       // The loader accepted what the planner would refuse: a gap between the two checks.
       __builtin_trap();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "stance/formats/robot_file.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/kinematics/kinematics.hpp"
 
@@ -14,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       stance::kinematics::loadUrdfFile(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.urdf");
   const std::string yaml(reinterpret_cast<const char*>(data), size);
   try {
-    stance::collision::loadCollisionModelFromString(model, yaml, "fuzz.stance.yaml");
+    stance::formats::loadCollisionModelFromString(model, yaml, "fuzz.stance.yaml");
   } catch (const std::runtime_error&) {
   }
   return 0;

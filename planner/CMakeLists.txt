@@ -1,6 +1,4 @@
-find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)  # plan files, read and written
 
 stance_add_module(planner
   SOURCES
@@ -29,13 +27,8 @@ stance_add_module(planner
     src/path_motion.cpp
     src/plan_extraction.cpp
     src/contact_planner.cpp
-    src/scenario_loader.cpp
-    src/atomic_file.cpp
-    src/plan_writer.cpp
-    src/plan_reader.cpp
     src/transition_posture.cpp
     src/swept_clearance.cpp
     src/constrained_connect.cpp
     src/motion.cpp
-  PUBLIC_DEPS stance::kinematics stance::collision stance::sqp Threads::Threads
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS stance::kinematics stance::collision stance::sqp Threads::Threads)

@@ -10,7 +10,7 @@ find_package(pybind11 2.10 REQUIRED CONFIG)
 pybind11_add_module(stance_python stance_module.cpp)
 set_target_properties(stance_python PROPERTIES OUTPUT_NAME _stance
                                                LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/stance)
-target_link_libraries(stance_python PRIVATE stance::planner)
+target_link_libraries(stance_python PRIVATE stance::formats)
 target_compile_definitions(stance_python PRIVATE STANCE_VERSION="${PROJECT_VERSION}")
 stance_target_options(stance_python)
 # The package beside the module in the build tree, so that PYTHONPATH=build/python works.

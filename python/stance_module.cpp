@@ -16,11 +16,13 @@
 #include <utility>
 #include <vector>
 
+#include "stance/formats/robot_file.hpp"
+#include "stance/formats/scenario_file.hpp"
 #include "stance/collision/distance.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/plan.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/planner/posture_generator.hpp"
 #include "stance/planner/scenario.hpp"
 
@@ -121,7 +123,7 @@ PYBIND11_MODULE(_stance, m) {
   m.attr("__version__") = STANCE_VERSION;
 
   py::class_<Robot, std::shared_ptr<Robot>>(m, "Robot", "A robot: its URDF, collision shapes and contact surfaces.")
-      .def(py::init([](const std::string& sidecar) { return std::make_shared<Robot>(planner::loadRobot(sidecar)); }),
+      .def(py::init([](const std::string& sidecar) { return std::make_shared<Robot>(stance::formats::loadRobot(sidecar)); }),
            py::arg("sidecar"), "Loads a robot sidecar (<name>.stance.yaml) and the URDF it names.")
       .def_readonly("name", &Robot::name)
       .def_property_readonly("nq", [](const Robot& r) { return r.model.nq; }, "configuration size")
@@ -219,7 +221,7 @@ PYBIND11_MODULE(_stance, m) {
            "A posture holding these (robot surface, environment surface) contacts, free where on the surfaces, "
            "from `start`: {'status': 'solved' | ..., 'q': array, 'message': str}.");
 
-  m.def("load_scenario", [](const std::string& path) { return std::make_shared<Scenario>(planner::loadScenario(path)); },
+  m.def("load_scenario", [](const std::string& path) { return std::make_shared<Scenario>(stance::formats::loadScenario(path)); },
         py::arg("path"), "Loads a scenario file; errors name the file, line and field.");
 
   py::class_<PyPlan>(m, "Plan", "A contact plan and its motion.")
@@ -251,40 +253,40 @@ PYBIND11_MODULE(_stance, m) {
         return std::make_pair(times, qs);
       }, "(times, configurations) of the motion's samples")
       .def("__len__", [](const PyPlan& p) { return p.plan.nodes.size(); })
-      .def("write", [](const PyPlan& p, const std::string& path) { planner::writePlanJson(p.plan, *p.scenario, path); },
+      .def("write", [](const PyPlan& p, const std::string& path) { stance::formats::writePlanJson(p.plan, *p.scenario, path); },
            py::arg("path"), "Writes the plan as JSON (docs/plan-schema.md), whole or not at all.");
 
-  py::class_<planner::PlanFile>(m, "PlanFile", "A plan file read back (docs/plan-schema.md).")
-      .def_readonly("path", &planner::PlanFile::path)
-      .def_readonly("scenario", &planner::PlanFile::scenario)
-      .def_readonly("robot", &planner::PlanFile::robot)
-      .def_readonly("q_names", &planner::PlanFile::qNames, "the name of each entry of a configuration")
-      .def_property_readonly("configurations", [](const planner::PlanFile& p) {
+  py::class_<stance::formats::PlanFile>(m, "PlanFile", "A plan file read back (docs/plan-schema.md).")
+      .def_readonly("path", &stance::formats::PlanFile::path)
+      .def_readonly("scenario", &stance::formats::PlanFile::scenario)
+      .def_readonly("robot", &stance::formats::PlanFile::robot)
+      .def_readonly("q_names", &stance::formats::PlanFile::qNames, "the name of each entry of a configuration")
+      .def_property_readonly("configurations", [](const stance::formats::PlanFile& p) {
         std::vector<Vector> qs;
-        for (const planner::PlanFileNode& n : p.nodes) qs.push_back(n.q);
+        for (const stance::formats::PlanFileNode& n : p.nodes) qs.push_back(n.q);
         return qs;
       }, "the witness posture of each node")
-      .def_property_readonly("contacts", [](const planner::PlanFile& p) {
+      .def_property_readonly("contacts", [](const stance::formats::PlanFile& p) {
         std::vector<std::vector<std::pair<std::string, std::string>>> out;
-        for (const planner::PlanFileNode& n : p.nodes) {
+        for (const stance::formats::PlanFileNode& n : p.nodes) {
           out.emplace_back();
-          for (const planner::PlanContact& c : n.contacts) out.back().emplace_back(c.robotSurface, c.environmentSurface);
+          for (const stance::formats::PlanContact& c : n.contacts) out.back().emplace_back(c.robotSurface, c.environmentSurface);
         }
         return out;
       }, "each node's contacts, (robot surface, environment surface)")
-      .def_readonly("partial", &planner::PlanFile::partial)
-      .def_readonly("motion_complete", &planner::PlanFile::motionComplete)
-      .def_property_readonly("motion", [](const planner::PlanFile& p) {
+      .def_readonly("partial", &stance::formats::PlanFile::partial)
+      .def_readonly("motion_complete", &stance::formats::PlanFile::motionComplete)
+      .def_property_readonly("motion", [](const stance::formats::PlanFile& p) {
         std::vector<double> times;
         std::vector<Vector> qs;
-        for (const planner::PlanMotionSample& s : p.motion) {
+        for (const stance::formats::PlanMotionSample& s : p.motion) {
           times.push_back(s.time);
           qs.push_back(s.q);
         }
         return std::make_pair(times, qs);
       }, "(times, configurations) of the motion's samples, each time once")
-      .def("__len__", [](const planner::PlanFile& p) { return p.nodes.size(); });
-  m.def("read_plan", &planner::readPlanFile, py::arg("path"),
+      .def("__len__", [](const stance::formats::PlanFile& p) { return p.nodes.size(); });
+  m.def("read_plan", &stance::formats::readPlanFile, py::arg("path"),
         "Reads a plan file; every field is checked, and an error names the file and the field.");
 
   m.def("plan",

@@ -1,4 +1,4 @@
-# The plan viewer (`stance view`, `stance figures`): C++ computes the scene by
+# The plan viewer (`stance view`): C++ computes the scene by
 # forward kinematics; the page (viewer/web) draws it with three.js, bundled by
 # esbuild and embedded into the library, so every HTML written is self-contained.
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -46,11 +46,8 @@ stance_add_module(viewer
     src/view_scene_json.cpp
     src/viewer.cpp
     src/markup.cpp
-    src/run_program.cpp
-    src/temporary_directory.cpp
-    src/figures.cpp
     ${assets}
-  PUBLIC_DEPS stance::planner
+  PUBLIC_DEPS stance::formats
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(stance_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 

@@ -1,2 +1,2 @@
 find_package(fcl REQUIRED)
-stance_add_benchmark(collision SOURCES collision_bench.cpp DEPS stance::collision fcl)
+stance_add_benchmark(collision SOURCES collision_bench.cpp DEPS stance::formats fcl)

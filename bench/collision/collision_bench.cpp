@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "stance/formats/robot_file.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/kinematics/configuration.hpp"
 #include "stance/kinematics/model.hpp"
@@ -213,7 +214,7 @@ struct TableScene {
   TableScene() {
     const std::string dir = std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/";
     model = kin::loadUrdfFile(dir + "hrp2c.urdf");
-    collision = loadCollisionModel(model, dir + "hrp2c.stance.yaml");
+    collision = stance::formats::loadCollisionModel(model, dir + "hrp2c.stance.yaml");
     collision.addPlane("floor", Transform());
     collision.addBox("table_top", Transform(Matrix3::Identity(), Vector3(0.55, 0, 0.72)), Vector3(0.6, 1.2, 0.04));
     for (int leg = 0; leg < 4; ++leg)

@@ -1,1 +1,1 @@
-stance_add_benchmark(motion SOURCES bench_motion.cpp DEPS stance::planner)
+stance_add_benchmark(motion SOURCES bench_motion.cpp DEPS stance::formats)

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "stance/formats/scenario_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
 
@@ -15,7 +16,7 @@ namespace {
 using namespace stance::planner;
 
 void motionOfPlan(benchmark::State& state, const std::string& name, int threads) {
-  Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  Scenario scenario = stance::formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   // The search alone (transition postures checked), against which the motion is timed;
   // by default the search makes the motion itself (the same one where no step fails).
   scenario.planner.transitions = TransitionCheck::KeyPostures;

@@ -11,12 +11,14 @@
 
 #include <mujoco/mujoco.h>
 
+#include "stance/formats/robot_file.hpp"
+#include "stance/formats/scenario_file.hpp"
 #include "stance/physics/mujoco_model.hpp"
 #include "stance/physics/plan_reference.hpp"
 #include "stance/physics/plan_simulation.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 
 namespace {
 
@@ -24,8 +26,8 @@ using namespace stance;
 
 // The default scenario's plan as `stance simulate` reads it, and its MuJoCo model.
 struct Setup {
-  planner::Scenario scenario = planner::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/default.yaml");
-  collision::CollisionModel shapes = collision::loadCollisionModel(scenario.robot->model, scenario.robot->sidecarPath);
+  planner::Scenario scenario = stance::formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/default.yaml");
+  collision::CollisionModel shapes = scenario.robot->collision;
   physics::PlanReference reference;
   std::unique_ptr<physics::MujocoModel> model;
 
@@ -34,8 +36,8 @@ struct Setup {
     if (plan.motion.transitions.empty()) plan.motion = planner::planMotion(scenario, plan);
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("stance_bench_physics_" + std::to_string(::getpid()) + ".json")).string();
-    planner::writePlanJson(plan, scenario, path);
-    const planner::PlanFile file = planner::readPlanFile(path);
+    stance::formats::writePlanJson(plan, scenario, path);
+    const stance::formats::PlanFile file = stance::formats::readPlanFile(path);
     std::filesystem::remove(path);
     reference = physics::planReference(file, *scenario.robot);
     reference.nodes.resize(1);

@@ -1,1 +1,1 @@
-stance_add_benchmark(planner SOURCES bench_planner.cpp DEPS stance::planner)
+stance_add_benchmark(planner SOURCES bench_planner.cpp DEPS stance::formats)

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "stance/formats/scenario_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_batch.hpp"
 #include "stance/planner/potential.hpp"
@@ -21,7 +22,7 @@ namespace {
 using namespace stance::planner;
 
 void planScenario(benchmark::State& state, const std::string& name, int threads) {
-  Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  Scenario scenario = stance::formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   scenario.planner.threads = threads;
   double nodes = 0, generations = 0, successes = 0, runs = 0, busy = 0, wall = 0;
   for (auto _ : state) {
@@ -111,7 +112,7 @@ const PlanSteps* planStepsOf(const std::string& name) {
   std::unique_ptr<PlanSteps>& entry = prepared[name];
   if (!entry) {
     entry = std::make_unique<PlanSteps>();
-    entry->scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    entry->scenario = stance::formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
     entry->scenario.planner.threads = 1;
     const Plan plan = planContacts(entry->scenario);
     if (!plan.statistics.success) return nullptr;
@@ -161,7 +162,7 @@ STANCE_STEPS_BENCHMARK(GeneratePlanStepsSitGlass, "sit_glass")
 // time from the request to planContacts' return, the stop requested at a different
 // moment of the search each iteration (50 to 450 ms in). Target: under 50 ms.
 void cancelLatency(benchmark::State& state, const std::string& name) {
-  const Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  const Scenario scenario = stance::formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   using Clock = std::chrono::steady_clock;
   double worst = 0.0;
   int iteration = 0;
@@ -193,7 +194,7 @@ BENCHMARK_CAPTURE(cancelLatency, sit_glass, std::string("sit_glass"))
 // How far past PlannerSettings::maxSeconds a search returns (the deadline interrupts
 // the generations under way). Target: within 5 % or 50 ms.
 void timeLimitOvershoot(benchmark::State& state, const std::string& name, double limit) {
-  Scenario scenario = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  Scenario scenario = stance::formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   scenario.planner.maxSeconds = limit;
   double worst = 0.0;
   for (auto _ : state) {

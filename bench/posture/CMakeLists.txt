@@ -13,6 +13,6 @@ stance_add_benchmark(posture
     ${SQP_BENCH_DIR}/evaluation_cache.cpp
     ${SQP_BENCH_DIR}/ipopt_adapter.cpp
     ${SQP_BENCH_DIR}/nlopt_slsqp_adapter.cpp
-  DEPS stance::planner PkgConfig::IPOPT NLopt::nlopt)
+  DEPS stance::formats PkgConfig::IPOPT NLopt::nlopt)
 target_include_directories(bench_posture PRIVATE ${SQP_BENCH_DIR} ${PROJECT_SOURCE_DIR}/tests/planner
                                                  ${PROJECT_SOURCE_DIR}/planner/src)

@@ -47,7 +47,7 @@ int CollisionModel::addRobotConvexHull(const kinematics::Model& model, const std
                                        const Transform& linkFromShape, std::vector<Vector3> points,
                                        double rounding) {
   if (points.empty()) throw std::invalid_argument("collision: empty convex hull on link '" + link + "'");
-  hulls_.push_back(std::make_unique<ConvexHull>(std::move(points)));
+  hulls_.push_back(std::make_shared<const ConvexHull>(std::move(points)));
   return addRobotShape(model, link, linkFromShape, Shape::convex(*hulls_.back(), rounding));
 }
 
@@ -83,7 +83,7 @@ int CollisionModel::addPlane(const std::string& name, const Transform& worldFrom
 int CollisionModel::addConvexHull(const std::string& name, const Transform& worldFromHull,
                                   std::vector<Vector3> points, double rounding) {
   if (points.empty()) throw std::invalid_argument("collision: empty convex hull '" + name + "'");
-  hulls_.push_back(std::make_unique<ConvexHull>(std::move(points)));
+  hulls_.push_back(std::make_shared<const ConvexHull>(std::move(points)));
   return addEnvironment(name, worldFromHull, Shape::convex(*hulls_.back(), rounding));
 }
 

@@ -1,3 +1,4 @@
+#include "stance/formats/plan_file.hpp"
 #include "stance/physics/plan_reference.hpp"
 
 #include <algorithm>
@@ -11,7 +12,7 @@ namespace {
 
 class Resolver {
  public:
-  Resolver(const planner::PlanFile& plan, const planner::Robot& robot, PlanReference& out)
+  Resolver(const formats::PlanFile& plan, const planner::Robot& robot, PlanReference& out)
       : plan_(plan), robot_(robot), out_(out) {
     for (std::size_t o = 0; o < plan.objects.size(); ++o) objectIndex_[plan.objects[o].name] = static_cast<int>(o);
     for (std::size_t s = 0; s < plan.surfaces.size(); ++s) surfaceIndex_[plan.surfaces[s].name] = static_cast<int>(s);
@@ -26,9 +27,9 @@ class Resolver {
   // of the scene's.
   void obstacles() {
     double least = std::numeric_limits<double>::infinity();
-    for (const planner::PlanFileSurface& s : plan_.surfaces) least = std::min(least, s.friction);
+    for (const formats::PlanFileSurface& s : plan_.surfaces) least = std::min(least, s.friction);
     if (!std::isfinite(least)) least = 0.7;
-    for (const planner::PlanFileObject& object : plan_.objects) {
+    for (const formats::PlanFileObject& object : plan_.objects) {
       Obstacle o;
       o.name = object.name;
       o.floor = object.floor;
@@ -86,7 +87,7 @@ class Resolver {
     return out;
   }
 
-  Eigen::VectorXd torques(const planner::JointTorques& named, const std::string& field) const {
+  Eigen::VectorXd torques(const formats::JointTorques& named, const std::string& field) const {
     const kinematics::Model& model = robot_.model;
     Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nv);
     for (const auto& [joint, value] : named) {
@@ -98,7 +99,7 @@ class Resolver {
   }
 
  private:
-  const planner::PlanFile& plan_;
+  const formats::PlanFile& plan_;
   const planner::Robot& robot_;
   PlanReference& out_;
   std::map<std::string, int> objectIndex_, surfaceIndex_, contactId_;
@@ -106,7 +107,7 @@ class Resolver {
 
 }  // namespace
 
-PlanReference planReference(const planner::PlanFile& plan, const planner::Robot& robot) {
+PlanReference planReference(const formats::PlanFile& plan, const planner::Robot& robot) {
   PlanReference out;
   Resolver r(plan, robot, out);
   if (!plan.hasMotion || plan.motion.empty())
@@ -115,7 +116,7 @@ PlanReference planReference(const planner::PlanFile& plan, const planner::Robot&
 
   for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
     const std::string field = "nodes[" + std::to_string(i) + "]";
-    const planner::PlanFileNode& node = plan.nodes[i];
+    const formats::PlanFileNode& node = plan.nodes[i];
     ReferenceSample sample;
     sample.q = r.configuration(node.q, field + ".q");
     sample.torques = r.torques(node.torques, field);
@@ -135,7 +136,7 @@ PlanReference planReference(const planner::PlanFile& plan, const planner::Robot&
   out.motionComplete = firstFailed == static_cast<int>(plan.transitionOk.size()) && plan.motionComplete;
   out.nodesReached = firstFailed + 1;
   for (std::size_t k = 0; k < plan.motion.size(); ++k) {
-    const planner::PlanMotionSample& m = plan.motion[k];
+    const formats::PlanMotionSample& m = plan.motion[k];
     if (m.transition >= firstFailed) break;
     const std::string field = "motion sample " + std::to_string(k) + " (transition " + std::to_string(m.transition) + ")";
     ReferenceSample sample;

@@ -27,6 +27,18 @@
 
 namespace stance::planner {
 
+const char* toString(StopReason reason) {
+  switch (reason) {
+    case StopReason::NotRun: return "not run";
+    case StopReason::GoalReached: return "goal reached";
+    case StopReason::NodeLimit: return "node limit";
+    case StopReason::TimeLimit: return "time limit";
+    case StopReason::TreeExhausted: return "tree exhausted";
+    case StopReason::Cancelled: return "cancelled";
+  }
+  return "?";
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "polygon.hpp"
+#include "stance/planner/detail/polygon.hpp"
 
 namespace stance::planner {
 namespace {

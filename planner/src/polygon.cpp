@@ -1,4 +1,4 @@
-#include "polygon.hpp"
+#include "stance/planner/detail/polygon.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "polygon.hpp"
+#include "stance/planner/detail/polygon.hpp"
 #include "stance/collision/distance.hpp"
 #include "stance/kinematics/kinematics.hpp"
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "polygon.hpp"
+#include "stance/planner/detail/polygon.hpp"
 #include "stereographic.hpp"
 
 namespace stance::planner {

@@ -1,38 +1,7 @@
 #include "stance/planner/robot.hpp"
 
-#include <filesystem>
-
-#include "polygon.hpp"
-#include "stance/collision/detail/yaml_reader.hpp"
-#include "stance/kinematics/configuration.hpp"
-#include "stance/kinematics/urdf_loader.hpp"
 
 namespace stance::planner {
-namespace {
-
-using collision::detail::YamlReader;
-
-std::vector<Vector2> readPolygon(const YAML::Node& node, const YamlReader& in, const std::string& element) {
-  if (!node.IsSequence() || node.size() < 3) in.fail(node, element, "a list of at least 3 [x, y] vertices");
-  std::vector<Vector2> polygon;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    polygon.push_back(in.numbers(node[i], element + "[" + std::to_string(i) + "]", 2));
-  }
-  if (!detail::isConvexCounterClockwise(polygon)) {
-    in.fail(node, element, "a convex polygon with counter-clockwise vertices (seen from +z)");
-  }
-  return polygon;
-}
-
-Index frameOf(const kinematics::Model& model, const YAML::Node& node, const YamlReader& in,
-              const std::string& element) {
-  const std::string name = in.text(node, element);
-  const Index frame = model.frameIndex(name);
-  if (frame == kinematics::kNoIndex) in.fail(node, element, "a link or frame of the URDF, got '" + name + "'");
-  return frame;
-}
-
-}  // namespace
 
 int Robot::surfaceIndex(const std::string& surfaceName) const {
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
@@ -65,75 +34,6 @@ void computeNormalAngles(Robot& robot) {
       robot.normalAngles[i * n + j] = robot.normalAngles[j * n + i] = range;
     }
   }
-}
-
-Robot loadRobot(const std::string& sidecarPath) {
-  const YamlReader in(sidecarPath);
-  const YAML::Node root = in.loadFile(sidecarPath);
-  if (!root.IsMap()) in.fail(root, "sidecar", "a map");
-  Robot robot;
-  robot.sidecarPath = sidecarPath;
-  robot.name = in.text(in.child(root, "robot", "robot"), "robot");
-  const std::string urdf = in.text(in.child(root, "urdf", "urdf"), "urdf");
-  robot.urdfPath = (std::filesystem::path(sidecarPath).parent_path() / urdf).string();
-  robot.model = kinematics::loadUrdfFile(robot.urdfPath);
-  const kinematics::Model& model = robot.model;
-
-  if (const YAML::Node surfaces = root["contact_surfaces"]) {
-    if (!surfaces.IsSequence()) in.fail(surfaces, "contact_surfaces", "a list");
-    for (std::size_t i = 0; i < surfaces.size(); ++i) {
-      const YAML::Node s = surfaces[i];
-      const std::string element = "contact_surfaces[" + std::to_string(i) + "]";
-      RobotSurface surface;
-      surface.name = in.text(in.child(s, "name", element), element + ".name");
-      if (robot.surfaceIndex(surface.name) >= 0) in.fail(s, element + ".name", "a unique name");
-      surface.frame = frameOf(model, in.child(s, "frame", element), in, element + ".frame");
-      surface.polygon = readPolygon(in.child(s, "polygon", element), in, element + ".polygon");
-      surface.centre = detail::polygonCentroid(surface.polygon);
-      robot.surfaces.push_back(std::move(surface));
-    }
-  }
-  if (const YAML::Node tools = root["tools"]) {
-    if (!tools.IsSequence()) in.fail(tools, "tools", "a list");
-    for (std::size_t i = 0; i < tools.size(); ++i) {
-      const std::string element = "tools[" + std::to_string(i) + "]";
-      Tool tool;
-      tool.name = in.text(in.child(tools[i], "name", element), element + ".name");
-      tool.frame = frameOf(model, in.child(tools[i], "frame", element), in, element + ".frame");
-      const YAML::Node axis = in.child(tools[i], "axis", element);
-      tool.axis = in.vector3(axis, element + ".axis");
-      if (tool.axis.norm() < 1e-9) in.fail(axis, element + ".axis", "a non-zero vector");
-      tool.axis.normalize();
-      robot.tools.push_back(std::move(tool));
-    }
-  }
-  if (const YAML::Node postures = root["postures"]) {
-    if (!postures.IsMap()) in.fail(postures, "postures", "a map of posture names to joint values");
-    double rootHeight = 0.0;
-    if (postures["root_height"]) rootHeight = in.number(postures["root_height"], "postures.root_height");
-    for (const auto& entry : postures) {
-      const std::string name = entry.first.as<std::string>();
-      if (name == "root_height") continue;
-      const std::string element = "postures." + name;
-      if (!entry.second.IsMap()) in.fail(entry.second, element, "a map of joint names to values");
-      Eigen::VectorXd q = kinematics::neutralConfiguration(model);
-      if (model.hasFreeFlyer()) q[2] = rootHeight;
-      for (const auto& joint : entry.second) {
-        const std::string jointName = joint.first.as<std::string>();
-        const Index body = model.jointIndex(jointName);
-        if (body == kinematics::kNoIndex) in.fail(joint.first, element, "a joint of the URDF, got '" + jointName + "'");
-        const double value = in.number(joint.second, element + "." + jointName);
-        const Index qi = model.qIndex[body];
-        if (value < model.lowerLimit[qi] - 1e-9 || value > model.upperLimit[qi] + 1e-9) {
-          in.fail(joint.second, element + "." + jointName, "a value within the joint's limits");
-        }
-        q[qi] = value;
-      }
-      robot.postures[name] = q;
-    }
-  }
-  computeNormalAngles(robot);
-  return robot;
 }
 
 }  // namespace stance::planner

@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "stance/kinematics/kinematics.hpp"
-#include "polygon.hpp"
-#include "start_contact.hpp"
+#include "stance/planner/detail/polygon.hpp"
+#include "stance/planner/detail/start_contact.hpp"
 
 namespace stance::planner {
 namespace {

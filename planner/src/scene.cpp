@@ -5,7 +5,7 @@ namespace stance::planner {
 Scene makeScene(const Robot& robot, Environment environment) {
   Scene scene;
   scene.robot = &robot;
-  scene.collision = collision::loadCollisionModel(robot.model, robot.sidecarPath);
+  scene.collision = robot.collision;
   for (const EnvironmentObject& object : environment.objects()) {
     if (object.kind == ObjectKind::Floor) {
       scene.objectShape.push_back(scene.collision.addPlane(object.name, object.worldFromObject));

@@ -7,6 +7,7 @@
 
 #include "allocation_counter.hpp"
 #include "shape_sampling.hpp"
+#include "stance/formats/robot_file.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/kinematics/configuration.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"
@@ -21,7 +22,7 @@ const std::string kData = std::string(STANCE_SOURCE_DIR) + "/tests/collision/dat
 
 struct Scene {
   kin::Model model = kin::loadUrdfFile(kData + "twoarm.urdf");
-  CollisionModel collision = loadCollisionModel(model, kData + "twoarm.stance.yaml");
+  CollisionModel collision = formats::loadCollisionModel(model, kData + "twoarm.stance.yaml");
   Scene() {
     collision.addPlane("floor", Transform(Matrix3::Identity(), Vector3(0, 0, -0.6)));
     collision.addBox("table", Transform(kin::rotationFromRpy(0, 0, 0.3), Vector3(0.35, 0, -0.1)),
@@ -64,7 +65,7 @@ TEST(CollisionModel, SidecarErrorsNameFileLineElementAndExpectation) {
   const kin::Model model = kin::loadUrdfFile(kData + "twoarm.urdf");
   const auto message = [&](const std::string& yaml) {
     try {
-      loadCollisionModelFromString(model, yaml, "bad.stance.yaml");
+      formats::loadCollisionModelFromString(model, yaml, "bad.stance.yaml");
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }
@@ -81,7 +82,7 @@ TEST(CollisionModel, SidecarErrorsNameFileLineElementAndExpectation) {
   EXPECT_EQ(message("collision: []\nself_collision:\n  exclude: [[base, r_elbow_x]]\n"),
             "bad.stance.yaml:3:20: self_collision.exclude[0][1]: expected a link of the URDF, not 'r_elbow_x'");
   EXPECT_NE(message("collision: [\n").find("bad.stance.yaml:"), std::string::npos);
-  EXPECT_THROW(loadCollisionModel(model, kData + "missing.yaml"), std::runtime_error);
+  EXPECT_THROW(formats::loadCollisionModel(model, kData + "missing.yaml"), std::runtime_error);
 }
 
 TEST(CollisionModel, BroadphaseNeverDropsAPairWithinTheActivationDistance) {
@@ -224,7 +225,7 @@ TEST(CollisionModel, EvaluationDoesNotAllocate) {
 TEST(CollisionModel, LoadsTheHrp2Sidecar) {
   const std::string dir = std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/";
   const kin::Model model = kin::loadUrdfFile(dir + "hrp2c.urdf");
-  const CollisionModel collision = loadCollisionModel(model, dir + "hrp2c.stance.yaml");
+  const CollisionModel collision = formats::loadCollisionModel(model, dir + "hrp2c.stance.yaml");
   EXPECT_GE(collision.robotShapes().size(), 15u);
   EXPECT_GT(collision.pairs().size(), 50u);
 }

@@ -11,6 +11,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "stance/formats/robot_file.hpp"
+#include "stance/formats/scenario_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/kinematics/static_torques.hpp"
 #include "stance/physics/mujoco_model.hpp"
@@ -18,7 +20,7 @@
 #include "stance/physics/plan_simulation.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 
 namespace stance::physics {
 namespace {
@@ -28,10 +30,10 @@ std::string sidecar() { return std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/h
 // The default scenario planned with its motion and read back from the plan file, as
 // `stance simulate` reads it.
 struct PlannedDefault {
-  planner::Scenario scenario = planner::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/default.yaml");
+  planner::Scenario scenario = formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/default.yaml");
   const planner::Robot& robot = *scenario.robot;
-  collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, robot.sidecarPath);
-  planner::PlanFile file;
+  collision::CollisionModel shapes = robot.collision;
+  formats::PlanFile file;
   PlanReference reference;
 
   PlannedDefault() {
@@ -40,8 +42,8 @@ struct PlannedDefault {
     if (plan.motion.transitions.empty()) plan.motion = planner::planMotion(scenario, plan);
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("stance_physics_test_" + std::to_string(::getpid()) + ".json")).string();
-    planner::writePlanJson(plan, scenario, path);
-    file = planner::readPlanFile(path);
+    formats::writePlanJson(plan, scenario, path);
+    file = formats::readPlanFile(path);
     std::filesystem::remove(path);
     reference = planReference(file, robot);
   }
@@ -53,8 +55,8 @@ const PlannedDefault& plannedDefault() {
 }
 
 TEST(MujocoModel, PlacesEveryBodyWhereStanceDoesAndWeighsTheSame) {
-  const planner::Robot robot = planner::loadRobot(sidecar());
-  const collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, sidecar());
+  const planner::Robot robot = formats::loadRobot(sidecar());
+  const collision::CollisionModel shapes = formats::loadCollisionModel(robot.model, sidecar());
   const std::vector<ContactPad> pads = contactPads(robot);
   const MujocoModel model(robot.model, shapes, {}, pads);
   // Every contact surface has its pad, on its body, outer face on the surface's plane.
@@ -99,8 +101,8 @@ TEST(MujocoModel, PlacesEveryBodyWhereStanceDoesAndWeighsTheSame) {
 // stance's static torques with no contact force, joint by joint (mass, centres of mass
 // and the torque sign the feed-forward relies on).
 TEST(MujocoModel, GravityTorquesMatchStanceStaticTorques) {
-  const planner::Robot robot = planner::loadRobot(sidecar());
-  const collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, sidecar());
+  const planner::Robot robot = formats::loadRobot(sidecar());
+  const collision::CollisionModel shapes = formats::loadCollisionModel(robot.model, sidecar());
   const MujocoModel model(robot.model, shapes, {});
   const kinematics::Model& km = robot.model;
   mjData* data = mj_makeData(model.get());
@@ -195,7 +197,7 @@ TEST(PlanSimulation, OnIceThePushedFeetSlip) {
 
 TEST(PlanSimulation, APlanWithoutMotionIsRefusedNamingTheFileAndField) {
   const PlannedDefault& p = plannedDefault();
-  planner::PlanFile file = p.file;
+  formats::PlanFile file = p.file;
   file.hasMotion = false;
   file.motion.clear();
   try {
@@ -208,7 +210,7 @@ TEST(PlanSimulation, APlanWithoutMotionIsRefusedNamingTheFileAndField) {
 
 TEST(PlanSimulation, AReferenceNamingAnUnknownSurfaceOrJointIsRefused) {
   const PlannedDefault& p = plannedDefault();
-  planner::PlanFile file = p.file;
+  formats::PlanFile file = p.file;
   file.nodes[0].contacts[0].robotSurface = "tail";
   EXPECT_THROW(
       {
@@ -228,14 +230,14 @@ TEST(PlanSimulation, AReferenceNamingAnUnknownSurfaceOrJointIsRefused) {
 // A model MuJoCo cannot build (a flat convex hull has no volume) is an error that
 // says MuJoCo refused it, not a crash.
 TEST(MujocoModel, AModelMujocoCannotBuildIsAClearError) {
-  const planner::Robot robot = planner::loadRobot(sidecar());
-  collision::CollisionModel shapes = collision::loadCollisionModel(robot.model, sidecar());
+  const planner::Robot robot = formats::loadRobot(sidecar());
+  collision::CollisionModel shapes = formats::loadCollisionModel(robot.model, sidecar());
   shapes.addRobotConvexHull(robot.model, "BODY", kinematics::Transform{},
                             {Vector3(0, 0, 0), Vector3(0.1, 0, 0), Vector3(0, 0.1, 0)});
   std::vector<ContactPad> flat = contactPads(robot);
   flat.front().halfExtents.z() = 0.0;
   try {
-    const MujocoModel model(robot.model, collision::loadCollisionModel(robot.model, sidecar()), {}, flat);
+    const MujocoModel model(robot.model, formats::loadCollisionModel(robot.model, sidecar()), {}, flat);
     FAIL() << "a pad without thickness was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("contact pad " + robot.surfaces.front().name), std::string::npos) << e.what();

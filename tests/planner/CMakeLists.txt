@@ -4,7 +4,7 @@ stance_add_test(posture_tests LABEL posture
     posture_jacobian_test.cpp
     posture_catalogue_test.cpp
     balance_margin_test.cpp
-  DEPS stance::planner)
+  DEPS stance::formats)
 
 # Scenario and plan files (written by the scenario work; built once present).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.cpp AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plan_writer_test.cpp)
@@ -12,7 +12,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.cpp AND EXISTS ${CMAKE_CURRE
     SOURCES
       scenario_test.cpp
       plan_writer_test.cpp
-    DEPS stance::planner yaml-cpp)
+    DEPS stance::formats yaml-cpp)
 endif()
 
 stance_add_test(planner_tests LABEL planner
@@ -26,7 +26,7 @@ stance_add_test(planner_tests LABEL planner
     nodes_by_surfaces_test.cpp
     motion_test.cpp
     scenario_builder_test.cpp
-  DEPS stance::planner)
+  DEPS stance::formats)
 
 # stance plan stopped by SIGINT and SIGTERM: a clean exit, nothing written.
 add_test(NAME Planner.PlanCommandInterrupted

@@ -14,6 +14,7 @@
 #include "../../planner/src/constrained_connect.hpp"
 #include "../../planner/src/step_motion.hpp"
 #include "../../planner/src/swept_clearance.hpp"
+#include "stance/formats/scenario_file.hpp"
 #include "stance/collision/distance.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/balance_margin.hpp"
@@ -25,7 +26,7 @@ namespace stance::planner {
 namespace {
 
 Scenario scenario(const std::string& name) {
-  return loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  return formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
 
 // The least distance of any non-resting collision pair at q (every pair, no broadphase).

@@ -16,8 +16,10 @@
 #include <string>
 #include <thread>
 
+#include "stance/formats/scenario_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
-#include "stance/planner/atomic_file.hpp"
+#include "stance/formats/atomic_file.hpp"
 #include "stance/planner/plan.hpp"
 
 namespace stance::planner {
@@ -26,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const Scenario& scenario() {
-  static const Scenario s = loadScenario(std::string(STANCE_SOURCE_DIR) + "/tests/planner/data/minimal.yaml");
+  static const Scenario s = formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/tests/planner/data/minimal.yaml");
   return s;
 }
 
@@ -102,7 +104,7 @@ TEST_F(PlanWriter, RoundTripsThroughAJsonParser) {
   plan.scenario = "quote \" backslash \\ newline \n tab \t control \x01 utf-8 \xc3\xa9";
   plan.exploration = {{Vector3(0.1, 0.2, 0.6), true}, {Vector3(0.3, -0.1, 0.5), false}};
   const std::string path = (directory_ / "plan.json").string();
-  writePlanJson(plan, s, path);
+  formats::writePlanJson(plan, s, path);
   EXPECT_EQ(files(), std::vector<std::string>{"plan.json"});
 
   const YAML::Node json = YAML::LoadFile(path);
@@ -187,14 +189,14 @@ TEST_F(PlanWriter, RoundTripsThroughAJsonParser) {
 
 TEST_F(PlanWriter, NoExplorationKeyWhenNoneWasRecorded) {
   const std::string path = (directory_ / "plan.json").string();
-  writePlanJson(twoNodePlan(), scenario(), path);
+  formats::writePlanJson(twoNodePlan(), scenario(), path);
   EXPECT_FALSE(YAML::LoadFile(path)["exploration"]);
 }
 
 TEST_F(PlanWriter, ReplacesAnExistingPlanWhole) {
   const std::string path = (directory_ / "plan.json").string();
   { std::ofstream(path) << "old contents"; }
-  writePlanJson(twoNodePlan(), scenario(), path);
+  formats::writePlanJson(twoNodePlan(), scenario(), path);
   EXPECT_EQ(YAML::LoadFile(path)["nodes"].size(), 2u);
   EXPECT_EQ(files(), std::vector<std::string>{"plan.json"});
 }
@@ -205,13 +207,13 @@ TEST_F(PlanWriter, ReplacesAnExistingPlanWhole) {
 TEST_F(PlanWriter, AWriterKilledAtRandomMomentsLeavesTheFileWhole) {
   const std::string path = (directory_ / "plan.json").string();
   const std::string a(4 << 20, 'a'), b(4 << 20, 'b');
-  writeFileAtomically(path, a);
+  formats::writeFileAtomically(path, a);
   std::mt19937 random(7);
   for (int trial = 0; trial < 24; ++trial) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      for (int k = 0;; ++k) writeFileAtomically(path, k % 2 ? a : b);
+      for (int k = 0;; ++k) formats::writeFileAtomically(path, k % 2 ? a : b);
     }
     std::this_thread::sleep_for(std::chrono::microseconds(std::uniform_int_distribution<int>(0, 60000)(random)));
     ::kill(child, SIGKILL);
@@ -231,7 +233,7 @@ TEST_F(PlanWriter, AWriterKilledAtRandomMomentsLeavesTheFileWhole) {
 TEST_F(PlanWriter, MissingDirectoryThrowsNamingThePathAndWritesNothing) {
   const std::string path = (directory_ / "no_such_dir" / "plan.json").string();
   try {
-    writePlanJson(twoNodePlan(), scenario(), path);
+    formats::writePlanJson(twoNodePlan(), scenario(), path);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
@@ -252,7 +254,7 @@ TEST_F(PlanWriter, NonFiniteValuesAreRefusedAndTheOldPlanStays) {
     inStatistics.statistics.bestPotential = value;
     for (const Plan* plan : {&inQ, &inForce, &inStatistics}) {
       try {
-        writePlanJson(*plan, scenario(), path);
+        formats::writePlanJson(*plan, scenario(), path);
         FAIL() << "a non-finite value was written";
       } catch (const std::runtime_error& e) {
         const std::string message = e.what();
@@ -270,7 +272,7 @@ TEST_F(PlanWriter, MessageNamesTheBadEntry) {
   Plan plan = twoNodePlan();
   plan.nodes[1].q[9] = std::numeric_limits<double>::quiet_NaN();
   try {
-    writePlanJson(plan, scenario(), (directory_ / "plan.json").string());
+    formats::writePlanJson(plan, scenario(), (directory_ / "plan.json").string());
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("nodes[1].q[9]"), std::string::npos) << e.what();
@@ -280,13 +282,13 @@ TEST_F(PlanWriter, MessageNamesTheBadEntry) {
 TEST_F(PlanWriter, WrongConfigurationSizeIsRefused) {
   Plan plan = twoNodePlan();
   plan.nodes[0].q.conservativeResize(5);
-  EXPECT_THROW(writePlanJson(plan, scenario(), (directory_ / "plan.json").string()), std::runtime_error);
+  EXPECT_THROW(formats::writePlanJson(plan, scenario(), (directory_ / "plan.json").string()), std::runtime_error);
   EXPECT_TRUE(files().empty());
 }
 
 TEST_F(PlanWriter, TargetThatIsADirectoryLeavesNoTemporaryFile) {
   fs::create_directory(directory_ / "plan.json");
-  EXPECT_THROW(writePlanJson(twoNodePlan(), scenario(), (directory_ / "plan.json").string()), std::runtime_error);
+  EXPECT_THROW(formats::writePlanJson(twoNodePlan(), scenario(), (directory_ / "plan.json").string()), std::runtime_error);
   EXPECT_EQ(files(), std::vector<std::string>{"plan.json"});
   EXPECT_TRUE(fs::is_directory(directory_ / "plan.json"));
 }

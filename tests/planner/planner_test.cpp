@@ -14,6 +14,7 @@
 #include <stop_token>
 #include <thread>
 
+#include "stance/formats/scenario_file.hpp"
 #include "stance/planner/balance_margin.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/posture_check.hpp"
@@ -24,7 +25,7 @@ namespace stance::planner {
 namespace {
 
 Scenario scenario(const std::string& name) {
-  return loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  return formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
 
 int sharedContacts(const ContactSet& a, const ContactSet& b) {

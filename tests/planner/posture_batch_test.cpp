@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "posture_fixture.hpp"
+#include "stance/formats/robot_file.hpp"
 #include "stance/planner/posture_batch.hpp"
 
 namespace stance::testing {
@@ -95,7 +96,7 @@ TEST(GeneratePostures, NoRequestsNoResultsAndNegativeThreadCountsRefused) {
 
 // The example of docs/cpp-api.md ("Many postures at once"), as written there.
 TEST(GeneratePostures, TheReadmeExampleStandsThreeTimes) {
-  const Robot robot = loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.stance.yaml");
+  const Robot robot = formats::loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.stance.yaml");
   Environment environment;
   environment.addFloor("floor");
   const Scene scene = makeScene(robot, environment);

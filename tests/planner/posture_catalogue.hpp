@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "stance/formats/robot_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/posture_check.hpp"
 #include "stance/planner/posture_generator.hpp"
@@ -21,7 +22,7 @@ using namespace stance::planner;
 using kinematics::Quaternion;
 
 inline const Robot& hrp2c() {
-  static const Robot robot = loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.stance.yaml");
+  static const Robot robot = formats::loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/hrp2c.stance.yaml");
   return robot;
 }
 

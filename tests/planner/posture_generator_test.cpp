@@ -6,6 +6,7 @@
 #include <random>
 
 #include "posture_fixture.hpp"
+#include "stance/formats/robot_file.hpp"
 #include "stance/planner/posture_check.hpp"
 
 namespace stance::testing {
@@ -126,7 +127,7 @@ TEST(PostureGenerator, RefusesNormalsTheJointsCannotAlignWithoutSolving) {
 // joints between the two surfaces) every pair's normals stay within their range.
 TEST(PostureGenerator, NormalAnglesHoldInSampledConfigurations) {
   for (const std::string name : {"hrp2c", "wide3"}) {
-    const Robot robot = loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/" + name + "/" + name + ".stance.yaml");
+    const Robot robot = formats::loadRobot(std::string(STANCE_SOURCE_DIR) + "/robots/" + name + "/" + name + ".stance.yaml");
     const kinematics::Model& model = robot.model;
     const std::size_t n = robot.surfaces.size();
     ASSERT_EQ(robot.normalAngles.size(), n * n);

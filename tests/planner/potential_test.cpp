@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "stance/formats/scenario_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/potential.hpp"
 #include "stance/planner/scenario.hpp"
@@ -14,7 +15,7 @@ namespace {
 class PotentialGradient : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PotentialGradient, MatchesFiniteDifferences) {
-  const Scenario s = loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml");
+  const Scenario s = formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml");
   const kinematics::Model& model = s.robot->model;
   ASSERT_TRUE(s.potential.useBodyFields);
   ASSERT_FALSE(s.potential.bodyFields.empty());

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "stance/formats/robot_file.hpp"
+#include "stance/formats/scenario_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/scenario_builder.hpp"
 
@@ -26,7 +28,7 @@ Eigen::VectorXd halfSittingAt(const Robot& robot, double x, double z) {
 
 // scenarios/stairs.yaml, written in code.
 ScenarioBuilder stairs() {
-  Robot robot = loadRobot(kSource + "/robots/hrp2c/hrp2c.stance.yaml");
+  Robot robot = formats::loadRobot(kSource + "/robots/hrp2c/hrp2c.stance.yaml");
   Environment env;
   env.addFloor("floor");
   const struct {
@@ -58,7 +60,7 @@ ScenarioBuilder stairs() {
 }
 
 TEST(ScenarioBuilder, TheStairsBuiltInCodePlanAsTheFileDoes) {
-  const Scenario file = loadScenario(kSource + "/scenarios/stairs.yaml");
+  const Scenario file = formats::loadScenario(kSource + "/scenarios/stairs.yaml");
   const Scenario code = stairs().build();
   ASSERT_EQ(code.startContacts.size(), file.startContacts.size());
   for (std::size_t i = 0; i < file.startContacts.size(); ++i) {
@@ -114,7 +116,7 @@ TEST(ScenarioBuilder, RefusesWhatIsWrongNamingIt) {
   expect([](ScenarioBuilder& b) { b.guide({Eigen::VectorXd::Zero(4)}); }, "guide[0]");
   expect([](ScenarioBuilder& b) { b.task(nullptr); }, "tasks");
   // No start, or no goal.
-  Robot robot = loadRobot(kSource + "/robots/hrp2c/hrp2c.stance.yaml");
+  Robot robot = formats::loadRobot(kSource + "/robots/hrp2c/hrp2c.stance.yaml");
   Environment env;
   env.addFloor("floor");
   ScenarioBuilder bare(std::move(robot), std::move(env), "bare");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "stance/formats/scenario_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/scenario.hpp"
 
@@ -21,7 +22,7 @@ TEST(ScenarioLoader, EveryShippedScenarioLoads) {
   for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
-    const Scenario s = loadScenario(entry.path().string());
+    const Scenario s = formats::loadScenario(entry.path().string());
     ++count;
     EXPECT_EQ(s.name, entry.path().stem().string());
     ASSERT_NE(s.robot, nullptr);
@@ -54,7 +55,7 @@ TEST(ScenarioLoader, EveryShippedScenarioLoads) {
 }
 
 TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
-  const Scenario sit = loadScenario(kRoot + "/scenarios/sit_glass.yaml");
+  const Scenario sit = formats::loadScenario(kRoot + "/scenarios/sit_glass.yaml");
   ASSERT_EQ(sit.tasks.size(), 1u);
   EXPECT_GE(sit.scene.environment.surfaceIndex("seat"), 0);
   EXPECT_GE(sit.scene.environment.surfaceIndex("table_top"), 0);
@@ -72,7 +73,7 @@ TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
   ASSERT_EQ(sit.notAlone.size(), 1u);  // never on the left palm alone
   EXPECT_EQ(sit.robot->surfaces[sit.notAlone[0]].name, "l_palm");
 
-  const Scenario under = loadScenario(kRoot + "/scenarios/under_table.yaml");
+  const Scenario under = formats::loadScenario(kRoot + "/scenarios/under_table.yaml");
   EXPECT_EQ(under.potential.bodyFields.size(), 6u);
   for (const BodyField& field : under.potential.bodyFields) {
     EXPECT_EQ(under.robot->model.frames[field.frameIndex].name, field.frame);
@@ -80,12 +81,12 @@ TEST(ScenarioLoader, ShippedScenariosCarryTheirTasksAndFields) {
   EXPECT_EQ(under.end.frame, "BODY");
   EXPECT_DOUBLE_EQ(under.end.regionMin.x(), 2.6);
 
-  const Scenario stairs = loadScenario(kRoot + "/scenarios/stairs.yaml");
+  const Scenario stairs = formats::loadScenario(kRoot + "/scenarios/stairs.yaml");
   EXPECT_EQ(stairs.candidates.size(), 2u * 4u);  // two soles x four surfaces
 }
 
 TEST(ScenarioLoader, MinimalScenarioValuesAndDefaults) {
-  const Scenario s = loadScenario(kData + "minimal.yaml");
+  const Scenario s = formats::loadScenario(kData + "minimal.yaml");
   const Environment& env = s.scene.environment;
   ASSERT_EQ(env.objects().size(), 2u);
   EXPECT_EQ(env.objects()[0].kind, ObjectKind::Floor);
@@ -133,7 +134,7 @@ TEST_P(BadScenario, ErrorNamesFileLineAndField) {
   const std::string path = kData + bad.file;
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   try {
-    loadScenario(path);
+    formats::loadScenario(path);
     FAIL() << bad.file << " loaded without an error";
   } catch (const std::runtime_error& e) {
     const std::string message = e.what();
@@ -182,7 +183,7 @@ INSTANTIATE_TEST_SUITE_P(
 // Explicit pairs: exactly those, in the file's order (the order sons are made in); and
 // the surfaces that never hold the robot alone.
 TEST(ScenarioLoader, CandidatePairsAndNotAloneSurfacesAreTakenAsGiven) {
-  const Scenario s = loadScenario(kData + "pairs.yaml");
+  const Scenario s = formats::loadScenario(kData + "pairs.yaml");
   const Environment& env = s.scene.environment;
   ASSERT_EQ(s.candidates.size(), 3u);
   const char* expected[3][2] = {{"r_sole", "step_top"}, {"l_sole", "step_top"}, {"r_palm", "floor"}};
@@ -193,7 +194,7 @@ TEST(ScenarioLoader, CandidatePairsAndNotAloneSurfacesAreTakenAsGiven) {
   ASSERT_EQ(s.notAlone.size(), 2u);
   EXPECT_EQ(s.robot->surfaces[s.notAlone[0]].name, "r_palm");
   EXPECT_EQ(s.robot->surfaces[s.notAlone[1]].name, "l_palm");
-  EXPECT_TRUE(loadScenario(kData + "minimal.yaml").notAlone.empty());
+  EXPECT_TRUE(formats::loadScenario(kData + "minimal.yaml").notAlone.empty());
 }
 
 // Torques bounded by effort limits need one on every joint: a URDF whose elbow has
@@ -219,7 +220,7 @@ TEST(ScenarioLoader, TorqueLimitsNeedAnEffortLimitOnEveryJoint) {
   scenario.replace(scenario.find(robotLine), robotLine.size(), "robot: hrp2c.stance.yaml");
   std::ofstream(dir / "scenario.yaml") << scenario;
   try {
-    loadScenario((dir / "scenario.yaml").string());
+    formats::loadScenario((dir / "scenario.yaml").string());
     FAIL() << "a joint without an effort limit was accepted";
   } catch (const std::runtime_error& e) {
     const std::string message = e.what();
@@ -228,13 +229,13 @@ TEST(ScenarioLoader, TorqueLimitsNeedAnEffortLimitOnEveryJoint) {
     EXPECT_NE(message.find("posture.torque_limits"), std::string::npos) << message;
   }
   std::ofstream(dir / "scenario.yaml") << scenario << "posture:\n  torque_limits: false\n";
-  EXPECT_FALSE(loadScenario((dir / "scenario.yaml").string()).posture.modelsTorques());
+  EXPECT_FALSE(formats::loadScenario((dir / "scenario.yaml").string()).posture.modelsTorques());
   std::filesystem::remove_all(dir);
 }
 
 TEST(ScenarioLoader, MissingFileNamesThePath) {
   try {
-    loadScenario(kData + "no_such_scenario.yaml");
+    formats::loadScenario(kData + "no_such_scenario.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_scenario.yaml"), std::string::npos);
@@ -245,7 +246,7 @@ TEST(ScenarioLoader, MissingFileNamesThePath) {
 // ends with an error naming the file.
 TEST(ScenarioLoader, AStrayCommaIsAnError) {
   try {
-    loadScenario(kData + "bad_stray_comma.yaml");
+    formats::loadScenario(kData + "bad_stray_comma.yaml");
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("bad_stray_comma.yaml"), std::string::npos) << e.what();
@@ -254,7 +255,7 @@ TEST(ScenarioLoader, AStrayCommaIsAnError) {
 
 TEST(ScenarioLoader, ADirectoryIsNamedAsNoFile) {
   try {
-    loadScenario(kData);
+    formats::loadScenario(kData);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(kData + ": expected a file, got a directory"), std::string::npos) << e.what();

@@ -7,13 +7,14 @@
 #include <algorithm>
 
 #include "../../planner/src/son_candidates.hpp"
+#include "stance/formats/scenario_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 
 namespace stance::planner::detail {
 namespace {
 
 Scenario scenario(const std::string& name) {
-  return loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  return formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
 
 TEST(SonCandidates, LeftOutRemovalsKeepTheOtherSonsKeys) {

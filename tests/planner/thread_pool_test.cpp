@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "stance/formats/scenario_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/motion.hpp"
 #include "stance/planner/posture_batch.hpp"
@@ -18,7 +19,7 @@ namespace stance::planner {
 namespace {
 
 Scenario scenario(const std::string& name) {
-  return loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  return formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
 
 // Counts the tasks it is given and runs them on a pool of its own.

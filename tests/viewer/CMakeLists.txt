@@ -2,7 +2,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 # The glass fixture plan, shared by the suites and the browser test.
 add_library(stance_viewer_fixture STATIC fixture_plan.cpp)
-target_link_libraries(stance_viewer_fixture PUBLIC stance::planner)
+target_link_libraries(stance_viewer_fixture PUBLIC stance::formats)
 target_compile_definitions(stance_viewer_fixture PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 stance_target_options(stance_viewer_fixture)
 
@@ -13,7 +13,7 @@ stance_add_test(viewer_tests LABEL viewer
     view_scene_test.cpp
     viewer_page_test.cpp
     figures_test.cpp
-  DEPS stance::viewer stance_viewer_fixture nlohmann_json::nlohmann_json)
+  DEPS stance::viewer stance::figures stance_viewer_fixture nlohmann_json::nlohmann_json)
 
 add_executable(viewer_fixture_plan fixture_plan_main.cpp)
 target_link_libraries(viewer_fixture_plan PRIVATE stance_viewer_fixture)

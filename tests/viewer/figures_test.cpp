@@ -5,19 +5,20 @@
 #include <fstream>
 #include <sstream>
 
-#include "stance/viewer/figures.hpp"
+#include "stance/formats/plan_file.hpp"
+#include "stance/figures/figures.hpp"
 #include "viewer_test_support.hpp"
 
-namespace stance::viewer {
+namespace stance::figures {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Figures : public testing::ScratchDirectory {};
+class Figures : public viewer::testing::ScratchDirectory {};
 
 TEST_F(Figures, ScatterIsAnSvgOfEveryRun) {
   const FigureTools tools = figureToolsFromEnvironment(STANCE_SOURCE_DIR);
-  const planner::PlanFile plan = planner::readPlanFile(testing::glassPlanPath());
+  const formats::PlanFile plan = formats::readPlanFile(viewer::testing::glassPlanPath());
   const std::string svg = (directory_ / "scatter.svg").string();
   writeExplorationScatter("glass", {{"first run", plan.exploration}, {"second run", plan.exploration}}, plan.objects,
                           svg, tools);
@@ -54,4 +55,4 @@ TEST_F(Figures, FailingRendererLeavesNoImage) {
 }
 
 }  // namespace
-}  // namespace stance::viewer
+}  // namespace stance::figures

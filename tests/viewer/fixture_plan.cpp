@@ -1,12 +1,14 @@
 #include "fixture_plan.hpp"
 
+#include "stance/formats/scenario_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/plan.hpp"
 
 namespace stance::viewer::testing {
 
 std::string writeGlassPlan(const std::string& path) {
-  const planner::Scenario scenario = planner::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/sit_glass.yaml");
+  const planner::Scenario scenario = formats::loadScenario(std::string(STANCE_SOURCE_DIR) + "/scenarios/sit_glass.yaml");
   const kinematics::Model& model = scenario.robot->model;
   kinematics::Data data(model);
   planner::Plan plan;
@@ -43,7 +45,7 @@ std::string writeGlassPlan(const std::string& path) {
   plan.motion.transitions.push_back(transition);
   plan.motion.complete = true;
   plan.motion.duration = 1.0;
-  planner::writePlanJson(plan, scenario, path);
+  formats::writePlanJson(plan, scenario, path);
   return path;
 }
 

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "viewer_test_support.hpp"
 
 namespace stance::viewer {
@@ -18,7 +18,7 @@ using Json = nlohmann::json;
 // The error message of parsing `text` as a plan, "" when it parses.
 std::string parseError(const std::string& text) {
   try {
-    planner::parsePlanText(text, "edited.json");
+    formats::parsePlanText(text, "edited.json");
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -32,7 +32,7 @@ std::string editedPlanError(void (*edit)(Json&)) {
 }
 
 TEST(PlanFile, ReadsWhatThePlannerWrote) {
-  const planner::PlanFile plan = planner::readPlanFile(glassPlanPath());
+  const formats::PlanFile plan = formats::readPlanFile(glassPlanPath());
   EXPECT_EQ(plan.path, glassPlanPath());
   EXPECT_EQ(plan.scenario, "sit_glass");
   EXPECT_EQ(plan.robot, "hrp2c");
@@ -64,7 +64,7 @@ TEST(PlanFile, ReadsWhatThePlannerWrote) {
 
 TEST(PlanFile, AMotionIsOptionalAndItsTimesMustNotGoBack) {
   EXPECT_EQ(editedPlanError([](Json& p) { p.erase("motion"); }), "");
-  EXPECT_FALSE(planner::parsePlanText(Json::parse(glassPlanText()).dump(), "x.json").motion.empty());
+  EXPECT_FALSE(formats::parsePlanText(Json::parse(glassPlanText()).dump(), "x.json").motion.empty());
   const std::string error = editedPlanError([](Json& p) { p["motion"]["transitions"][0]["samples"][2]["t"] = 0.1; });
   EXPECT_NE(error.find("edited.json: motion.transitions[0].samples[2].t: expected a time not before the last"),
             std::string::npos)
@@ -75,7 +75,7 @@ TEST(PlanFile, AMotionIsOptionalAndItsTimesMustNotGoBack) {
 
 TEST(PlanFile, MissingFileNamesIt) {
   try {
-    planner::readPlanFile("/nonexistent/plan.json");
+    formats::readPlanFile("/nonexistent/plan.json");
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/plan.json"), std::string::npos) << e.what();
@@ -153,7 +153,7 @@ TEST(PlanFile, HeldToolsAndExplorationAreOptional) {
   Json plan = Json::parse(glassPlanText());
   plan.erase("held_tools");
   plan.erase("exploration");
-  const planner::PlanFile read = planner::parsePlanText(plan.dump(), "old.json");
+  const formats::PlanFile read = formats::parsePlanText(plan.dump(), "old.json");
   EXPECT_TRUE(read.heldTools.empty());
   EXPECT_TRUE(read.exploration.empty());
 }

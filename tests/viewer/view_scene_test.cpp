@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stance/formats/plan_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/viewer/view_scene.hpp"
 #include "viewer_test_support.hpp"
@@ -18,8 +19,8 @@ using testing::hrp2c;
 using testing::hrp2cCollision;
 using Json = nlohmann::json;
 
-const planner::PlanFile& glassPlan() {
-  static const planner::PlanFile plan = planner::readPlanFile(glassPlanPath());
+const formats::PlanFile& glassPlan() {
+  static const formats::PlanFile plan = formats::readPlanFile(glassPlanPath());
   return plan;
 }
 
@@ -168,7 +169,7 @@ std::string sceneError(void (*edit)(Json&)) {
   Json text = Json::parse(glassPlanText());
   edit(text);
   try {
-    const planner::PlanFile plan = planner::parsePlanText(text.dump(), "edited.json");
+    const formats::PlanFile plan = formats::parsePlanText(text.dump(), "edited.json");
     buildViewScene(plan, hrp2c(), hrp2cCollision());
   } catch (const std::runtime_error& e) {
     return e.what();

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fixture_plan.hpp"
+#include "stance/formats/robot_file.hpp"
 
 namespace stance::viewer::testing {
 
@@ -52,12 +53,12 @@ const std::string& glassPlanText() {
 std::string robotsDirectory() { return std::string(STANCE_SOURCE_DIR) + "/robots"; }
 
 const planner::Robot& hrp2c() {
-  static const planner::Robot robot = planner::loadRobot(robotsDirectory() + "/hrp2c/hrp2c.stance.yaml");
+  static const planner::Robot robot = formats::loadRobot(robotsDirectory() + "/hrp2c/hrp2c.stance.yaml");
   return robot;
 }
 
 const collision::CollisionModel& hrp2cCollision() {
-  static const collision::CollisionModel model = collision::loadCollisionModel(hrp2c().model, hrp2c().sidecarPath);
+  static const collision::CollisionModel& model = hrp2c().collision;
   return model;
 }
 

@@ -1,5 +1,6 @@
 // Forward kinematics of every plan node into world poses of the collision shapes,
 // contacts, support polygon and tool axes (the page only draws them).
+#include "stance/formats/plan_file.hpp"
 #include "stance/viewer/view_scene.hpp"
 
 #include <algorithm>
@@ -15,13 +16,13 @@ namespace {
 
 using kinematics::Model;
 
-[[noreturn]] void fail(const planner::PlanFile& plan, const std::string& field, const std::string& what) {
+[[noreturn]] void fail(const formats::PlanFile& plan, const std::string& field, const std::string& what) {
   throw std::runtime_error(plan.path + ": " + field + ": " + what);
 }
 
 // A configuration of the robot: its size, a unit root quaternion, every joint within
 // its limits (to the planner's re-check tolerance, with room for rounding).
-void checkConfiguration(const planner::PlanFile& plan, const Model& model, const std::string& robotName,
+void checkConfiguration(const formats::PlanFile& plan, const Model& model, const std::string& robotName,
                         const Eigen::VectorXd& q, const std::string& field) {
   if (q.size() != model.nq) {
     fail(plan, field, "expected " + std::to_string(model.nq) + " numbers (robot '" + robotName + "'), got " +
@@ -43,7 +44,7 @@ void checkConfiguration(const planner::PlanFile& plan, const Model& model, const
 
 // The plan's q must be laid out as the robot's (a plan of another robot version
 // would otherwise play garbage).
-void checkConfigurationNames(const planner::PlanFile& plan, const Model& model) {
+void checkConfigurationNames(const formats::PlanFile& plan, const Model& model) {
   if (static_cast<int>(plan.qNames.size()) != model.nq) {
     fail(plan, "q_names", "robot '" + plan.robot + "' has nq = " + std::to_string(model.nq) + ", the plan has " +
                               std::to_string(plan.qNames.size()) + " names");
@@ -57,15 +58,15 @@ void checkConfigurationNames(const planner::PlanFile& plan, const Model& model) 
   }
 }
 
-const planner::RobotSurface& robotSurface(const planner::PlanFile& plan, const planner::Robot& robot, const std::string& name,
+const planner::RobotSurface& robotSurface(const formats::PlanFile& plan, const planner::Robot& robot, const std::string& name,
                                           const std::string& field) {
   const int index = robot.surfaceIndex(name);
   if (index < 0) fail(plan, field, "robot '" + robot.name + "' has no contact surface '" + name + "'");
   return robot.surfaces[index];
 }
 
-ViewContact viewContact(const planner::PlanFile& plan, const planner::Robot& robot, const collision::CollisionModel& collision,
-                        const kinematics::Data& data, const planner::PlanContact& contact, const std::string& field) {
+ViewContact viewContact(const formats::PlanFile& plan, const planner::Robot& robot, const collision::CollisionModel& collision,
+                        const kinematics::Data& data, const formats::PlanContact& contact, const std::string& field) {
   const planner::RobotSurface& surface = robotSurface(plan, robot, contact.robotSurface, field + ".robot_surface");
   const Transform world = kinematics::frameTransform(robot.model, data, surface.frame);
   ViewContact out{contact.robotSurface, contact.environmentSurface, !contact.fixed, {}, {}};
@@ -103,7 +104,7 @@ void addSupportPolygon(ViewNode& node) {
 
 }  // namespace
 
-ViewScene buildViewScene(const planner::PlanFile& plan, const planner::Robot& robot, const collision::CollisionModel& collision) {
+ViewScene buildViewScene(const formats::PlanFile& plan, const planner::Robot& robot, const collision::CollisionModel& collision) {
   const Model& model = robot.model;
   checkConfigurationNames(plan, model);
   std::vector<const planner::Tool*> tools;
@@ -118,7 +119,7 @@ ViewScene buildViewScene(const planner::PlanFile& plan, const planner::Robot& ro
   ViewScene scene{&plan, &collision, {}, {}};
   kinematics::Data data(model);
   for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
-    const planner::PlanFileNode& source = plan.nodes[n];
+    const formats::PlanFileNode& source = plan.nodes[n];
     const std::string field = "nodes[" + std::to_string(n) + "]";
     checkConfiguration(plan, model, robot.name, source.q, field + ".q");
     ViewNode node;
@@ -141,7 +142,7 @@ ViewScene buildViewScene(const planner::PlanFile& plan, const planner::Robot& ro
   for (int k = 0; k < samples; k += stride) kept.push_back(k);
   if (samples > 0 && kept.back() != samples - 1) kept.push_back(samples - 1);
   for (const int i : kept) {
-    const planner::PlanMotionSample& sample = plan.motion[static_cast<std::size_t>(i)];
+    const formats::PlanMotionSample& sample = plan.motion[static_cast<std::size_t>(i)];
     if (sample.q.size() != model.nq) {
       fail(plan, "motion", "samples of " + std::to_string(sample.q.size()) + " numbers, robot '" + robot.name +
                                "' has nq = " + std::to_string(model.nq));

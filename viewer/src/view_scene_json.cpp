@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stance/formats/plan_file.hpp"
 #include "stance/viewer/view_scene.hpp"
 
 namespace stance::viewer {
@@ -55,14 +56,14 @@ Json shapeJson(const collision::RobotShape& robotShape) {
   return out;
 }
 
-Json environmentJson(const planner::PlanFile& plan) {
+Json environmentJson(const formats::PlanFile& plan) {
   Json objects = Json::array();
-  for (const planner::PlanFileObject& object : plan.objects) {
+  for (const formats::PlanFileObject& object : plan.objects) {
     objects.push_back({{"name", object.name}, {"kind", object.floor ? "floor" : "box"},
                        {"pose", pose(object.worldFromObject)}, {"size", numbers(object.size)}});
   }
   Json surfaces = Json::array();
-  for (const planner::PlanFileSurface& surface : plan.surfaces) {
+  for (const formats::PlanFileSurface& surface : plan.surfaces) {
     Json polygon = Json::array();
     for (const Eigen::Vector2d& v : surface.polygon) polygon.push_back(numbers(v));
     surfaces.push_back({{"name", surface.name}, {"object", surface.object}, {"pose", pose(surface.worldFromSurface)},
@@ -95,7 +96,7 @@ Json nodeJson(const ViewNode& node) {
 }  // namespace
 
 std::string viewSceneJson(const ViewScene& scene) {
-  const planner::PlanFile& plan = *scene.plan;
+  const formats::PlanFile& plan = *scene.plan;
   Json shapes = Json::array();
   for (const collision::RobotShape& shape : scene.collision->robotShapes()) shapes.push_back(shapeJson(shape));
   Json nodes = Json::array();

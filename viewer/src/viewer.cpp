@@ -1,3 +1,5 @@
+#include "stance/formats/robot_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 
 #include <algorithm>
@@ -7,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "stance/planner/atomic_file.hpp"
+#include "stance/formats/atomic_file.hpp"
 #include "stance/viewer/markup.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/planner/robot.hpp"
@@ -66,15 +68,15 @@ std::string viewerPage(const std::string& sceneJson, const std::string& title) {
 }
 
 std::string viewerPageForPlan(const std::string& planPath, const ViewOptions& options) {
-  const planner::PlanFile plan = planner::readPlanFile(planPath);
-  const planner::Robot robot = planner::loadRobot(robotSidecarPath(options.robotsDirectory, plan.robot, planPath));
-  const collision::CollisionModel collision = collision::loadCollisionModel(robot.model, robot.sidecarPath);
+  const formats::PlanFile plan = formats::readPlanFile(planPath);
+  const planner::Robot robot = formats::loadRobot(robotSidecarPath(options.robotsDirectory, plan.robot, planPath));
+  const collision::CollisionModel& collision = robot.collision;
   const ViewScene scene = buildViewScene(plan, robot, collision);
   return viewerPage(viewSceneJson(scene), options.title.empty() ? "stance: " + plan.scenario : options.title);
 }
 
 void writeViewer(const std::string& planPath, const std::string& htmlPath, const ViewOptions& options) {
-  planner::writeFileAtomically(htmlPath, viewerPageForPlan(planPath, options));
+  formats::writeFileAtomically(htmlPath, viewerPageForPlan(planPath, options));
 }
 
 }  // namespace stance::viewer

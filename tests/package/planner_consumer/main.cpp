@@ -5,6 +5,7 @@
 #include <stop_token>
 #include <thread>
 
+#include "stance/formats/robot_file.hpp"
 #include "stance/planner/contact_planner.hpp"
 #include "stance/planner/scenario_builder.hpp"
 
@@ -13,7 +14,7 @@ using namespace stance::planner;
 namespace {
 
 Scenario walk(const char* robotFile, double goalX) {
-  Robot robot = loadRobot(robotFile);
+  Robot robot = stance::formats::loadRobot(robotFile);
   Eigen::VectorXd start = robot.postures.at("half_sitting");
   start[2] = 0.6486973981146498;  // soles on the floor
   Eigen::VectorXd ahead = start;

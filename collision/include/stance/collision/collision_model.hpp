@@ -3,7 +3,7 @@
 /// The robot's collision model: shapes on bodies, environment objects, the pair list
 /// and a broadphase, evaluated in one call into preallocated storage.
 ///
-///   CollisionModel collision = loadCollisionModel(model, "robots/hrp2c/hrp2c.stance.yaml");
+///   CollisionModel collision = formats::loadCollisionModel(model, "robots/hrp2c/hrp2c.stance.yaml");
 ///   collision.addBox("table", worldFromTable, {0.8, 1.2, 0.05});
 ///   collision.addPlane("floor", Transform());          // z <= 0 is solid
 ///   CollisionData cdata(collision, model);
@@ -51,10 +51,6 @@ struct CollisionPair {
 class CollisionModel {
  public:
   CollisionModel() = default;
-  CollisionModel(CollisionModel&&) = default;
-  CollisionModel& operator=(CollisionModel&&) = default;
-  CollisionModel(const CollisionModel&) = delete;  ///< shapes point into owned hulls
-  CollisionModel& operator=(const CollisionModel&) = delete;
 
   /// Robot shapes, placed in the frame of URDF link `link` (a frame of `model`);
   /// throw std::invalid_argument naming the link when the model has no such frame.
@@ -92,7 +88,9 @@ class CollisionModel {
 
   std::vector<RobotShape> robot_;
   std::vector<EnvironmentShape> environment_;
-  std::vector<std::unique_ptr<ConvexHull>> hulls_;
+  /// Immutable and shared, so that a copy of the model (a robot's shapes given to
+  /// each scene) keeps its shapes' hull pointers valid.
+  std::vector<std::shared_ptr<const ConvexHull>> hulls_;
   std::vector<Index> parentOfBody_;                 ///< copied from the kinematics model
   std::vector<std::pair<Index, Index>> excluded_;   ///< body pairs, ordered (min, max)
   std::vector<std::pair<Index, Index>> included_;   ///< overrides of the filters
@@ -100,12 +98,6 @@ class CollisionModel {
   mutable std::vector<CollisionPair> pairs_;
   mutable bool pairsValid_ = false;
 };
-
-/// Loads shapes and self-collision filters from a robot sidecar (robots/README.md).
-/// Throws std::runtime_error "<file>:<line>:<column>: <element>: expected ...".
-CollisionModel loadCollisionModel(const kinematics::Model& model, const std::string& sidecarPath);
-CollisionModel loadCollisionModelFromString(const kinematics::Model& model, const std::string& yaml,
-                                            const std::string& sourceName);
 
 struct CollisionOptions {
   /// Pairs farther apart than this are not reported (m). The broadphase keeps every

@@ -10,7 +10,7 @@
 
 #include "stance/physics/mujoco_model.hpp"
 #include "stance/planner/robot.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 
 namespace stance::physics {
 
@@ -43,7 +43,7 @@ struct PlanReference {
 /// Throws std::runtime_error "<plan path>: <field>: ..." when the plan has no motion,
 /// or names a joint, surface or object the robot or the plan's scene lacks, or its q
 /// does not fit the robot.
-PlanReference planReference(const planner::PlanFile& plan, const planner::Robot& robot);
+PlanReference planReference(const formats::PlanFile& plan, const planner::Robot& robot);
 
 /// The robot's contact surfaces as pads 4 mm thick, their outer faces on the surfaces.
 std::vector<ContactPad> contactPads(const planner::Robot& robot);

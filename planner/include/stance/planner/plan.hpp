@@ -123,8 +123,5 @@ struct Plan {
   Motion motion;  ///< no transitions: not computed
 };
 
-/// Writes the plan as JSON (schema: docs/plan-schema.md): whole or not at all (a
-/// temporary file renamed into place). Throws std::runtime_error naming the path.
-void writePlanJson(const Plan& plan, const Scenario& scenario, const std::string& path);
 
 }  // namespace stance::planner

@@ -1,14 +1,14 @@
 #pragma once
 /// @file
-/// A robot as the planner sees it: the kinematic model, its contact surfaces, the
-/// tools it carries and its named postures, read from a URDF and its stance sidecar
-/// (robots/README.md). The collision shapes of the same sidecar are read by
-/// collision::loadCollisionModel when a Scene is built.
+/// A robot as the planner sees it: the kinematic model, its collision shapes, its
+/// contact surfaces, the tools it carries and its named postures, read from a URDF
+/// and its stance sidecar (robots/README.md) by formats::loadRobot.
 #include <Eigen/Core>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "stance/collision/collision_model.hpp"
 #include "stance/kinematics/model.hpp"
 #include "stance/kinematics/reach.hpp"
 
@@ -41,6 +41,9 @@ struct Robot {
   std::string sidecarPath;
   std::string urdfPath;
   kinematics::Model model;
+  /// The robot's shapes and self-collision filters, no environment: each Scene
+  /// copies it and adds its environment's objects.
+  collision::CollisionModel collision;
   std::vector<RobotSurface> surfaces;
   std::vector<Tool> tools;
   /// Named postures as full configurations (root at the origin, upright, at the
@@ -48,7 +51,7 @@ struct Robot {
   std::map<std::string, Eigen::VectorXd> postures;
   /// For surfaces i and j, entry i * surfaces.size() + j: the angles their normals can
   /// make over the joint limits (kinematics::directionAngleRange). Filled by
-  /// loadRobot (computeNormalAngles); of any other size than surfaces² (left empty),
+  /// formats::loadRobot (computeNormalAngles); of any other size than surfaces² (left empty),
   /// nothing is known.
   std::vector<kinematics::AngleRange> normalAngles;
 
@@ -59,8 +62,5 @@ struct Robot {
 /// Fills robot.normalAngles for its surfaces.
 void computeNormalAngles(Robot& robot);
 
-/// Reads the sidecar and the URDF it names. Throws std::runtime_error naming the
-/// file, line, element and what was expected.
-Robot loadRobot(const std::string& sidecarPath);
 
 }  // namespace stance::planner

@@ -110,7 +110,5 @@ struct Scenario {
   std::string validate() const;
 };
 
-/// Throws std::runtime_error "<file>:<line>:<column>: <field>: expected ...".
-Scenario loadScenario(const std::string& path);
 
 }  // namespace stance::planner

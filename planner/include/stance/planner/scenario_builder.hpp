@@ -8,7 +8,7 @@
 ///
 ///   Environment env;
 ///   env.addFloor("floor");
-///   Scenario s = ScenarioBuilder(loadRobot("robots/hrp2c/hrp2c.stance.yaml"), std::move(env), "step")
+///   Scenario s = ScenarioBuilder(formats::loadRobot("robots/hrp2c/hrp2c.stance.yaml"), std::move(env), "step")
 ///                    .start(q, {{"r_sole", "floor"}, {"l_sole", "floor"}})
 ///                    .goalRegion("waist", {0.4, -1, 0}, {10, 1, 2})
 ///                    .build();

@@ -18,7 +18,7 @@ struct Scene {
   std::vector<int> objectShape;
 };
 
-/// Builds the collision model from the robot's sidecar and the environment objects.
+/// The collision model of the robot's shapes and the environment's objects.
 /// The robot must outlive the scene.
 Scene makeScene(const Robot& robot, Environment environment);
 

@@ -8,7 +8,7 @@
 
 #include "stance/collision/collision_model.hpp"
 #include "stance/planner/robot.hpp"
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 
 namespace stance::viewer {
 
@@ -52,7 +52,7 @@ struct ViewFrame {
 };
 
 struct ViewScene {
-  const planner::PlanFile* plan = nullptr;
+  const formats::PlanFile* plan = nullptr;
   const collision::CollisionModel* collision = nullptr;
   std::vector<ViewNode> nodes;
   /// The motion, at most kMaxFrames samples of it (evenly thinned, the last kept):
@@ -64,7 +64,7 @@ struct ViewScene {
 /// Checks the plan against the robot (q names and sizes, surface and tool names) and
 /// runs forward kinematics for every node. Throws std::runtime_error naming the plan
 /// file and the field. The plan and the collision model must outlive the scene.
-ViewScene buildViewScene(const planner::PlanFile& plan, const planner::Robot& robot,
+ViewScene buildViewScene(const formats::PlanFile& plan, const planner::Robot& robot,
                          const collision::CollisionModel& collision);
 
 /// The scene as compact JSON for the page (the format is private to viewer/web).

@@ -1,13 +1,18 @@
 // Reads collision shapes and self-collision filters from a robot sidecar file
 // (robots/README.md). Every error names the file, the line and column (from
 // yaml-cpp's marks), the element and what was expected.
-#include "stance/collision/collision_model.hpp"
-#include "stance/collision/detail/yaml_reader.hpp"
+#include "collision_reader.hpp"
+#include "stance/formats/robot_file.hpp"
 
-namespace stance::collision {
-namespace {
+namespace stance::formats {
 
+using collision::CollisionModel;
+using collision::Shape;
 using detail::YamlReader;
+using kinematics::Transform;
+using kinematics::Vector3;
+
+namespace {
 
 Transform poseFromCentreRpy(const YamlReader& in, const YAML::Node& spec, const std::string& element) {
   Transform t;
@@ -34,7 +39,7 @@ void readShape(const YamlReader& in, const kinematics::Model& model, const YAML:
     const Vector3 b = in.vector3(in.child(spec, "b", e), e + ".b");
     const double radius = in.positive(in.child(spec, "radius", e), e + ".radius");
     double length = 0.0;
-    const Transform pose = capsulePlacement(a, b, &length);
+    const Transform pose = collision::capsulePlacement(a, b, &length);
     out.addRobotShape(model, link, pose, Shape::capsule(radius, length));
   } else if (const YAML::Node boxSpec = entry["box"]) {
     const std::string e = element + ".box";
@@ -79,7 +84,9 @@ void readLinkPairs(const YamlReader& in, const kinematics::Model& model, const Y
   }
 }
 
-CollisionModel read(const kinematics::Model& model, const YAML::Node& root, const YamlReader& in) {
+}  // namespace
+
+CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::Node& root, const YamlReader& in) {
   if (!root.IsMap()) in.fail(root, "document", "a map with a 'collision' list");
   CollisionModel out;
   const YAML::Node shapes = in.child(root, "collision", "document");
@@ -96,17 +103,15 @@ CollisionModel read(const kinematics::Model& model, const YAML::Node& root, cons
   return out;
 }
 
-}  // namespace
-
 CollisionModel loadCollisionModelFromString(const kinematics::Model& model, const std::string& yaml,
                                             const std::string& sourceName) {
   const YamlReader in(sourceName);
-  return read(model, in.loadString(yaml), in);
+  return readCollisionModel(model, in.loadString(yaml), in);
 }
 
 CollisionModel loadCollisionModel(const kinematics::Model& model, const std::string& sidecarPath) {
   const YamlReader in(sidecarPath);
-  return read(model, in.loadFile(sidecarPath), in);
+  return readCollisionModel(model, in.loadFile(sidecarPath), in);
 }
 
-}  // namespace stance::collision
+}  // namespace stance::formats

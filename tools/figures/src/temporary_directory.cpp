@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace stance::viewer {
+namespace stance::figures {
 
 TemporaryDirectory::TemporaryDirectory() {
   std::string pattern = (std::filesystem::temp_directory_path() / "stance-XXXXXX").string();
@@ -33,4 +33,4 @@ std::string readWholeFile(const std::filesystem::path& path) {
   return text.str();
 }
 
-}  // namespace stance::viewer
+}  // namespace stance::figures

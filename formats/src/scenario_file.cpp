@@ -8,16 +8,18 @@
 #include <limits>
 #include <stdexcept>
 
-#include "polygon.hpp"
-#include "start_contact.hpp"
-#include "stance/collision/detail/yaml_reader.hpp"
+#include "stance/formats/robot_file.hpp"
+#include "stance/formats/scenario_file.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"
-#include "stance/planner/scenario.hpp"
+#include "stance/planner/detail/polygon.hpp"
+#include "stance/planner/detail/start_contact.hpp"
+#include "yaml_reader.hpp"
 
-namespace stance::planner {
+namespace stance::formats {
 namespace {
 
-using collision::detail::YamlReader;
+using namespace stance::planner;  // the scenario's types, read here
+using detail::YamlReader;
 
 std::string joined(std::initializer_list<const char*> names) {
   std::string out;
@@ -301,7 +303,7 @@ class ScenarioReader {
     kinematics::Data data(robot_->model);
     kinematics::forwardKinematics(robot_->model, data, start);
     for (std::size_t i = 0; i < contacts.size(); ++i) {
-      const std::string wrong = detail::placeStartContact(*robot_, *environment_, data, contacts[i]);
+      const std::string wrong = planner::detail::placeStartContact(*robot_, *environment_, data, contacts[i]);
       if (!wrong.empty()) in_.fail(node[i], item("start_contacts", i), wrong);
     }
     return contacts;
@@ -585,6 +587,6 @@ class ScenarioReader {
 
 }  // namespace
 
-Scenario loadScenario(const std::string& path) { return ScenarioReader(path).read(); }
+planner::Scenario loadScenario(const std::string& path) { return ScenarioReader(path).read(); }
 
-}  // namespace stance::planner
+}  // namespace stance::formats

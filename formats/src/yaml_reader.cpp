@@ -1,4 +1,4 @@
-#include "stance/collision/detail/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -8,7 +8,7 @@
 #include <set>
 #include <system_error>
 
-namespace stance::collision::detail {
+namespace stance::formats::detail {
 namespace {
 
 [[noreturn]] void syntaxError(const std::string& source, const YAML::ParserException& e) {
@@ -154,4 +154,4 @@ Eigen::VectorXd YamlReader::numbers(const YAML::Node& node, const std::string& e
   return out;
 }
 
-}  // namespace stance::collision::detail
+}  // namespace stance::formats::detail

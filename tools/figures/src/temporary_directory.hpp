@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <string>
 
-namespace stance::viewer {
+namespace stance::figures {
 
 // A fresh directory under the system's temporary directory, removed with all it
 // holds when this goes out of scope (on errors too).
@@ -22,4 +22,4 @@ class TemporaryDirectory {
 // The whole content of a file; throws std::runtime_error naming it.
 std::string readWholeFile(const std::filesystem::path& path);
 
-}  // namespace stance::viewer
+}  // namespace stance::figures

@@ -1,4 +1,4 @@
-#include "stance/planner/atomic_file.hpp"
+#include "stance/formats/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace stance::planner {
+namespace stance::formats {
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::filesystem::path target(path);
@@ -51,4 +51,4 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace stance::planner
+}  // namespace stance::formats

@@ -1,6 +1,6 @@
 // Reads PLAN.json with nlohmann::json, as plan_writer.cpp writes it. Every access goes through Reader, so an
 // error always names the file and the field's path (nodes[3].q[7]).
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace stance::planner {
+namespace stance::formats {
 namespace {
 
 using Json = nlohmann::json;
@@ -297,4 +297,4 @@ PlanFile readPlanFile(const std::string& path) {
   return parsePlanText(text.str(), path);
 }
 
-}  // namespace stance::planner
+}  // namespace stance::formats

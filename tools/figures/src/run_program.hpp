@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-namespace stance::viewer {
+namespace stance::figures {
 
 // Runs a program (argv[0] is its path, no shell) and waits for it. Its output goes
 // to `logPath`, or to this process's stderr when that is empty. Throws
@@ -13,4 +13,4 @@ void runProgram(const std::vector<std::string>& argv, const std::string& what, c
 // True when `path` names an executable file.
 bool isExecutable(const std::string& path);
 
-}  // namespace stance::viewer
+}  // namespace stance::figures

@@ -1,8 +1,7 @@
 #pragma once
 // Typed access to YAML nodes with errors that name the file, line and column,
-// the element and what was expected. Internal to stance: the one yaml-cpp wrapper,
-// used by the collision sidecar reader here and by planner's sidecar and scenario
-// readers (it lives in the lowest module that reads YAML; including it needs yaml-cpp).
+// the element and what was expected: the one yaml-cpp wrapper, private to the file
+// readers (robot sidecars and scenarios).
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -11,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace stance::collision::detail {
+namespace stance::formats::detail {
 
 class YamlReader {
  public:
@@ -59,4 +58,4 @@ class YamlReader {
   std::string source_;
 };
 
-}  // namespace stance::collision::detail
+}  // namespace stance::formats::detail

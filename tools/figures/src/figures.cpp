@@ -1,18 +1,18 @@
 // Figures: both drawn by existing renderers (the viewer page in Chromium,
 // matplotlib) from files prepared here in a temporary directory; the result is
 // moved into place whole.
-#include "stance/viewer/figures.hpp"
+#include "stance/figures/figures.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-#include "stance/planner/atomic_file.hpp"
+#include "stance/formats/atomic_file.hpp"
 #include "run_program.hpp"
 #include "temporary_directory.hpp"
 
-namespace stance::viewer {
+namespace stance::figures {
 namespace {
 
 std::string environmentOr(const char* variable, const std::string& fallback) {
@@ -35,30 +35,30 @@ void moveResult(const std::filesystem::path& from, const std::string& to, const 
   if (!std::filesystem::is_regular_file(from) || std::filesystem::file_size(from) == 0) {
     throw std::runtime_error(what + ": the renderer wrote no image");
   }
-  planner::writeFileAtomically(to, readWholeFile(from));
+  formats::writeFileAtomically(to, readWholeFile(from));
 }
 
 }  // namespace
 
 FigureTools figureToolsFromEnvironment(const std::string& sourceDirectory) {
   return {environmentOr("STANCE_CHROMIUM", "/usr/bin/chromium"), environmentOr("STANCE_PYTHON", "/usr/bin/python3"),
-          sourceDirectory + "/viewer/figures/exploration_scatter.py"};
+          sourceDirectory + "/tools/figures/exploration_scatter.py"};
 }
 
 void writeFilmstrip(const std::string& planPath, const std::string& pngPath, const FilmstripOptions& filmstrip,
-                    const ViewOptions& view, const FigureTools& tools) {
+                    const viewer::ViewOptions& view, const FigureTools& tools) {
   if (filmstrip.every < 1 || filmstrip.columns < 1 || filmstrip.tileWidth < 16 || filmstrip.tileHeight < 16) {
     throw std::invalid_argument(pngPath + ": filmstrip: every, columns and the tile size must be positive");
   }
   requireProgram(tools.chromium, pngPath, "STANCE_CHROMIUM", "chromium");
-  const int nodes = static_cast<int>(planner::readPlanFile(planPath).nodes.size());
+  const int nodes = static_cast<int>(formats::readPlanFile(planPath).nodes.size());
   const int tiles = filmstripTiles(nodes, filmstrip.every);
   const int columns = std::min(filmstrip.columns, tiles);
   const int rows = (tiles + columns - 1) / columns;
 
   TemporaryDirectory scratch;
   const std::filesystem::path page = scratch.path() / "filmstrip.html";
-  planner::writeFileAtomically(page.string(), viewerPageForPlan(planPath, view));
+  formats::writeFileAtomically(page.string(), viewer::viewerPageForPlan(planPath, view));
   const std::filesystem::path shot = scratch.path() / "filmstrip.png";
   const std::string url = "file://" + page.string() + "#filmstrip=" + std::to_string(filmstrip.every) +
                           "&columns=" + std::to_string(columns) + "&tile_width=" + std::to_string(filmstrip.tileWidth) +
@@ -76,16 +76,16 @@ void writeFilmstrip(const std::string& planPath, const std::string& pngPath, con
 }
 
 void writeExplorationScatter(const std::string& title, const std::vector<ExplorationRun>& runs,
-                             const std::vector<planner::PlanFileObject>& objects, const std::string& outputPath,
+                             const std::vector<formats::PlanFileObject>& objects, const std::string& outputPath,
                              const FigureTools& tools) {
   requireProgram(tools.python, outputPath, "STANCE_PYTHON", "python3-matplotlib");
   nlohmann::json input{{"title", title}, {"runs", nlohmann::json::array()}, {"boxes", nlohmann::json::array()}};
   for (const ExplorationRun& run : runs) {
     nlohmann::json points = nlohmann::json::array();
-    for (const planner::ExploredWaist& w : run.waists) points.push_back({w.waist.x(), w.waist.y(), w.waist.z(), w.kept});
+    for (const formats::ExploredWaist& w : run.waists) points.push_back({w.waist.x(), w.waist.y(), w.waist.z(), w.kept});
     input["runs"].push_back({{"label", run.label}, {"points", points}});
   }
-  for (const planner::PlanFileObject& object : objects) {
+  for (const formats::PlanFileObject& object : objects) {
     if (object.floor) continue;
     // Axis-aligned extent of the box, enough for outlines in the two views.
     const Eigen::Vector3d half = object.worldFromObject.rotation.cwiseAbs() * (0.5 * object.size);
@@ -95,10 +95,10 @@ void writeExplorationScatter(const std::string& title, const std::vector<Explora
   }
   TemporaryDirectory scratch;
   const std::filesystem::path data = scratch.path() / "exploration.json";
-  planner::writeFileAtomically(data.string(), input.dump());
+  formats::writeFileAtomically(data.string(), input.dump());
   const std::filesystem::path image = scratch.path() / ("scatter" + std::filesystem::path(outputPath).extension().string());
   runProgram({tools.python, tools.scatterScript, data.string(), image.string()}, outputPath + ": matplotlib");
   moveResult(image, outputPath, outputPath + ": matplotlib");
 }
 
-}  // namespace stance::viewer
+}  // namespace stance::figures

@@ -12,25 +12,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stance/formats/atomic_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/kinematics/forward_kinematics.hpp"
-#include "stance/planner/atomic_file.hpp"
-#include "stance/planner/plan.hpp"
 
-namespace stance::planner {
+namespace stance::formats {
 
-const char* toString(StopReason reason) {
-  switch (reason) {
-    case StopReason::NotRun: return "not run";
-    case StopReason::GoalReached: return "goal reached";
-    case StopReason::NodeLimit: return "node limit";
-    case StopReason::TimeLimit: return "time limit";
-    case StopReason::TreeExhausted: return "tree exhausted";
-    case StopReason::Cancelled: return "cancelled";
-  }
-  return "?";
-}
 namespace {
 
+using namespace stance::planner;  // the plan's and the scenario's types, written here
 using Json = nlohmann::ordered_json;  // keys in the order written
 
 // The plan's values, checked on the way into the JSON document: a NaN or infinity in
@@ -382,8 +372,8 @@ std::string planText(const Plan& plan, const Scenario& scenario, const std::stri
 
 }  // namespace
 
-void writePlanJson(const Plan& plan, const Scenario& scenario, const std::string& path) {
+void writePlanJson(const planner::Plan& plan, const planner::Scenario& scenario, const std::string& path) {
   writeFileAtomically(path, planText(plan, scenario, path));
 }
 
-}  // namespace stance::planner
+}  // namespace stance::formats

@@ -13,7 +13,7 @@
 
 extern char** environ;
 
-namespace stance::viewer {
+namespace stance::figures {
 
 bool isExecutable(const std::string& path) { return ::access(path.c_str(), X_OK) == 0; }
 
@@ -60,4 +60,4 @@ void runProgram(const std::vector<std::string>& argv, const std::string& what, c
   }
 }
 
-}  // namespace stance::viewer
+}  // namespace stance::figures

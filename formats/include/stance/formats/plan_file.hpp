@@ -2,7 +2,7 @@
 /// @file
 /// A plan file (docs/plan-schema.md) read back, every field checked on the way in:
 /// what the viewer, the figures, `stance export` and `stance simulate` use, by name
-/// (surfaces, joints) as the file holds it. writePlanJson (plan.hpp) writes it; both
+/// (surfaces, joints) as the file holds it; and the writer of a planner::Plan. Both
 /// ends use the same JSON library.
 #include <string>
 #include <utility>
@@ -11,8 +11,10 @@
 #include <Eigen/Core>
 
 #include "stance/kinematics/spatial.hpp"
+#include "stance/planner/plan.hpp"
+#include "stance/planner/scenario.hpp"
 
-namespace stance::planner {
+namespace stance::formats {
 
 using kinematics::Transform;
 using kinematics::Vector3;
@@ -102,4 +104,8 @@ struct PlanFile {
 PlanFile readPlanFile(const std::string& path);
 PlanFile parsePlanText(const std::string& text, const std::string& path);
 
-}  // namespace stance::planner
+/// Writes the plan as JSON (schema: docs/plan-schema.md): whole or not at all (a
+/// temporary file renamed into place). Throws std::runtime_error naming the path.
+void writePlanJson(const planner::Plan& plan, const planner::Scenario& scenario, const std::string& path);
+
+}  // namespace stance::formats

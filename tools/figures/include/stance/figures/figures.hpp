@@ -7,17 +7,17 @@
 #include <string>
 #include <vector>
 
-#include "stance/planner/plan_file.hpp"
+#include "stance/formats/plan_file.hpp"
 #include "stance/viewer/viewer.hpp"
 
-namespace stance::viewer {
+namespace stance::figures {
 
 /// The external programs; defaults /usr/bin/chromium and /usr/bin/python3 (Debian's,
 /// which has python3-matplotlib), overridden by STANCE_CHROMIUM and STANCE_PYTHON.
 struct FigureTools {
   std::string chromium;
   std::string python;
-  std::string scatterScript;  ///< viewer/figures/exploration_scatter.py
+  std::string scatterScript;  ///< tools/figures/exploration_scatter.py
 };
 FigureTools figureToolsFromEnvironment(const std::string& sourceDirectory);
 
@@ -31,18 +31,18 @@ struct FilmstripOptions {
 /// Writes the filmstrip of the plan at planPath as PNG. Throws std::runtime_error
 /// naming the file when Chromium is missing or fails; no partial image is left.
 void writeFilmstrip(const std::string& planPath, const std::string& pngPath, const FilmstripOptions& filmstrip,
-                    const ViewOptions& view, const FigureTools& tools);
+                    const viewer::ViewOptions& view, const FigureTools& tools);
 
 /// One search for the scatter: its label and every generated node's waist.
 struct ExplorationRun {
   std::string label;
-  std::vector<planner::ExploredWaist> waists;
+  std::vector<formats::ExploredWaist> waists;
 };
 
 /// Writes the scatter (top and side views, one row per run, the environment's boxes
 /// outlined) as SVG or PNG, by the output's extension.
 void writeExplorationScatter(const std::string& title, const std::vector<ExplorationRun>& runs,
-                             const std::vector<planner::PlanFileObject>& objects, const std::string& outputPath,
+                             const std::vector<formats::PlanFileObject>& objects, const std::string& outputPath,
                              const FigureTools& tools);
 
-}  // namespace stance::viewer
+}  // namespace stance::figures

@@ -1,0 +1,16 @@
+# The files stance reads and writes, in one place: robot sidecars (with the URDF
+# they name), scenarios and plans. yaml-cpp and nlohmann::json stay private to it.
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+stance_add_module(formats
+  SOURCES
+    src/yaml_reader.cpp
+    src/collision_file.cpp
+    src/robot_file.cpp
+    src/scenario_file.cpp
+    src/atomic_file.cpp
+    src/plan_reader.cpp
+    src/plan_writer.cpp
+  PUBLIC_DEPS stance::planner
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
