@@ -35,13 +35,13 @@ if(STANCE_BUILD_FUZZERS)
   set(STANCE_SANITIZE ON CACHE BOOL "" FORCE)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer, in every library
 endif()
-# Target CPU. x86-64-v3 (AVX2 + FMA) runs on every x86 robot computer of the last
-# decade; "native" tunes for the build machine; empty leaves the compiler default.
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(STANCE_ARCH "x86-64-v3" CACHE STRING "Value for -march (empty: compiler default)")
-else()
-  set(STANCE_ARCH "" CACHE STRING "Value for -march (empty: compiler default)")
-endif()
+# Target CPU (-march). Empty, the default, leaves the compiler's: on Debian's amd64
+# the x86-64 baseline (SSE2), which runs on any x86-64 computer, however old or
+# embedded, and on arm64 the ARMv8-A baseline. x86-64-v3 (AVX2 + FMA, about 2013
+# on) is the fast build, measured against the baseline by bench_kinematics;
+# "native" tunes for the build machine. A search may take another path on another
+# target (FMA rounds differently); on each it is deterministic.
+set(STANCE_ARCH "" CACHE STRING "Value for -march (empty: the compiler's default; x86-64-v3: the fast build)")
 option(STANCE_WERROR "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

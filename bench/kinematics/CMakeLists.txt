@@ -27,3 +27,23 @@ stance_add_benchmark(kinematics
     urdfdom::urdfdom_model)
 target_include_directories(bench_kinematics SYSTEM PRIVATE
   ${STANCE_MUJOCO_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS} ${STANCE_KDL_PARSER_INCLUDE_DIR})
+
+# bench_kinematics_v3: stance's own timings again, its kinematics built for x86-64-v3
+# (AVX2 + FMA), so that the portable default (STANCE_ARCH empty) is measured against
+# the fast build on the same machine, one run after the other
+# (docs/benchmarks.md, "CPU targets"). Built where the default is not already v3.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT STANCE_ARCH STREQUAL "x86-64-v3"
+   AND NOT STANCE_SANITIZE AND NOT STANCE_SANITIZE_THREAD)
+  get_target_property(kinematics_sources stance_kinematics SOURCES)
+  list(TRANSFORM kinematics_sources PREPEND ${PROJECT_SOURCE_DIR}/kinematics/)
+  add_library(bench_kinematics_v3_library STATIC ${kinematics_sources})
+  target_include_directories(bench_kinematics_v3_library PUBLIC ${PROJECT_SOURCE_DIR}/kinematics/include)
+  target_link_libraries(bench_kinematics_v3_library PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
+  target_compile_options(bench_kinematics_v3_library PUBLIC -march=x86-64-v3)
+  target_compile_features(bench_kinematics_v3_library PUBLIC cxx_std_20)
+  add_executable(bench_kinematics_v3 stance_bench.cpp bench_setup.cpp)
+  target_link_libraries(bench_kinematics_v3 PRIVATE bench_kinematics_v3_library benchmark::benchmark_main)
+  target_compile_definitions(bench_kinematics_v3 PRIVATE STANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                         STANCE_BENCH_NAME="stance-x86-64-v3")
+  set_target_properties(bench_kinematics_v3 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()

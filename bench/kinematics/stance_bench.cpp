@@ -2,6 +2,12 @@
 #include "bench_setup.hpp"
 #include "stance/kinematics/kinematics.hpp"
 
+// The name under which stance's timings are reported: "stance", or the target of
+// bench_kinematics_v3 (the same code built for x86-64-v3 beside the portable default).
+#ifndef STANCE_BENCH_NAME
+#define STANCE_BENCH_NAME "stance"
+#endif
+
 namespace stance::bench {
 namespace {
 
@@ -95,12 +101,12 @@ void StaticTorquesStance(benchmark::State& state) {
       });
 }
 
-BENCHMARK(ForwardKinematicsStance)->Name("ForwardKinematics/stance");
-BENCHMARK(StaticTorquesStance)->Name("StaticTorquesAndGradients/stance");
-BENCHMARK(JointJacobiansStance)->Name("JointJacobians/stance");
-BENCHMARK(FrameJacobianStance)->Name("FrameJacobian/stance");
-BENCHMARK(CenterOfMassStance)->Name("CenterOfMass/stance");
-BENCHMARK(CenterOfMassJacobianStance)->Name("CenterOfMassJacobian/stance");
+BENCHMARK(ForwardKinematicsStance)->Name("ForwardKinematics/" STANCE_BENCH_NAME);
+BENCHMARK(StaticTorquesStance)->Name("StaticTorquesAndGradients/" STANCE_BENCH_NAME);
+BENCHMARK(JointJacobiansStance)->Name("JointJacobians/" STANCE_BENCH_NAME);
+BENCHMARK(FrameJacobianStance)->Name("FrameJacobian/" STANCE_BENCH_NAME);
+BENCHMARK(CenterOfMassStance)->Name("CenterOfMass/" STANCE_BENCH_NAME);
+BENCHMARK(CenterOfMassJacobianStance)->Name("CenterOfMassJacobian/" STANCE_BENCH_NAME);
 
 }  // namespace
 }  // namespace stance::bench

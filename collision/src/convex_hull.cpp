@@ -1,6 +1,6 @@
 // The convex hull's support function: the hot loop of GJK on hulls (over half of
 // a 30-vertex hull-hull query), scanned 4 vertices at a time with AVX2 where the
-// build targets it (STANCE_ARCH, x86-64-v3 by default), one at a time otherwise.
+// build targets it (STANCE_ARCH=x86-64-v3), one at a time otherwise.
 #include <cstddef>
 #include <limits>
 #include <utility>

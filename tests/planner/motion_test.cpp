@@ -163,14 +163,20 @@ Plan sittingPlan(Scenario& s, unsigned seed) {
 }
 
 // A step whose motion cannot be made from the son's first witness is repaired with
-// another witness of the same stance (sitting with the glass, seed 2, has one): the
-// repaired node passes every check of a witness, and the whole motion the re-check.
+// another witness of the same stance: the repaired node passes every check of a
+// witness, and the whole motion the re-check. Which seeds of sitting with the glass
+// repair a witness depends on the CPU target's rounding (FMA or not): the first of
+// these that does is taken (11 on x86-64 with and without FMA).
 TEST(Motion, ARepairedWitnessPassesTheReCheck) {
   if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
   Scenario s;
-  const Plan plan = sittingPlan(s, 2);
+  Plan plan;
+  for (unsigned seed : {11u, 2u, 12u}) {
+    plan = sittingPlan(s, seed);
+    if (plan.statistics.success && plan.statistics.witnessesRepaired >= 1) break;
+  }
   ASSERT_TRUE(plan.statistics.success);
-  EXPECT_GE(plan.statistics.witnessesRepaired, 1);
+  ASSERT_GE(plan.statistics.witnessesRepaired, 1) << "no seed of the list repairs a witness on this target";
   EXPECT_GT(plan.statistics.motionSteps, static_cast<int>(plan.nodes.size()) - 1);
   for (const PlanNode& node : plan.nodes) {
     PostureCheckInput input{&s.scene, &s.posture, node.contacts, node.vertexForces, s.tasks, node.q};
@@ -182,13 +188,18 @@ TEST(Motion, ARepairedWitnessPassesTheReCheck) {
 
 // A step whose motion cannot be made, even from another witness, takes its son and the
 // son's subtree out of the search, which goes on to a plan whose whole motion is made
-// (sitting with the glass, seed 7, has two such steps and two repairs).
+// (sitting with the glass: the first of these seeds that has such a step; 11 on x86-64
+// with and without FMA).
 TEST(Motion, AStepThatCannotBeMadeLeavesTheSearch) {
   if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
   Scenario s;
-  const Plan plan = sittingPlan(s, 7);
+  Plan plan;
+  for (unsigned seed : {11u, 7u}) {
+    plan = sittingPlan(s, seed);
+    if (plan.statistics.success && plan.statistics.motionRefused >= 1) break;
+  }
   ASSERT_TRUE(plan.statistics.success);
-  EXPECT_GE(plan.statistics.motionRefused, 1);
+  ASSERT_GE(plan.statistics.motionRefused, 1) << "no seed of the list refuses a step on this target";
   EXPECT_GT(plan.statistics.motionSteps,
             static_cast<int>(plan.nodes.size()) - 1 + plan.statistics.witnessesRepaired);
   verifyMotion(s, plan, plan.motion, MotionSettings{});

@@ -78,10 +78,8 @@ TEST(ContactPlanner, WalksOnFlatGroundAndEveryNodeVerifies) {
   EXPECT_GE(plan.nodes.back().q[0], 1.1);
 }
 
-// About a thousand posture generations: minutes under the sanitizers, and without
-// -march the floating-point rounding (no FMA) takes the search down another path. The
-// Release build plans them; the sanitizers cover the same code through the shorter
-// scenarios.
+// About a thousand posture generations: minutes under the sanitizers. The Release
+// build plans them; the sanitizers cover the same code through the shorter scenarios.
 bool releaseBuildOnly(const std::string& name) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   return name == "under_table" || name == "sit_glass";
@@ -267,11 +265,26 @@ TEST_P(ThreadCount, SamePlanForOneAndTwoThreads) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ThreadCount, ::testing::Values("default", "stairs", "under_table", "sit_glass"));
 
-// Sitting with the glass, seed 7: steps whose motion fails, two repaired, two taking
-// their sons out of the search; the same on one and two threads.
+// Sitting with the glass under a seed whose steps fail, some repaired and some taking
+// their sons out of the search: the same on one and two threads. Which seeds do both
+// depends on the CPU target's rounding: the first of these that does is taken (11 on
+// x86-64 with and without FMA).
 TEST(ThreadCountWithMotionRepairs, SameSearchWhereStepsAreRepairedAndRefused) {
   if (releaseBuildOnly("sit_glass")) GTEST_SKIP() << "Release-build only";
-  const PlanStatistics two = expectTheSameSearchOnOneAndTwoThreads("sit_glass", 0, 7);
+  unsigned chosen = 0;
+  for (unsigned seed : {11u, 7u}) {
+    Scenario s = scenario("sit_glass");
+    s.planner.seed = seed;
+    s.planner.maxSeconds = 1e6;
+    s.planner.threads = 2;
+    const PlanStatistics statistics = planContacts(s).statistics;
+    if (statistics.witnessesRepaired > 0 && statistics.motionRefused > 0) {
+      chosen = seed;
+      break;
+    }
+  }
+  ASSERT_NE(chosen, 0u) << "no seed of the list both repairs and refuses a step on this target";
+  const PlanStatistics two = expectTheSameSearchOnOneAndTwoThreads("sit_glass", 0, chosen);
   EXPECT_GT(two.witnessesRepaired, 0);
   EXPECT_GT(two.motionRefused, 0);
 }

@@ -255,8 +255,8 @@ inline std::vector<CatalogueEntry> postureCatalogue() {
   for (CatalogueEntry& e : all) {
     if (e.name == "four_legged_remove_r_palm") {
       e.knownIssue =
-          "lifting the right hand off the floor from the unperturbed parent: solved with the Release build's "
-          "rounding (FMA), the iteration limit without it (the sanitizer build): near-dependent knee rows";
+          "lifting the right hand off the floor from the unperturbed parent: solved with FMA rounding "
+          "(x86-64-v3), the iteration limit without it (the default and sanitizer builds): near-dependent knee rows";
     }
   }
   all.push_back(makeEntry("hand_on_far_table", {{"r_sole", "floor"}, {"l_sole", "floor"}, {"r_palm", "far_table"}},
