@@ -13,8 +13,8 @@ packages=(
   libsuitesparse-dev       # LDL / AMD / CHOLMOD for the KKT systems (sqp/)
   libccd-dev               # GJK / MPR / EPA support-function queries (collision/)
   liburdfdom-dev           # URDF parsing (kinematics/)
-  libyaml-cpp-dev          # scenario and robot files (planner/, collision/)
-  nlohmann-json3-dev       # plan files, read and written (planner/)
+  libyaml-cpp-dev          # scenario and robot files (formats/)
+  nlohmann-json3-dev       # plan files, read and written (formats/)
   libcli11-dev             # the stance command's options (app/)
 )
 everything=1

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds stance (Release, then ASan + UBSan) and runs the
 # whole test suite on both builds, then the multi-threaded tests under TSan, then
-# fuzzes the readers for a bounded time. Used by
-# the README's quick start and by CI.
+# fuzzes the readers for a bounded time, then cross-builds for arm64 and runs the
+# suites under emulation (scripts/cross-arm64.sh). Used by the README's quick start
+# and by CI.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -37,4 +38,8 @@ if [[ "${STANCE_SKIP_SANITIZERS:-0}" != 1 ]]; then
     --gtest_filter='PlanSimulation.TheDefault*:PlanSimulation.AHard*'
   # The readers fuzzed for a bounded time (clang, libFuzzer, ASan + UBSan).
   bash scripts/fuzz.sh
+fi
+# arm64, cross-built and run under qemu-user-static (STANCE_SKIP_ARM64=1 leaves it out).
+if [[ "${STANCE_SKIP_ARM64:-0}" != 1 ]]; then
+  bash scripts/cross-arm64.sh
 fi

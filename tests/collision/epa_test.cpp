@@ -293,7 +293,9 @@ TEST(Epa, CapacityExhaustionReturnsTheBestFaceFlagged) {
     ASSERT_NEAR(r.normal.norm(), 1.0, 1e-12);
     ASSERT_EQ(full.status, QueryStatus::Ok);
     limited += r.status == QueryStatus::MaxIterations;
-    EXPECT_NEAR(overlap(hull, pa, hull, pb, r.normal), -r.distance, 1e-12);
+    // To the rounding of the support points' dot products, which differs a little
+    // between platforms (arm64's libm and code generation among them).
+    EXPECT_NEAR(overlap(hull, pa, hull, pb, r.normal), -r.distance, 1e-11);
     EXPECT_LE(r.distance, full.distance + 1e-12);  // never better than the converged depth
     worst = std::max(worst, full.distance - r.distance);
   }
