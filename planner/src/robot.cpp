@@ -1,6 +1,5 @@
 #include "stance/planner/robot.hpp"
 
-
 namespace stance::planner {
 
 int Robot::surfaceIndex(const std::string& surfaceName) const {
