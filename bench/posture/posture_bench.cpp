@@ -4,8 +4,10 @@
 // first kPeerPerturbations starts of each entry, and stance's subset_* counters are
 // measured on exactly those instances for the comparison. Counters: the
 // success rate over feasible instances, infeasible instances wrongly "solved",
-// median and p95 thread CPU time per solve (all instances, and the planner-shaped transitions
-// alone). After the run, a table per catalogue entry and solver.
+// median, p95 and maximum thread CPU time per solve (all instances, and the planner-shaped
+// transitions alone), and stance's most SQP iterations in one generation beside its
+// iteration budget (PostureSettings::iterationBudget: what bounds a generation's worst
+// case). After the run, a table per catalogue entry and solver, and the slowest instance.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -55,9 +57,15 @@ double quantile(std::vector<double> values, double q) {
 
 struct Tally {
   std::vector<double> times, transitionTimes;
-  int feasible = 0, solved = 0, wronglySolved = 0, transitions = 0, transitionsSolved = 0;
+  int feasible = 0, solved = 0, wronglySolved = 0, transitions = 0, transitionsSolved = 0, maxIterations = 0;
+  std::string slowest;  // "entry, start k: ms, iterations"
 
   void add(const PostureInstance& instance, const PostureAttempt& attempt) {
+    if (times.empty() || attempt.seconds > *std::max_element(times.begin(), times.end())) {
+      slowest = instance.entry + ", start " + std::to_string(instance.perturbation) + ": " +
+                std::to_string(1e3 * attempt.seconds) + " ms, " + std::to_string(attempt.iterations) + " iterations";
+    }
+    maxIterations = std::max(maxIterations, attempt.iterations);
     times.push_back(attempt.seconds);
     if (instance.transition) transitionTimes.push_back(attempt.seconds);
     if (!instance.feasible) {
@@ -75,12 +83,19 @@ struct Tally {
     state.counters[prefix + "infeasible_solved"] = wronglySolved;
     state.counters[prefix + "median_ms"] = 1e3 * quantile(times, 0.5);
     state.counters[prefix + "p95_ms"] = 1e3 * quantile(times, 0.95);
+    state.counters[prefix + "max_ms"] = 1e3 * quantile(times, 1.0);
+    state.counters[prefix + "max_iterations"] = maxIterations;
     if (!prefix.empty()) return;
     state.counters["transition_success"] = transitions ? static_cast<double>(transitionsSolved) / transitions : 0.0;
     state.counters["transition_median_ms"] = 1e3 * quantile(transitionTimes, 0.5);
     state.counters["transition_p95_ms"] = 1e3 * quantile(transitionTimes, 0.95);
   }
 };
+
+std::map<std::string, std::string>& slowestBySolver() {
+  static std::map<std::string, std::string> slowest;
+  return slowest;
+}
 
 template <class Solve>
 void runCatalogue(benchmark::State& state, const std::string& solver, bool peer, Solve solve) {
@@ -105,10 +120,12 @@ void runCatalogue(benchmark::State& state, const std::string& solver, bool peer,
   }
   all.report(state, "");
   if (!peer) subset.report(state, "subset_");
+  slowestBySolver()[solver] = all.slowest;
 }
 
 void catalogueStance(benchmark::State& state) {
   planner::PostureGenerator generator(scene());
+  state.counters["iteration_budget"] = planner::PostureSettings{}.iterationBudget;
   runCatalogue(state, "stance", false, [&](const PostureInstance& i) { return solveWithGenerator(generator, i); });
 }
 
@@ -153,6 +170,8 @@ void printTable() {
     }
     std::printf("\n");
   }
+  std::printf("\nthe slowest instance per solver\n");
+  for (const auto& [solver, slowest] : slowestBySolver()) std::printf("%-8s %s\n", solver.c_str(), slowest.c_str());
   std::printf("\nfailures of feasible instances\n");
   for (const auto& [entry, row] : table()) {
     for (const auto& [solver, cell] : row) {

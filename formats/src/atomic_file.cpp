@@ -30,6 +30,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   while (written < text.size()) {
     const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
     if (n < 0 && errno == EINTR) continue;
+    if (n == 0) errno = ENOSPC;  // no byte taken and no error given: nothing more fits
     if (n <= 0) failWith("cannot write");
     written += static_cast<std::size_t>(n);
   }

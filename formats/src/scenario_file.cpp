@@ -36,7 +36,8 @@ std::string joinedNames(const Names& names) {
 
 class ScenarioReader {
  public:
-  explicit ScenarioReader(const std::string& path) : path_(path), in_(path) {}
+  ScenarioReader(const std::string& path, const RobotLoader& loadRobotFile)
+      : path_(path), in_(path), loadRobotFile_(loadRobotFile) {}
 
   Scenario read() {
     const YAML::Node root = in_.loadFile(path_);
@@ -174,7 +175,7 @@ class ScenarioReader {
                                   "' does not exist");
     }
     try {
-      return loadRobot(sidecar.lexically_normal().string());
+      return loadRobotFile_(sidecar.lexically_normal().string());
     } catch (const std::exception& e) {
       in_.fail(node, "robot", "a loadable robot sidecar: " + std::string(e.what()));
     }
@@ -581,12 +582,19 @@ class ScenarioReader {
 
   std::string path_;
   YamlReader in_;
+  const RobotLoader& loadRobotFile_;
   const Robot* robot_ = nullptr;
   const Environment* environment_ = nullptr;
 };
 
 }  // namespace
 
-planner::Scenario loadScenario(const std::string& path) { return ScenarioReader(path).read(); }
+planner::Scenario loadScenario(const std::string& path, const RobotLoader& loadRobotFile) {
+  return ScenarioReader(path, loadRobotFile).read();
+}
+
+planner::Scenario loadScenario(const std::string& path) {
+  return loadScenario(path, [](const std::string& sidecar) { return loadRobot(sidecar); });
+}
 
 }  // namespace stance::formats

@@ -1,5 +1,6 @@
 #include "yaml_reader.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
 #include <cmath>
@@ -80,6 +81,13 @@ YAML::Node YamlReader::parsed(const std::string& text, const std::string& source
       throw std::runtime_error(message.str());
     }
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's parser recurses once per level and guards its depth (it stops near
+    // 500 levels, far below a stack's end); its own message is "bad file".
+    std::ostringstream message;
+    message << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1
+            << ": YAML nesting too deep: expected lists and maps nested fewer than 500 levels deep";
+    throw std::runtime_error(message.str());
   } catch (const YAML::ParserException& e) {
     syntaxError(source, e);
   }

@@ -62,4 +62,23 @@ if has export; then
   expect_status 0 "$stance" view "$work/p.json" -o "$work/p.html"
   [[ -s $work/p.html ]] || { echo "no page written"; exit 1; }
 fi
+
+# Where the plan cannot go: an error naming the path, and an existing plan untouched.
+expect_status 1 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json/inside.json" --quiet
+expect_output "$work/p.json/inside.json: cannot create a file in $work/p.json"
+# A full disk, where a tmpfs can be mounted (root): the old plan stays whole.
+full=$work/full
+mkdir "$full"
+if mount -t tmpfs -o size=64k tmpfs "$full" 2> /dev/null; then
+  trap 'umount "$full"; rm -rf "$work"' EXIT
+  echo "an old plan" > "$full/p.json"
+  dd if=/dev/zero of="$full/filler" bs=4k 2> /dev/null || true  # until the disk is full
+  expect_status 1 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$full/p.json" --quiet
+  expect_output "$full/p.json: cannot write: No space left on device"
+  [[ $(cat "$full/p.json") == "an old plan" ]] || { echo "the old plan was changed on a full disk"; exit 1; }
+  leftover=$(find "$full" -name 'p.json.tmp-*')
+  [[ -z $leftover ]] || { echo "temporary files left on a full disk: $leftover"; exit 1; }
+else
+  echo "full-disk case skipped: mounting a tmpfs needs root"
+fi
 echo "stance command line: ok"

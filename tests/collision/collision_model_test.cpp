@@ -85,6 +85,37 @@ TEST(CollisionModel, SidecarErrorsNameFileLineElementAndExpectation) {
   EXPECT_THROW(formats::loadCollisionModel(model, kData + "missing.yaml"), std::runtime_error);
 }
 
+// Nesting is bounded with a message, in flow ([[[...) and block (- - - ...) style
+// alike; a few hundred levels still parse (and are then refused by field).
+TEST(CollisionModel, DeepYamlNestingIsAClearError) {
+  const kin::Model model = kin::loadUrdfFile(kData + "twoarm.urdf");
+  const auto message = [&](const std::string& yaml) {
+    try {
+      formats::loadCollisionModelFromString(model, yaml, "deep.stance.yaml");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto repeated = [](const std::string& piece, int count) {
+    std::string out;
+    for (int i = 0; i < count; ++i) out += piece;
+    return out;
+  };
+  const std::string tooDeep = "expected lists and maps nested fewer than 500 levels deep";
+  for (const int depth : {600, 100000}) {
+    SCOPED_TRACE(depth);
+    const std::string flow = message("collision: " + repeated("[", depth) + repeated("]", depth) + "\n");
+    EXPECT_NE(flow.find("deep.stance.yaml:1:"), std::string::npos) << flow;
+    EXPECT_NE(flow.find(tooDeep), std::string::npos) << flow;
+    const std::string block = message("collision:\n  " + repeated("- ", depth) + "x\n");
+    EXPECT_NE(block.find("deep.stance.yaml:2:"), std::string::npos) << block;
+    EXPECT_NE(block.find(tooDeep), std::string::npos) << block;
+  }
+  EXPECT_EQ(message("collision: [" + repeated("[", 300) + repeated("]", 300) + "]\n"),
+            "deep.stance.yaml:1:13: collision[0]: expected a map with 'link' and one shape");
+}
+
 TEST(CollisionModel, BroadphaseNeverDropsAPairWithinTheActivationDistance) {
   Scene s;
   kin::Data data(s.model);

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -227,6 +228,40 @@ TEST_F(PlanWriter, AWriterKilledAtRandomMomentsLeavesTheFileWhole) {
   }
   for (const std::string& name : files()) {
     EXPECT_TRUE(name == "plan.json" || name.rfind("plan.json.tmp-", 0) == 0) << name;
+  }
+}
+
+// The disk filling up at any byte of the write (a file-size limit in a child makes
+// write() fail there, as a full disk does): an error naming the file, the old plan
+// untouched, no temporary file left.
+TEST_F(PlanWriter, AWriteCutShortAtAnyByteLeavesTheOldPlanAndNoTemporaryFile) {
+  const std::string path = (directory_ / "plan.json").string();
+  { std::ofstream(path) << "old contents"; }
+  const std::string text(200000, 'x');
+  for (const rlim_t cut : {rlim_t{0}, rlim_t{1}, rlim_t{4095}, rlim_t{4096}, rlim_t{65537}, rlim_t{199999}}) {
+    SCOPED_TRACE(cut);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      ::signal(SIGXFSZ, SIG_IGN);  // a write past the limit then fails with EFBIG
+      const rlimit limit{cut, cut};
+      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(10);
+      try {
+        formats::writeFileAtomically(path, text);
+      } catch (const std::runtime_error& e) {
+        const std::string message = e.what();
+        ::_exit(message.rfind(path + ": cannot write: ", 0) == 0 ? 0 : 11);
+      }
+      ::_exit(12);  // written past the limit: the test cannot cut it
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "10: no limit set, 11: another message, 12: no error";
+    std::ifstream file(path);
+    const std::string contents((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(contents, "old contents");
+    EXPECT_EQ(files(), std::vector<std::string>{"plan.json"});
   }
 }
 

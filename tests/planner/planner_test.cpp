@@ -14,6 +14,7 @@
 #include <stop_token>
 #include <thread>
 
+#include "allocation_counter.hpp"
 #include "stance/formats/scenario_file.hpp"
 #include "stance/planner/balance_margin.hpp"
 #include "stance/planner/contact_planner.hpp"
@@ -370,6 +371,35 @@ TEST(ContactPlanner, AStoppedSearchGivesThePathToItsBestNodeWhenAsked) {
   }
   // Not asked: no nodes.
   EXPECT_TRUE(planContacts(s).nodes.empty());
+}
+
+// The search's memory grows with the tree: the heap's peak over a search stopped at
+// two node counts, the slope between them per node generated (each node keeps its
+// posture, contacts, forces and the record of its sons' trials). docs/benchmarks.md
+// gives the figure; the bound leaves it four times the room.
+TEST(ContactPlanner, HeapPerNodeIsBounded) {
+  if (!stance::testing::mallocCounted()) GTEST_SKIP() << "malloc is not counted under a sanitizer";
+  Scenario s = scenario("under_table");
+  s.planner.threads = 1;
+  s.planner.maxSeconds = 1e6;
+  const auto peakAt = [&](int maxNodes, int& nodes) {
+    s.planner.maxNodes = maxNodes;
+    const std::size_t before = stance::testing::heapBytesInUse();
+    stance::testing::resetHeapPeak();
+    const Plan plan = planContacts(s);
+    EXPECT_EQ(plan.statistics.stopReason, StopReason::NodeLimit);
+    nodes = plan.statistics.nodesGenerated;
+    return static_cast<double>(stance::testing::heapPeakBytes() - before);
+  };
+  int few = 0, many = 0;
+  const double peakFew = peakAt(150, few);
+  const double peakMany = peakAt(450, many);
+  ASSERT_GT(many, few);
+  const double perNode = (peakMany - peakFew) / (many - few);
+  std::printf("heap: %.1f MB at %d nodes, %.1f MB at %d nodes: %.0f bytes a node\n", peakFew / 1e6, few,
+              peakMany / 1e6, many, perNode);
+  EXPECT_GT(perNode, 0.0);
+  EXPECT_LT(perNode, 6e3);
 }
 
 TEST(ContactPlanner, HonoursTheTimeLimit) {

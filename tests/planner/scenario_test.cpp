@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "stance/formats/robot_file.hpp"
 #include "stance/formats/scenario_file.hpp"
 #include "stance/kinematics/kinematics.hpp"
 #include "stance/planner/scenario.hpp"
@@ -259,6 +261,32 @@ TEST(ScenarioLoader, ADirectoryIsNamedAsNoFile) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(kData + ": expected a file, got a directory"), std::string::npos) << e.what();
+  }
+}
+
+// Many scenarios on one robot load it once: the loader given is asked for the
+// sidecar's resolved path, and what it throws is the scenario's `robot` field.
+TEST(ScenarioLoader, AGivenRobotLoaderIsUsedAndItsErrorsNamed) {
+  std::vector<std::string> asked;
+  const formats::RobotLoader counting = [&](const std::string& sidecar) {
+    asked.push_back(sidecar);
+    return formats::loadRobot(sidecar);
+  };
+  const Scenario plain = formats::loadScenario(kRoot + "/scenarios/stairs.yaml");
+  const Scenario viaLoader = formats::loadScenario(kRoot + "/scenarios/stairs.yaml", counting);
+  ASSERT_EQ(asked.size(), 1u);
+  EXPECT_EQ(std::filesystem::path(asked[0]), std::filesystem::path(plain.robot->sidecarPath).lexically_normal());
+  EXPECT_EQ(viaLoader.startPosture, plain.startPosture);
+  EXPECT_EQ(viaLoader.candidates.size(), plain.candidates.size());
+
+  const formats::RobotLoader failing = [](const std::string&) -> Robot { throw std::runtime_error("no robot today"); };
+  try {
+    formats::loadScenario(kRoot + "/scenarios/stairs.yaml", failing);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("stairs.yaml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("robot: expected a loadable robot sidecar: no robot today"), std::string::npos) << what;
   }
 }
 

@@ -5,9 +5,25 @@
 #include <cstdlib>
 #include <new>
 
+#include <malloc.h>
+
 namespace {
 std::atomic<std::size_t> g_allocations{0};
 std::atomic<std::size_t> g_mallocs{0};
+std::atomic<std::size_t> g_live{0};
+std::atomic<std::size_t> g_peak{0};
+
+[[maybe_unused]] void* taken(void* p) {
+  if (p == nullptr) return p;
+  const std::size_t live = g_live.fetch_add(malloc_usable_size(p), std::memory_order_relaxed) + malloc_usable_size(p);
+  std::size_t peak = g_peak.load(std::memory_order_relaxed);
+  while (live > peak && !g_peak.compare_exchange_weak(peak, live, std::memory_order_relaxed)) {
+  }
+  return p;
+}
+[[maybe_unused]] void given(void* p) {
+  if (p != nullptr) g_live.fetch_sub(malloc_usable_size(p), std::memory_order_relaxed);
+}
 
 void* countedAllocate(std::size_t size, std::size_t alignment) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -38,19 +54,23 @@ void __libc_free(void* p);
 
 void* malloc(std::size_t size) {
   g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
+  return taken(__libc_malloc(size));
 }
 void* calloc(std::size_t count, std::size_t size) {
   g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(count, size);
+  return taken(__libc_calloc(count, size));
 }
 void* realloc(void* p, std::size_t size) {
   g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, size);
+  const std::size_t before = p != nullptr ? malloc_usable_size(p) : 0;
+  void* moved = __libc_realloc(p, size);
+  if (moved == nullptr && size != 0) return nullptr;  // p is still live, unchanged
+  g_live.fetch_sub(before, std::memory_order_relaxed);
+  return taken(moved);
 }
 void* memalign(std::size_t alignment, std::size_t size) {
   g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
+  return taken(__libc_memalign(alignment, size));
 }
 void* aligned_alloc(std::size_t alignment, std::size_t size) { return memalign(alignment, size); }
 int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
@@ -59,13 +79,19 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
   *out = p;
   return 0;
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  given(p);
+  __libc_free(p);
+}
 }
 #endif
 
 namespace stance::testing {
 std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
 std::size_t mallocCount() { return g_mallocs.load(std::memory_order_relaxed); }
+std::size_t heapBytesInUse() { return g_live.load(std::memory_order_relaxed); }
+std::size_t heapPeakBytes() { return g_peak.load(std::memory_order_relaxed); }
+void resetHeapPeak() { g_peak.store(g_live.load(std::memory_order_relaxed), std::memory_order_relaxed); }
 bool mallocCounted() {
 #ifdef STANCE_COUNT_MALLOC
   return true;

@@ -2,7 +2,7 @@
 // Counts heap allocations made through the global operator new in this process,
 // and through malloc and its family (also from C libraries, and operator new's own
 // malloc), so tests can prove that hot paths allocate nothing once their
-// workspace exists.
+// workspace exists; and the heap's bytes in use and their peak, for memory bounds.
 #include <cstddef>
 
 namespace stance::testing {
@@ -14,6 +14,12 @@ std::size_t allocationCount();
 // start; always 0 where they cannot be counted (sanitizer builds, see mallocCounted).
 std::size_t mallocCount();
 bool mallocCounted();
+
+// Bytes of heap in use (malloc_usable_size of every live block), and the most in
+// use since the last resetHeapPeak(); 0 where malloc is not counted.
+std::size_t heapBytesInUse();
+std::size_t heapPeakBytes();
+void resetHeapPeak();
 
 // Counts allocations between construction and allocations() / mallocs().
 class AllocationScope {
