@@ -3,9 +3,9 @@
 // Hessians positive definite, singular or indefinite, every backend (dense null
 // space, sparse range space, automatic), a cold solve then a warm one. Every outcome
 // is a status, never a crash, a hang or NaN. A "tame" input has entries of moderate
-// size (multiples of 1/32 up to 4, zeros): with a Hessian positive definite by
-// construction (M'M + 1e-3 I), a Solved outcome must have finite values that satisfy
-// every constraint (each row to 1e-6 of its own terms, plus round-off of the whole
+// size (multiples of 1/32 up to 4, zeros): with a Hessian positive semidefinite by
+// construction (M'M, maybe singular, or M'M + 1e-3 I), a Solved outcome must have
+// finite values that satisfy every constraint (each row to 1e-6 of its own terms, plus round-off of the whole
 // matrix; on the range-space form, where the rows are independent). A "wild" input
 // adds entries of 1e-9 and 1e6, NaN, infinities and 1e300: whatever the conditioning,
 // data with NaN or an infinite entry (other than a bound) is never Solved, and a
@@ -69,12 +69,15 @@ struct Data {
   const Vector& bE;
   const RowMatrix& AI;
   const Vector &lI, &uI, &lx, &ux;
+  Vector coldGradient{};  ///< empty for the cold solve; for the warm one, the gradient solved before
 };
 
 [[noreturn]] void fail(const char* what, const QpResult& r, const Data& d) {
   const Eigen::IOFormat f(Eigen::FullPrecision, 0, ", ", "\n", "[", "]");
-  std::fprintf(stderr, "fuzz_qp: %s (status %s, %d iterations, sparse %d, null space %d)\n", what, toString(r.status),
-               r.iterations, r.usedSparseKkt, r.usedNullSpace);
+  std::fprintf(stderr, "fuzz_qp: %s (%s solve, status %s, %d iterations, sparse %d, null space %d)\n", what,
+               d.coldGradient.size() ? "warm" : "cold", toString(r.status), r.iterations, r.usedSparseKkt,
+               r.usedNullSpace);
+  if (d.coldGradient.size()) std::cerr << "g of the cold solve " << d.coldGradient.transpose().format(f) << "\n";
   std::cerr << "H\n" << d.H.format(f) << "\ng " << d.g.transpose().format(f) << "\nA_E\n" << d.AE.format(f) << "\nb_E "
             << d.bE.transpose().format(f) << "\nA_I\n" << d.AI.format(f) << "\nl_I " << d.lI.transpose().format(f)
             << "\nu_I " << d.uI.transpose().format(f) << "\nl_x " << d.lx.transpose().format(f) << "\nu_x "
@@ -94,7 +97,7 @@ bool within(double r, double lower, double upper, double scale, double roundOff)
 }
 
 void check(const QpResult& r, const Data& d, bool accuracy) {
-  const auto& [H, g, AE, bE, AI, lI, uI, lx, ux] = d;
+  const auto& [H, g, AE, bE, AI, lI, uI, lx, ux, coldGradient] = d;
   const bool nonFiniteData = !finite(H) || !g.allFinite() || !finite(AE) || !bE.allFinite() || !finite(AI) ||
                              lI.hasNaN() || uI.hasNaN() || lx.hasNaN() || ux.hasNaN();
   if (r.status != QpStatus::Solved) return;
@@ -149,7 +152,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 1: H = M.transpose() * M; break;                                          // maybe singular
     default: H = 0.5 * (M + M.transpose()); break;                                  // maybe indefinite
   }
-  const bool accuracy = !wild && kind == 0;
+  const bool accuracy = !wild && kind <= 1;
   Vector g(n);
   for (int i = 0; i < n; ++i) g[i] = value(in, wild);
   RowMatrix AE(me, n), AI(mi, n);
@@ -169,9 +172,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   settings.kktBackend = backends[in.byte() % 3];
   QpSolver solver(n, me, mi, settings);
   const QpProblem problem{H, g, AE, bE, AI, lI, uI, lx, ux};
-  const Data d{H, g, AE, bE, AI, lI, uI, lx, ux};
+  Data d{H, g, AE, bE, AI, lI, uI, lx, ux};
   check(solver.solve(problem), d, accuracy);
   // Warm: from the active set just found, with the gradient changed.
+  d.coldGradient = g;
   for (int i = 0; i < n; ++i) g[i] += 0.5 * value(in, false);
   check(solver.solve(problem, true), d, accuracy);
   return 0;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <type_traits>
 
 #include "stance/planner/detail/polygon.hpp"
 #include "stance/collision/distance.hpp"
@@ -12,10 +14,18 @@ namespace {
 
 constexpr double kGravity = 9.81;
 
-// Records a violation (NaN counts as the worst) and names the worst one seen.
-void raise(PostureViolations& v, double& field, double value, const std::string& what) {
+// Records a violation (NaN counts as the worst) and names the worst one seen; the
+// name is built only then (`what` returns it), so a posture that holds costs no string.
+template <class Name>
+void raise(PostureViolations& v, double& field, double value, const Name& what) {
   if (std::isnan(value)) value = std::numeric_limits<double>::infinity();
-  if (value > 0.0 && value > v.maximum()) v.worst = what;
+  if (value > 0.0 && value > v.maximum()) {
+    if constexpr (std::is_invocable_v<Name>) {
+      v.worst = what();
+    } else {
+      v.worst = what;
+    }
+  }
   field = std::max(field, value);
 }
 
@@ -67,7 +77,7 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
   for (Index b = 1; b < model.bodyCount(); ++b) {
     const Index qi = model.qIndex[b];
     const double excess = std::max(model.lowerLimit[qi] - in.q[qi], in.q[qi] - model.upperLimit[qi]);
-    raise(v, v.limits, excess, "limit of joint " + model.jointNames[b]);
+    raise(v, v.limits, excess, [&] { return "limit of joint " + model.jointNames[b]; });
   }
   if (model.hasFreeFlyer()) {
     raise(v, v.limits, std::abs(in.q.segment<4>(3).norm() - 1.0), "root quaternion norm");
@@ -81,28 +91,30 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     const RobotSurface& rs = robot.surfaces[c.robotSurface];
     const EnvironmentSurface& es = environment.surfaces()[c.environmentSurface];
     const Transform placed = kinematics::frameTransform(model, data, rs.frame);
-    const std::string name = "contact " + rs.name + " on " + es.name;
+    const auto name = [&] { return "contact " + rs.name + " on " + es.name; };
     if (c.onlyAbove()) {
       for (const Vector2& vertex : rs.polygon) {
         const Vector3 local = es.worldFromSurface.actInverse(placed.act(Vector3(vertex.x(), vertex.y(), 0.0)));
-        raise(v, v.contact, c.clearance - local.z(), name + ": vertex below its clearance");
+        raise(v, v.contact, c.clearance - local.z(), [&] { return name() + ": vertex below its clearance"; });
       }
       touching.emplace_back(model.frames[rs.frame].body, es.object);
       continue;
     }
-    raise(v, v.contact, (placed.rotation.col(2) + es.normal()).norm(), name + ": normals not opposed");
+    raise(v, v.contact, (placed.rotation.col(2) + es.normal()).norm(),
+          [&] { return name() + ": normals not opposed"; });
     for (const Vector2& vertex : rs.polygon) {
       const Vector3 world = placed.act(Vector3(vertex.x(), vertex.y(), 0.0));
       const Vector3 local = es.worldFromSurface.actInverse(world);
       raise(v, v.contact, std::abs(local.z() - c.clearance),
-            name + (c.clearance > 0.0 ? ": vertex not at its clearance" : ": vertex off the plane"));
+            [&] { return name() + (c.clearance > 0.0 ? ": vertex not at its clearance" : ": vertex off the plane"); });
       raise(v, v.contact, detail::signedDistanceToConvexPolygon(es.polygon, local.head<2>()),
-            name + ": vertex outside the surface");
+            [&] { return name() + ": vertex outside the surface"; });
     }
     if (c.fixed) {
-      raise(v, v.contact, (placed.translation - c.heldPlacement().translation).norm(), name + ": moved");
+      raise(v, v.contact, (placed.translation - c.heldPlacement().translation).norm(),
+            [&] { return name() + ": moved"; });
       raise(v, v.contact, kinematics::rotationLog(placed.rotation * c.worldFromRobotSurface.rotation.transpose()).norm(),
-            name + ": turned");
+            [&] { return name() + ": turned"; });
     }
     touching.emplace_back(model.frames[rs.frame].body, es.object);
   }
@@ -116,7 +128,7 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     const collision::RobotShape& a = shapes[pair.shapeA];
     collision::DistanceResult result;
     double margin = in.settings->selfMargin;
-    std::string what;
+    const std::string* nameB = nullptr;
     if (pair.environment) {
       const collision::EnvironmentShape& b = cm.environmentShapes()[pair.shapeB];
       bool resting = false;
@@ -126,13 +138,14 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
       if (resting) continue;
       collision::computeDistance(a.shape, world[pair.shapeA], b.shape, b.worldFromShape, result);
       margin = in.settings->environmentMargin;
-      what = "collision " + a.link + " / " + b.name;
+      nameB = &b.name;
     } else {
       const collision::RobotShape& b = shapes[pair.shapeB];
       collision::computeDistance(a.shape, world[pair.shapeA], b.shape, world[pair.shapeB], result);
-      what = "self-collision " + a.link + " / " + b.link;
+      nameB = &b.link;
     }
-    raise(v, v.collision, margin - result.distance, what);
+    raise(v, v.collision, margin - result.distance,
+          [&] { return (pair.environment ? "collision " : "self-collision ") + a.link + " / " + *nameB; });
   }
 
   // Static equilibrium of gravity and the reported forces, forces inside their cones.
@@ -146,7 +159,8 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     for (std::size_t k = 0; k < rs.polygon.size() && k < in.vertexForces[i].size(); ++k) {
       const Vector3& f = in.vertexForces[i][k];
       if (!c.loaded) {
-        raise(v, v.friction, f.norm() / weight, "contact " + rs.name + ": a force on an unloaded contact");
+        raise(v, v.friction, f.norm() / weight,
+              [&] { return "contact " + rs.name + ": a force on an unloaded contact"; });
         continue;
       }
       const Vector3 point = placed.act(Vector3(rs.polygon[k].x(), rs.polygon[k].y(), 0.0));
@@ -156,7 +170,7 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
       const double tangential = (f - normal * es.normal()).norm();
       const double friction = (1.0 - in.settings->frictionMargin) * es.friction;
       raise(v, v.friction, std::max(-normal, tangential - friction * normal) / weight,
-            "contact " + rs.name + ": force outside the friction cone (less the friction margin)");
+            [&] { return "contact " + rs.name + ": force outside the friction cone (less the friction margin)"; });
     }
   }
   if (in.vertexForces.size() != in.contacts.size()) {
@@ -170,7 +184,8 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     const Eigen::VectorXd tau = staticTorques(scene, in.contacts, in.vertexForces, in.q);
     for (Index b = 1; b < model.bodyCount(); ++b) {
       const double bound = in.settings->torqueLimitScale * model.effortLimit[model.vIndex[b]];
-      raise(v, v.torques, std::abs(tau[model.vIndex[b]]) / bound - 1.0, "torque of joint " + model.jointNames[b]);
+      raise(v, v.torques, std::abs(tau[model.vIndex[b]]) / bound - 1.0,
+            [&] { return "torque of joint " + model.jointNames[b]; });
     }
   }
 
@@ -186,8 +201,9 @@ PostureViolations checkPosture(const PostureCheckInput& in) {
     Eigen::VectorXd g(task->equalityCount()), h(task->inequalityCount());
     RowMatrix gr(task->equalityCount(), model.nv), hr(task->inequalityCount(), model.nv);
     task->evaluate(model, data, context, g, gr, h, hr);
-    if (g.size()) raise(v, v.tasks, g.cwiseAbs().maxCoeff(), "task " + task->name());
-    if (h.size()) raise(v, v.tasks, h.maxCoeff(), "task " + task->name());
+    const auto name = [&] { return "task " + task->name(); };
+    if (g.size()) raise(v, v.tasks, g.cwiseAbs().maxCoeff(), name);
+    if (h.size()) raise(v, v.tasks, h.maxCoeff(), name);
   }
   return v;
 }

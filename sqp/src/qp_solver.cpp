@@ -303,6 +303,19 @@ bool QpSolver::equalitiesHold(const QpProblem& problem, const Vector& x) {
   return true;
 }
 
+// The active constraints at x_, each to the tolerance the equalities are held to
+// (mostViolated checks only the inactive ones).
+bool QpSolver::activeConstraintsHold() const {
+  const double xScale = x_.cwiseAbs().maxCoeff();
+  for (int i = 0; i < activeSize_; ++i) {
+    const int c = active_[i];
+    const double rhs = constraintRhs(c);
+    const double rowTerms = c < 2 * mi_ ? problem_->inequalityRows.row(c / 2).cwiseAbs().sum() : 1.0;
+    if (!(normalDot(c, x_) - rhs >= -1e-6 * (1.0 + std::abs(rhs) + rowTerms * xScale))) return false;
+  }
+  return true;
+}
+
 void QpSolver::finish(QpStatus status) {
   const QpProblem& problem = *problem_;
   QpResult& r = result_;
@@ -473,12 +486,15 @@ void QpSolver::solveOnce(const QpProblem& problem, bool warmStart, bool nullSpac
       // The range-space form holds the equalities through a regularised KKT matrix: when
       // they and the active set are inconsistent it returns their least-squares
       // compromise instead of failing a step. That is no solution: the QP is infeasible.
-      // The null-space form holds them by construction, unless a nearly singular
-      // reduced Hessian magnified round-off past them: no solution either.
-      if (equalitiesHold(problem, x_))
-        finish(QpStatus::Solved);
-      else
+      // The null-space form holds them, and its active constraints, by construction,
+      // unless a nearly singular reduced Hessian magnified round-off past them: no
+      // solution either.
+      if (!equalitiesHold(problem, x_))
         finish(nullSpace_ ? QpStatus::NumericalFailure : QpStatus::Infeasible);
+      else if (!activeConstraintsHold())
+        finish(QpStatus::NumericalFailure);
+      else
+        finish(QpStatus::Solved);
       return;
     }
 

@@ -2,6 +2,7 @@ stance_add_test(posture_tests LABEL posture
   SOURCES
     posture_generator_test.cpp
     posture_jacobian_test.cpp
+    posture_allocation_test.cpp
     posture_catalogue_test.cpp
     balance_margin_test.cpp
   DEPS stance::formats)

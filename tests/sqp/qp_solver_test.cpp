@@ -571,6 +571,47 @@ TEST(QpSolver, AReducedHessianOfRoundOffIsNotConvex) {
   EXPECT_EQ(solver.solve(qp.view()).status, QpStatus::NonConvex);
 }
 
+// H = M'M singular, three equalities, a warm solve: the null-space form's reduced
+// Hessian passed its pivot test, the inequality row it made active was missed by 4e-3 (round-off
+// magnified by a nearly singular factor), and the result was "solved". An active
+// constraint that does not hold is no solution.
+TEST(QpSolver, AnActiveRowMissedThroughANearlySingularFactorIsNoSolution) {
+  OwnedQp qp = unconstrained(8);
+  qp.hessian << 94.974609375, 93.8173828125, 95.033203125, 93.919921875, 96.146484375, 94.7548828125, 96.205078125,
+      91.3046875, 93.8173828125, 105.0048828125, 83.6455078125, 88.3955078125, 78.8955078125, 84.8330078125,
+      78.6455078125, 89.0205078125, 95.033203125, 83.6455078125, 110.8583984375, 109.4482421875, 112.2685546875,
+      110.505859375, 112.3427734375, 106.6689453125, 93.919921875, 88.3955078125, 109.4482421875, 113.6787109375,
+      105.2177734375, 110.505859375, 104.9951171875, 114.0166015625, 96.146484375, 78.8955078125, 112.2685546875,
+      105.2177734375, 119.3193359375, 110.505859375, 119.6904296875, 99.3212890625, 94.7548828125, 84.8330078125,
+      110.505859375, 110.505859375, 110.505859375, 110.505859375, 110.505859375, 108.505859375, 96.205078125,
+      78.6455078125, 112.3427734375, 104.9951171875, 119.6904296875, 110.505859375, 120.0771484375, 98.9345703125,
+      91.3046875, 89.0205078125, 106.6689453125, 114.0166015625, 99.3212890625, 108.505859375, 98.9345703125,
+      116.3271484375;
+  qp.gradient << 3.96875, 3.96875, 3.96875, 0, 3.96875, 3.96875, 3.96875, 3.96875;
+  qp.equalityRows.resize(3, 8);
+  qp.equalityRows << 3.96875, -2.1875, 3.96875, 3.96875, 3.96875, 3.8125, 3.96875, 3.96875, 3.96875, 3.96875,
+      3.96875, -1.65625, -3.125, -2.8125, -3.5, 3.65625, -3.96875, -4, -4, -4, -4, -4, -4, -4;
+  qp.equalityValues.resize(3);
+  qp.equalityValues << 3.96875, 1.90625, -3.5;
+  qp.inequalityRows = RowMatrix::Zero(3, 8);
+  qp.inequalityRows.row(0) << -0.34375, 0, 0, 1.78125, 0.375, -3.09375, -1.625, 0;
+  qp.inequalityLower = Vector::Constant(3, -kInfinity);
+  qp.inequalityUpper.resize(3);
+  qp.inequalityUpper << -2.5, 3.96875, 3.96875;
+  qp.upperBounds = Vector::Constant(8, 3.96875);
+  QpSolver solver = solverFor(qp, KktBackend::Dense);
+  solver.solve(qp.view());
+  // Warm, from the active set found, with the gradient changed.
+  qp.gradient << 5.953125, 5.953125, 5.953125, 1.984375, 5.953125, 5.953125, 5.953125, 3.78125;
+  const QpResult& r = solver.solve(qp.view(), true);
+  if (r.status == QpStatus::Solved) {
+    EXPECT_LE(qp.inequalityRows.row(0).dot(r.x), -2.5 + 1e-6);
+    EXPECT_LE(r.x.maxCoeff(), 3.96875 + 1e-6);
+  } else {
+    EXPECT_EQ(r.status, QpStatus::NumericalFailure);
+  }
+}
+
 // Right-hand sides near the largest double: x is finite, its objective overflows.
 TEST(QpSolver, AnObjectiveThatOverflowsIsANumericalFailure) {
   OwnedQp qp = unconstrained(2);

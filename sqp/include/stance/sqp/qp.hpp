@@ -142,6 +142,7 @@ class QpSolver {
   void solveOnce(const QpProblem& problem, bool warmStart, bool nullSpace, bool reuseFactors = false);
   void finish(QpStatus status);
   bool equalitiesHold(const QpProblem& problem, const Vector& x);
+  bool activeConstraintsHold() const;
 
   QpSettings settings_;
   int n_ = 0, me_ = 0, mi_ = 0, maxActive_ = 0;
