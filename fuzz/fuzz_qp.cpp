@@ -3,9 +3,9 @@
 // Hessians positive definite, singular or indefinite, every backend (dense null
 // space, sparse range space, automatic), a cold solve then a warm one. Every outcome
 // is a status, never a crash, a hang or NaN. A "tame" input has entries of moderate
-// size (multiples of 1/32 up to 4, zeros): with a Hessian positive semidefinite by
-// construction (M'M, maybe singular, or M'M + 1e-3 I), a Solved outcome must have
-// finite values that satisfy every constraint (each row to 1e-6 of its own terms, plus round-off of the whole
+// size (multiples of 1/32 up to 4, zeros): whatever its Hessian (M'M + 1e-3 I, M'M
+// maybe singular, or symmetric maybe indefinite), a Solved outcome must have finite
+// values that satisfy every constraint (each row to 1e-6 of its own terms, plus round-off of the whole
 // matrix; on the range-space form, where the rows are independent). A "wild" input
 // adds entries of 1e-9 and 1e6, NaN, infinities and 1e300: whatever the conditioning,
 // data with NaN or an infinite entry (other than a bound) is never Solved, and a
@@ -152,7 +152,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 1: H = M.transpose() * M; break;                                          // maybe singular
     default: H = 0.5 * (M + M.transpose()); break;                                  // maybe indefinite
   }
-  const bool accuracy = !wild && kind <= 1;
+  const bool accuracy = !wild;
   Vector g(n);
   for (int i = 0; i < n; ++i) g[i] = value(in, wild);
   RowMatrix AE(me, n), AI(mi, n);
