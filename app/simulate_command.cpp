@@ -12,7 +12,6 @@
 #include "stance/physics/plan_simulation.hpp"
 #include "stance/formats/atomic_file.hpp"
 #include "stance/formats/plan_file.hpp"
-#include "stance/viewer/viewer.hpp"
 
 namespace stance::app {
 namespace {
@@ -28,7 +27,7 @@ int simulate(SimulateOptions& o) {
   o.settings.motion = !o.noMotion;
   o.settings.nodes = !o.noNodes;
   const formats::PlanFile plan = formats::readPlanFile(o.plan);
-  const planner::Robot robot = formats::loadRobot(viewer::robotSidecarPath(o.robots, plan.robot, o.plan));
+  const planner::Robot robot = formats::loadRobot(formats::robotSidecarPath(o.robots, plan.robot, o.plan));
   const collision::CollisionModel& shapes = robot.collision;
   const physics::PlanReference reference = physics::planReference(plan, robot);
   const physics::MujocoModel model(robot.model, shapes, reference.obstacles, physics::contactPads(robot), o.settings.model);

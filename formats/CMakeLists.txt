@@ -1,5 +1,5 @@
 # The files stance reads and writes, in one place: robot sidecars (with the URDF
-# they name), scenarios and plans. yaml-cpp and nlohmann::json stay private to it.
+# they name), scenarios and plans, and text escaped for the HTML and XML it writes. yaml-cpp and nlohmann::json stay private to it.
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
@@ -10,6 +10,7 @@ stance_add_module(formats
     src/robot_file.cpp
     src/scenario_file.cpp
     src/atomic_file.cpp
+    src/markup.cpp
     src/plan_reader.cpp
     src/plan_writer.cpp
   PUBLIC_DEPS stance::planner

@@ -16,7 +16,7 @@ stance_add_module(physics
     src/plan_reference.cpp
     src/plan_simulation.cpp
     src/report_json.cpp
-  PUBLIC_DEPS stance::planner stance::viewer
+  PUBLIC_DEPS stance::planner stance::formats
   PRIVATE_DEPS ${STANCE_MUJOCO_LIBRARY} nlohmann_json::nlohmann_json)
 target_include_directories(stance_physics PRIVATE ${STANCE_MUJOCO_INCLUDE_DIR})
 

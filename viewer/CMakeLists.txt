@@ -45,7 +45,6 @@ stance_add_module(viewer
     src/view_scene.cpp
     src/view_scene_json.cpp
     src/viewer.cpp
-    src/markup.cpp
     ${assets}
   PUBLIC_DEPS stance::formats
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

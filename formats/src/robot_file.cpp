@@ -112,4 +112,16 @@ planner::Robot loadRobot(const std::string& sidecarPath) {
   return robot;
 }
 
+std::string robotSidecarPath(const std::string& robotsDirectory, const std::string& name,
+                             const std::string& fileNaming) {
+  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {
+    throw std::runtime_error(fileNaming + ": robot: '" + name + "' is not a robot name");
+  }
+  const std::filesystem::path sidecar = std::filesystem::path(robotsDirectory) / name / (name + ".stance.yaml");
+  if (!std::filesystem::is_regular_file(sidecar)) {
+    throw std::runtime_error(fileNaming + ": robot: unknown robot '" + name + "' (no " + sidecar.string() + ")");
+  }
+  return sidecar.string();
+}
+
 }  // namespace stance::formats

@@ -9,7 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "stance/physics/mujoco_model.hpp"
-#include "stance/viewer/markup.hpp"
+#include "stance/formats/markup.hpp"
 
 namespace stance::physics {
 namespace {
@@ -74,7 +74,7 @@ void writeBody(const kinematics::Model& model, const collision::CollisionModel& 
                std::string& out, std::string& assets, std::string& actuators) {
   const std::string indent(static_cast<std::size_t>(2 * depth + 4), ' ');
   const Transform placementInParent = body == 0 ? Transform{} : model.parentFromJointFrame[body];
-  out += indent + "<body name=\"" + viewer::escapeMarkup(model.bodyNames[body]) + "\" " + placement(placementInParent) +
+  out += indent + "<body name=\"" + formats::escapeMarkup(model.bodyNames[body]) + "\" " + placement(placementInParent) +
          ">\n";
   if (body == 0) {
     if (model.hasFreeFlyer()) out += indent + "  <freejoint name=\"root\"/>\n";
@@ -85,7 +85,7 @@ void writeBody(const kinematics::Model& model, const collision::CollisionModel& 
     const bool limited = std::isfinite(lower) && std::isfinite(upper);
     const double limit = model.effortLimit[v];
     const double effort = std::isfinite(limit) && limit > 0.0 ? limit : settings.defaultEffort;
-    const std::string joint = viewer::escapeMarkup(model.jointNames[body]);
+    const std::string joint = formats::escapeMarkup(model.jointNames[body]);
     out += indent + "  <joint name=\"" + joint + "\" type=\"" +
            (prismatic ? "slide" : "hinge") + "\" axis=\"" + numbers(model.jointAxis[body]) + "\" armature=\"" +
            number(settings.armaturePerEffort * effort) + "\"" +

@@ -1,7 +1,7 @@
 # The stance command line (app/), with the commands this build has.
-set(commands plan reproduce)
+set(commands plan export reproduce)
 if(TARGET stance_viewer)
-  list(APPEND commands export view figures)
+  list(APPEND commands view figures)
 endif()
 if(TARGET stance_physics)
   list(APPEND commands simulate)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The stance command line: --version, --help for the program and every command (exit
 # 0), usage errors (exit 2) that name the option or argument at fault, and a whole
-# plan -> export -> view round on the default scenario (exit 0, files written; export
-# and view where the build has the viewer).
+# plan -> export -> view round on the default scenario (exit 0, files written; view
+# where the build has the viewer).
 set -euo pipefail
 stance=$1
 source_dir=$2
@@ -56,9 +56,9 @@ expect_output "$work/missing.yaml"
 
 expect_status 0 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json" --quiet --threads 1
 [[ -s $work/p.json ]] || { echo "no plan written"; exit 1; }
-if has export; then
-  expect_status 0 "$stance" export "$work/p.json" -o "$work/p.csv"
-  head -1 "$work/p.csv" | grep -q "^t," || { echo "no CSV header"; exit 1; }
+expect_status 0 "$stance" export "$work/p.json" -o "$work/p.csv"
+head -1 "$work/p.csv" | grep -q "^t," || { echo "no CSV header"; exit 1; }
+if has view; then
   expect_status 0 "$stance" view "$work/p.json" -o "$work/p.html"
   [[ -s $work/p.html ]] || { echo "no page written"; exit 1; }
 fi

@@ -56,7 +56,7 @@ const PlannedDefault& plannedDefault() {
 
 TEST(MujocoModel, PlacesEveryBodyWhereStanceDoesAndWeighsTheSame) {
   const planner::Robot robot = formats::loadRobot(sidecar());
-  const collision::CollisionModel shapes = formats::loadCollisionModel(robot.model, sidecar());
+  const collision::CollisionModel& shapes = robot.collision;
   const std::vector<ContactPad> pads = contactPads(robot);
   const MujocoModel model(robot.model, shapes, {}, pads);
   // Every contact surface has its pad, on its body, outer face on the surface's plane.
@@ -102,7 +102,7 @@ TEST(MujocoModel, PlacesEveryBodyWhereStanceDoesAndWeighsTheSame) {
 // and the torque sign the feed-forward relies on).
 TEST(MujocoModel, GravityTorquesMatchStanceStaticTorques) {
   const planner::Robot robot = formats::loadRobot(sidecar());
-  const collision::CollisionModel shapes = formats::loadCollisionModel(robot.model, sidecar());
+  const collision::CollisionModel& shapes = robot.collision;
   const MujocoModel model(robot.model, shapes, {});
   const kinematics::Model& km = robot.model;
   mjData* data = mj_makeData(model.get());
@@ -231,13 +231,13 @@ TEST(PlanSimulation, AReferenceNamingAnUnknownSurfaceOrJointIsRefused) {
 // says MuJoCo refused it, not a crash.
 TEST(MujocoModel, AModelMujocoCannotBuildIsAClearError) {
   const planner::Robot robot = formats::loadRobot(sidecar());
-  collision::CollisionModel shapes = formats::loadCollisionModel(robot.model, sidecar());
+  collision::CollisionModel shapes = robot.collision;
   shapes.addRobotConvexHull(robot.model, "BODY", kinematics::Transform{},
                             {Vector3(0, 0, 0), Vector3(0.1, 0, 0), Vector3(0, 0.1, 0)});
   std::vector<ContactPad> flat = contactPads(robot);
   flat.front().halfExtents.z() = 0.0;
   try {
-    const MujocoModel model(robot.model, formats::loadCollisionModel(robot.model, sidecar()), {}, flat);
+    const MujocoModel model(robot.model, robot.collision, {}, flat);
     FAIL() << "a pad without thickness was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("contact pad " + robot.surfaces.front().name), std::string::npos) << e.what();

@@ -264,6 +264,27 @@ TEST(ScenarioLoader, ADirectoryIsNamedAsNoFile) {
   }
 }
 
+// A plan names its robot; its sidecar is found under a robots directory, by a plain
+// name only.
+TEST(RobotFile, ARobotNamedByAPlanIsFoundByAPlainName) {
+  const std::string robots = kRoot + "/robots";
+  EXPECT_EQ(formats::robotSidecarPath(robots, "hrp2c", "p.json"), robots + "/hrp2c/hrp2c.stance.yaml");
+  for (const std::string bad : {"", ".", "..", "../hrp2c", "hrp2c/hrp2c"}) {
+    try {
+      formats::robotSidecarPath(robots, bad, "p.json");
+      FAIL() << bad;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), "p.json: robot: '" + bad + "' is not a robot name");
+    }
+  }
+  try {
+    formats::robotSidecarPath(robots, "asimo", "p.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "p.json: robot: unknown robot 'asimo' (no " + robots + "/asimo/asimo.stance.yaml)");
+  }
+}
+
 // Many scenarios on one robot load it once: the loader given is asked for the
 // sidecar's resolved path, and what it throws is the scenario's `robot` field.
 TEST(ScenarioLoader, AGivenRobotLoaderIsUsedAndItsErrorsNamed) {

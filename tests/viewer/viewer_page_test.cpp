@@ -126,8 +126,6 @@ TEST_F(ViewerPage, UnknownRobotIsNamed) {
     EXPECT_EQ(std::string(e.what()), plan + ": robot: unknown robot 'asimo' (no " + robotsDirectory() +
                                          "/asimo/asimo.stance.yaml)");
   }
-  EXPECT_THROW(robotSidecarPath(robotsDirectory(), "../hrp2c", plan), std::runtime_error);
-  EXPECT_EQ(robotSidecarPath(robotsDirectory(), "hrp2c", plan), robotsDirectory() + "/hrp2c/hrp2c.stance.yaml");
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "stance/formats/atomic_file.hpp"
-#include "stance/viewer/markup.hpp"
+#include "stance/formats/markup.hpp"
 #include "stance/collision/collision_model.hpp"
 #include "stance/planner/robot.hpp"
 #include "stance/viewer/view_scene.hpp"
@@ -50,26 +50,15 @@ std::string fillTemplate(std::string_view page, std::vector<std::pair<std::strin
 
 }  // namespace
 
-std::string robotSidecarPath(const std::string& robotsDirectory, const std::string& name, const std::string& planPath) {
-  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {
-    throw std::runtime_error(planPath + ": robot: '" + name + "' is not a robot name");
-  }
-  const std::filesystem::path sidecar = std::filesystem::path(robotsDirectory) / name / (name + ".stance.yaml");
-  if (!std::filesystem::is_regular_file(sidecar)) {
-    throw std::runtime_error(planPath + ": robot: unknown robot '" + name + "' (no " + sidecar.string() + ")");
-  }
-  return sidecar.string();
-}
-
 std::string viewerPage(const std::string& sceneJson, const std::string& title) {
-  return fillTemplate(pageTemplate(), {{"@STANCE_TITLE@", escapeMarkup(title)},
+  return fillTemplate(pageTemplate(), {{"@STANCE_TITLE@", formats::escapeMarkup(title)},
                                        {"@STANCE_SCENE@", escapeScriptData(sceneJson)},
                                        {"@STANCE_SCRIPT@", std::string(viewerScript())}});
 }
 
 std::string viewerPageForPlan(const std::string& planPath, const ViewOptions& options) {
   const formats::PlanFile plan = formats::readPlanFile(planPath);
-  const planner::Robot robot = formats::loadRobot(robotSidecarPath(options.robotsDirectory, plan.robot, planPath));
+  const planner::Robot robot = formats::loadRobot(formats::robotSidecarPath(options.robotsDirectory, plan.robot, planPath));
   const collision::CollisionModel& collision = robot.collision;
   const ViewScene scene = buildViewScene(plan, robot, collision);
   return viewerPage(viewSceneJson(scene), options.title.empty() ? "stance: " + plan.scenario : options.title);

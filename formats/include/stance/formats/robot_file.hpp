@@ -15,6 +15,12 @@ namespace stance::formats {
 /// std::runtime_error "<file>:<line>:<column>: <element>: expected ...".
 planner::Robot loadRobot(const std::string& sidecarPath);
 
+/// Where the sidecar of robot `name` (as a plan names it) lives under robotsDirectory:
+/// `<name>/<name>.stance.yaml`. Throws naming `fileNaming` (the plan) and the robot
+/// when the name is not a plain name or there is no such file.
+std::string robotSidecarPath(const std::string& robotsDirectory, const std::string& name,
+                             const std::string& fileNaming);
+
 /// The collision part of a sidecar alone (shapes and self-collision filters), for a
 /// model read elsewhere. Errors as loadRobot's.
 collision::CollisionModel loadCollisionModel(const kinematics::Model& model, const std::string& sidecarPath);

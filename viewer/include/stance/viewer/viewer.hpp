@@ -11,11 +11,6 @@ struct ViewOptions {
   std::string title;            ///< empty: the scenario's name
 };
 
-/// Where the sidecar of robot `name` lives; throws naming the plan and the robot
-/// when there is none.
-std::string robotSidecarPath(const std::string& robotsDirectory, const std::string& name,
-                             const std::string& planPath);
-
 /// The page for the plan file at planPath.
 std::string viewerPageForPlan(const std::string& planPath, const ViewOptions& options);
 

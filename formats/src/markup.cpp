@@ -1,6 +1,6 @@
-#include "stance/viewer/markup.hpp"
+#include "stance/formats/markup.hpp"
 
-namespace stance::viewer {
+namespace stance::formats {
 
 std::string escapeMarkup(const std::string& text) {
   std::string out;
@@ -16,4 +16,4 @@ std::string escapeMarkup(const std::string& text) {
   return out;
 }
 
-}  // namespace stance::viewer
+}  // namespace stance::formats
