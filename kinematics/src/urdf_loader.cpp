@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -50,6 +51,45 @@ bool finitePose(const urdf::Pose& p) {
   const urdf::Rotation& r = p.rotation;
   return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
          std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
+}
+
+// Refuses text that is not UTF-8 (XML's default encoding, and what every URDF is) or
+// holds a NUL byte, naming the line and column of the first bad byte. TinyXML, the
+// parser under urdfdom, trusts a multi-byte sequence's lead byte for its length: a
+// sequence cut short by the end of the text makes it read past the end of the buffer.
+void checkEncoding(const std::string& xml, const std::string& source) {
+  int line = 1;
+  std::size_t lineStart = 0;
+  for (std::size_t i = 0; i < xml.size();) {
+    const auto byte = static_cast<unsigned char>(xml[i]);
+    int length = 0;
+    if (byte == 0) {
+      length = -1;
+    } else if (byte < 0x80) {
+      length = 1;
+    } else if (byte >= 0xC2 && byte <= 0xDF) {
+      length = 2;
+    } else if (byte >= 0xE0 && byte <= 0xEF) {
+      length = 3;
+    } else if (byte >= 0xF0 && byte <= 0xF4) {
+      length = 4;
+    }
+    for (int k = 1; k < length; ++k) {
+      if (i + k >= xml.size() || (static_cast<unsigned char>(xml[i + k]) & 0xC0) != 0x80) length = 0;
+    }
+    if (length <= 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", byte);
+      fail(source, "line " + std::to_string(line) + ", column " + std::to_string(i - lineStart + 1),
+           byte == 0 ? std::string("expected text, got a NUL byte")
+                     : "expected UTF-8 text, got byte " + std::string(hex) + " (not a whole UTF-8 character)");
+    }
+    if (byte == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+    i += static_cast<std::size_t>(length);
+  }
 }
 
 // The deepest element nesting accepted: a URDF nests a handful deep, and the XML
@@ -247,6 +287,7 @@ class TreeBuilder {
 }  // namespace
 
 Model loadUrdfString(const std::string& xml, const std::string& sourceName, const UrdfOptions& options) {
+  checkEncoding(xml, sourceName);
   checkNesting(xml, sourceName);
   urdf::ModelInterfaceSharedPtr urdf;
   std::string messages;

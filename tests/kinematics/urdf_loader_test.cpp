@@ -103,6 +103,18 @@ TEST(UrdfLoader, RefusesElementsNestedTooDeep) {
   EXPECT_EQ(loadUrdfString(fine, "ok.urdf").bodyCount(), 2);
 }
 
+// Found by fuzzing: a multi-byte UTF-8 sequence cut short by the end of the text made
+// TinyXML (under urdfdom) read past the buffer. Text that is not whole UTF-8, or holds
+// a NUL byte, is refused naming the place; UTF-8 names and comments load.
+TEST(UrdfLoader, RefusesTextThatIsNotUtf8) {
+  expectError(robot(link("base")) + "\xf4", {"line 1, column 152", "byte 0xf4", "not a whole UTF-8 character"});
+  expectError("<?xml\"v\"1.2\" \xff" + robot(link("base")), {"line 1, column 14", "byte 0xff"});
+  expectError(robot("\n" + link("b\xc3(")), {"line 2, column 14", "byte 0xc3"});
+  expectError(robot(link("base")) + std::string(1, '\0'), {"line 1, column 152", "a NUL byte"});
+  const Model model = loadUrdfString(robot("<!-- caf\xc3\xa9 \xf0\x9f\xa4\x96 -->" + link("b\xc3\xa9se")), "ok.urdf");
+  EXPECT_EQ(model.bodyCount(), 1);
+}
+
 TEST(UrdfLoader, FixedBaseOption) {
   const std::string xml = robot(link("base") + link("a") + joint("j1", "continuous", "base", "a", ""));
   const Model model = loadUrdfString(xml, "ok.urdf", {RootJoint::Fixed});
