@@ -7,7 +7,7 @@
 // median, p95 and maximum thread CPU time per solve (all instances, and the planner-shaped
 // transitions alone), and stance's most SQP iterations in one generation beside its
 // iteration budget (PostureSettings::iterationBudget: what bounds a generation's worst
-// case). After the run, a table per catalogue entry and solver, and the slowest instance.
+// case, at the most costly iteration seen, max_ms_per_iteration). After the run, a table per catalogue entry and solver, and the slowest instance.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -58,6 +58,7 @@ double quantile(std::vector<double> values, double q) {
 struct Tally {
   std::vector<double> times, transitionTimes;
   int feasible = 0, solved = 0, wronglySolved = 0, transitions = 0, transitionsSolved = 0, maxIterations = 0;
+  double maxPerIteration = 0.0;  // s
   std::string slowest;  // "entry, start k: ms, iterations"
 
   void add(const PostureInstance& instance, const PostureAttempt& attempt) {
@@ -66,6 +67,7 @@ struct Tally {
                 std::to_string(1e3 * attempt.seconds) + " ms, " + std::to_string(attempt.iterations) + " iterations";
     }
     maxIterations = std::max(maxIterations, attempt.iterations);
+    if (attempt.iterations > 0) maxPerIteration = std::max(maxPerIteration, attempt.seconds / attempt.iterations);
     times.push_back(attempt.seconds);
     if (instance.transition) transitionTimes.push_back(attempt.seconds);
     if (!instance.feasible) {
@@ -86,6 +88,7 @@ struct Tally {
     state.counters[prefix + "max_ms"] = 1e3 * quantile(times, 1.0);
     state.counters[prefix + "max_iterations"] = maxIterations;
     if (!prefix.empty()) return;
+    state.counters["max_ms_per_iteration"] = 1e3 * maxPerIteration;
     state.counters["transition_success"] = transitions ? static_cast<double>(transitionsSolved) / transitions : 0.0;
     state.counters["transition_median_ms"] = 1e3 * quantile(transitionTimes, 0.5);
     state.counters["transition_p95_ms"] = 1e3 * quantile(transitionTimes, 0.95);
