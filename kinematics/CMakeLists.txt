@@ -2,6 +2,7 @@ find_package(urdfdom REQUIRED)
 
 stance_add_module(kinematics
   SOURCES
+    src/argument_check.cpp
     src/spatial.cpp
     src/model.cpp
     src/batch_sincos.cpp

@@ -1,4 +1,5 @@
 #include "stance/collision/collision_model.hpp"
+#include "stance/kinematics/detail/argument_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -208,6 +209,18 @@ int evaluateCollisions(const CollisionModel& collision, const kinematics::Model&
   const std::vector<RobotShape>& robot = collision.robotShapes();
   const std::vector<EnvironmentShape>& env = collision.environmentShapes();
   const std::vector<CollisionPair>& pairs = collision.pairs();
+  kinematics::detail::checkData("evaluateCollisions", model, data);
+  // `out` was made for this collision model and this robot (CollisionData's constructor).
+  kinematics::detail::checkSize("evaluateCollisions", "out (pairs of its collision model)",
+                                static_cast<long long>(out.broadphasePairs.size()), static_cast<long long>(pairs.size()));
+  kinematics::detail::checkSize("evaluateCollisions", "out (robot shapes of its collision model)",
+                                static_cast<long long>(out.worldFromRobotShape.size()),
+                                static_cast<long long>(robot.size()));
+  kinematics::detail::checkSize("evaluateCollisions", "out (velocity coordinates of its robot)", out.jacobian.cols(),
+                                model.nv);
+  kinematics::detail::checkSize("evaluateCollisions", "out (environment shapes of its collision model)",
+                                static_cast<long long>(out.environmentBoundCentre.size()),
+                                static_cast<long long>(env.size()));
   out.activeCount = 0;
   out.broadphaseCount = 0;
   if (out.broadphasePairs.size() != pairs.size() || out.worldFromRobotShape.size() != robot.size() ||

@@ -1,4 +1,5 @@
 #include "stance/collision/distance_jacobian.hpp"
+#include "stance/kinematics/detail/argument_check.hpp"
 
 #include "stance/kinematics/jacobians.hpp"
 
@@ -29,6 +30,7 @@ void addDistanceJacobian(const kinematics::Model& model, const kinematics::Data&
 }
 
 void computeJointMotions(const kinematics::Model& model, const kinematics::Data& data, JointMotions& motions) {
+  kinematics::detail::checkData("computeJointMotions", model, data);
   motions.resize(6, model.nv);
   if (model.rootNv == 6) {
     // Root linear velocity moves every point alike; root angular velocity w moves
@@ -53,6 +55,10 @@ void computeJointMotions(const kinematics::Model& model, const kinematics::Data&
 
 void setDistanceJacobian(const kinematics::Model& model, const JointMotions& motions, kinematics::Index bodyA,
                          kinematics::Index bodyB, const DistanceResult& result, Eigen::Ref<Eigen::RowVectorXd> row) {
+  kinematics::detail::checkSize("setDistanceJacobian", "motions (columns)", motions.cols(), model.nv);
+  kinematics::detail::checkSize("setDistanceJacobian", "row", row.size(), model.nv);
+  kinematics::detail::checkIndex("setDistanceJacobian", "bodyA", bodyA, model.bodyCount(), kinematics::kNoIndex);
+  kinematics::detail::checkIndex("setDistanceJacobian", "bodyB", bodyB, model.bodyCount(), kinematics::kNoIndex);
   row.setZero();
   const Vector3& n = result.normal;
   const Index* pathA = nullptr;

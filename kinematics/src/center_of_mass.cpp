@@ -1,8 +1,10 @@
 #include "stance/kinematics/center_of_mass.hpp"
+#include "stance/kinematics/detail/argument_check.hpp"
 
 namespace stance::kinematics {
 
 const Vector3& centerOfMass(const Model& model, Data& data) {
+  detail::checkData("centerOfMass", model, data);
   const int n = model.bodyCount();
   for (Index b = 0; b < n; ++b) {
     const Inertia& inertia = model.inertia[b];
@@ -16,6 +18,8 @@ const Vector3& centerOfMass(const Model& model, Data& data) {
 }
 
 void centerOfMassJacobian(const Model& model, const Data& data, Eigen::Ref<Matrix3X> jacobian) {
+  detail::checkData("centerOfMassJacobian", model, data);
+  detail::checkSize("centerOfMassJacobian", "jacobian (columns)", jacobian.cols(), model.nv);
   const double inverseMass = model.totalMass > 0.0 ? 1.0 / model.totalMass : 0.0;
   if (model.hasFreeFlyer()) {
     jacobian.leftCols<3>().setIdentity();

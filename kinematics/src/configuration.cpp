@@ -1,4 +1,5 @@
 #include "stance/kinematics/configuration.hpp"
+#include "stance/kinematics/detail/argument_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +35,9 @@ Eigen::VectorXd neutralConfiguration(const Model& model) {
 }
 
 void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, VectorRef qOut) {
+  detail::checkSize("integrate", "q", q.size(), model.nq);
+  detail::checkSize("integrate", "v", v.size(), model.nv);
+  detail::checkSize("integrate", "qOut", qOut.size(), model.nq);
   const int jq = jointQStart(model);
   const int jv = model.rootNv;
   if (model.hasFreeFlyer()) {
@@ -46,6 +50,9 @@ void integrate(const Model& model, ConstVectorRef q, ConstVectorRef v, VectorRef
 }
 
 void difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1, VectorRef vOut) {
+  detail::checkSize("difference", "q0", q0.size(), model.nq);
+  detail::checkSize("difference", "q1", q1.size(), model.nq);
+  detail::checkSize("difference", "vOut", vOut.size(), model.nv);
   if (model.hasFreeFlyer()) {
     vOut.head<3>() = q1.head<3>() - q0.head<3>();
     vOut.segment<3>(3) = quaternionLog(rootQuaternion(q1) * rootQuaternion(q0).conjugate());
@@ -57,6 +64,8 @@ void difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1, Vector
 }
 
 double distance(const Model& model, ConstVectorRef q0, ConstVectorRef q1) {
+  detail::checkSize("distance", "q0", q0.size(), model.nq);
+  detail::checkSize("distance", "q1", q1.size(), model.nq);
   double sum = 0.0;
   if (model.hasFreeFlyer()) {
     sum += (q1.head<3>() - q0.head<3>()).squaredNorm();
@@ -71,6 +80,9 @@ double distance(const Model& model, ConstVectorRef q0, ConstVectorRef q1) {
 }
 
 void interpolate(const Model& model, ConstVectorRef q0, ConstVectorRef q1, double t, VectorRef qOut) {
+  detail::checkSize("interpolate", "q0", q0.size(), model.nq);
+  detail::checkSize("interpolate", "q1", q1.size(), model.nq);
+  detail::checkSize("interpolate", "qOut", qOut.size(), model.nq);
   if (model.hasFreeFlyer()) {
     const Quaternion a = rootQuaternion(q0);
     const Vector3 w = quaternionLog(rootQuaternion(q1) * a.conjugate());
@@ -87,6 +99,7 @@ void interpolate(const Model& model, ConstVectorRef q0, ConstVectorRef q1, doubl
 }
 
 void clampToLimits(const Model& model, VectorRef q) {
+  detail::checkSize("clampToLimits", "q", q.size(), model.nq);
   if (model.hasFreeFlyer()) {
     for (int i = 0; i < 3; ++i) q[i] = std::clamp(q[i], model.lowerLimit[i], model.upperLimit[i]);
     const double norm = q.segment<4>(3).norm();
@@ -103,6 +116,7 @@ void clampToLimits(const Model& model, VectorRef q) {
 }
 
 bool isWithinLimits(const Model& model, ConstVectorRef q, double tolerance) {
+  detail::checkSize("isWithinLimits", "q", q.size(), model.nq);
   if (!q.allFinite()) return false;
   if (model.hasFreeFlyer()) {
     for (int i = 0; i < 3; ++i) {
@@ -118,6 +132,7 @@ bool isWithinLimits(const Model& model, ConstVectorRef q, double tolerance) {
 }
 
 void randomConfiguration(const Model& model, std::mt19937_64& random, VectorRef qOut) {
+  detail::checkSize("randomConfiguration", "qOut", qOut.size(), model.nq);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto uniformIn = [&](double lower, double upper, double fallback) {
     if (!std::isfinite(lower) || !std::isfinite(upper)) {

@@ -1,4 +1,5 @@
 #include "stance/kinematics/forward_kinematics.hpp"
+#include "stance/kinematics/detail/argument_check.hpp"
 
 #include <cmath>
 
@@ -31,6 +32,8 @@ Matrix3 jointRotation(AxisKind kind, const Vector3& axis, double c, double s) {
 }
 
 void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  detail::checkData("forwardKinematics", model, data);
+  detail::checkSize("forwardKinematics", "q", q.size(), model.nq);
   const int n = model.bodyCount();
   Transform& root = data.worldFromBody[0];
   if (model.hasFreeFlyer()) {

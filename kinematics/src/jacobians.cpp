@@ -1,4 +1,5 @@
 #include "stance/kinematics/jacobians.hpp"
+#include "stance/kinematics/detail/argument_check.hpp"
 
 namespace stance::kinematics {
 namespace {
@@ -50,10 +51,12 @@ void writePointColumns(const Model& model, const Data& data, Index body, const V
 }  // namespace
 
 Vector3 jointAxisInWorld(const Model& model, const Data& data, Index body) {
+  detail::checkIndex("jointAxisInWorld", "body", body, model.bodyCount());
   return axisInWorld(model, data, body);
 }
 
 void computeJointJacobians(const Model& model, Data& data) {
+  detail::checkData("computeJointJacobians", model, data);
   auto& j = data.jointJacobians;
   if (model.hasFreeFlyer()) {
     j.leftCols<6>().setZero();
@@ -76,6 +79,9 @@ void computeJointJacobians(const Model& model, Data& data) {
 }
 
 void frameJacobian(const Model& model, const Data& data, Index frame, Eigen::Ref<Matrix6X> jacobian) {
+  detail::checkData("frameJacobian", model, data);
+  detail::checkIndex("frameJacobian", "frame", frame, static_cast<long long>(model.frames.size()));
+  detail::checkSize("frameJacobian", "jacobian (columns)", jacobian.cols(), model.nv);
   jacobian.setZero();
   const Frame& f = model.frames[frame];
   const Vector3 point = data.worldFromBody[f.body].act(f.bodyFromFrame.translation);
@@ -84,11 +90,17 @@ void frameJacobian(const Model& model, const Data& data, Index frame, Eigen::Ref
 
 void pointJacobian(const Model& model, const Data& data, Index body, const Vector3& pointWorld,
                    Eigen::Ref<Matrix3X> jacobian) {
+  detail::checkData("pointJacobian", model, data);
+  detail::checkIndex("pointJacobian", "body", body, model.bodyCount());
+  detail::checkSize("pointJacobian", "jacobian (columns)", jacobian.cols(), model.nv);
   jacobian.setZero();
   writePointColumns(model, data, body, pointWorld, jacobian, jacobian, false);
 }
 
 void angularJacobian(const Model& model, const Data& data, Index body, Eigen::Ref<Matrix3X> jacobian) {
+  detail::checkData("angularJacobian", model, data);
+  detail::checkIndex("angularJacobian", "body", body, model.bodyCount());
+  detail::checkSize("angularJacobian", "jacobian (columns)", jacobian.cols(), model.nv);
   jacobian.setZero();
   if (model.hasFreeFlyer()) jacobian.middleCols<3>(3).setIdentity();
   for (Path p = supportPath(model, body); p.begin != p.end; ++p.begin) {
@@ -102,6 +114,8 @@ void angularJacobian(const Model& model, const Data& data, Index body, Eigen::Re
 void addAngularJacobianProjection(const Model& model, const Data& data, Index body,
                                   const Vector3& directionWorld, double scale,
                                   Eigen::Ref<Eigen::RowVectorXd> row) {
+  detail::checkIndex("addAngularJacobianProjection", "body", body, model.bodyCount());
+  detail::checkSize("addAngularJacobianProjection", "row", row.size(), model.nv);
   const Vector3 d = scale * directionWorld;
   if (model.hasFreeFlyer()) row.segment<3>(3) += d.transpose();
   for (Path p = supportPath(model, body); p.begin != p.end; ++p.begin) {
@@ -113,6 +127,8 @@ void addAngularJacobianProjection(const Model& model, const Data& data, Index bo
 void addPointJacobianProjection(const Model& model, const Data& data, Index body,
                                 const Vector3& pointWorld, const Vector3& directionWorld,
                                 double scale, Eigen::Ref<Eigen::RowVectorXd> row) {
+  detail::checkIndex("addPointJacobianProjection", "body", body, model.bodyCount());
+  detail::checkSize("addPointJacobianProjection", "row", row.size(), model.nv);
   const Vector3 d = scale * directionWorld;
   if (model.hasFreeFlyer()) {
     const Vector3 r = pointWorld - data.worldFromBody[0].translation;

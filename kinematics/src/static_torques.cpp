@@ -1,4 +1,5 @@
 #include "stance/kinematics/static_torques.hpp"
+#include "stance/kinematics/detail/argument_check.hpp"
 
 #include <algorithm>
 
@@ -16,6 +17,9 @@ StaticTorques::StaticTorques(const Model& model)
 }
 
 void StaticTorques::reset(const Model& model, const Data& data, const Vector3& gravity) {
+  detail::checkData("StaticTorques::reset", model, data);
+  detail::checkSize("StaticTorques::reset", "model (bodies of the model it was made for)", model.bodyCount(),
+                    static_cast<long long>(force_.size()));
   for (Index b = 0; b < model.bodyCount(); ++b) {
     const Inertia& inertia = model.inertia[b];
     const Vector3 weight = inertia.mass * gravity;
@@ -28,12 +32,17 @@ void StaticTorques::reset(const Model& model, const Data& data, const Vector3& g
 }
 
 void StaticTorques::addForce(Index body, const Vector3& pointWorld, const Vector3& forceWorld) {
+  detail::checkIndex("StaticTorques::addForce", "body", body, static_cast<long long>(force_.size()));
   force_[body] += forceWorld;
   moment_[body] += pointWorld.cross(forceWorld);
   spread_[body] += pointWorld * forceWorld.transpose();
 }
 
 void StaticTorques::torques(const Model& model, const Data& data, Eigen::Ref<Eigen::VectorXd> tau) {
+  detail::checkData("StaticTorques::torques", model, data);
+  detail::checkSize("StaticTorques::torques", "model (bodies of the model it was made for)", model.bodyCount(),
+                    static_cast<long long>(force_.size()));
+  detail::checkSize("StaticTorques::torques", "tau", tau.size(), model.nv);
   const int n = model.bodyCount();
   if (!summed_) {
     for (Index b = n - 1; b > 0; --b) {
@@ -56,6 +65,8 @@ void StaticTorques::torques(const Model& model, const Data& data, Eigen::Ref<Eig
 
 void StaticTorques::addJointTorqueGradient(const Model& model, const Data& data, Index body, double scale,
                                            Eigen::Ref<Eigen::RowVectorXd> row) const {
+  detail::checkIndex("StaticTorques::addJointTorqueGradient", "body (the joint's child)", body, model.bodyCount(), 1);
+  detail::checkSize("StaticTorques::addJointTorqueGradient", "row", row.size(), model.nv);
   const auto& s = data.jointJacobians;
   const Index j = model.vIndex[body];
   const Vector3 vj = s.col(j).head<3>(), wj = s.col(j).tail<3>();

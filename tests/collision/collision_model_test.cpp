@@ -253,6 +253,42 @@ TEST(CollisionModel, EvaluationDoesNotAllocate) {
   EXPECT_EQ(scope.mallocs(), 0u);
 }
 
+// A workspace made for another collision model, or a Data of another robot, is refused
+// naming the argument (its sizes would index out of bounds); so are a distance
+// Jacobian's row of the wrong size and a body out of range.
+TEST(CollisionModel, ArgumentsOfAnotherModelAreRefused) {
+  Scene s;
+  kin::Data data(s.model);
+  kin::forwardKinematics(s.model, data, kin::neutralConfiguration(s.model));
+  const CollisionModel robotOnly = formats::loadCollisionModel(s.model, kData + "twoarm.stance.yaml");
+  CollisionData foreign(robotOnly, s.model);
+  try {
+    evaluateCollisions(s.collision, s.model, data, foreign);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("evaluateCollisions: out (pairs of its collision model) has size ", 0), 0u)
+        << e.what();
+  }
+  const kin::Model other = kin::loadUrdfFile(std::string(STANCE_SOURCE_DIR) + "/robots/wide3/wide3.urdf");
+  kin::Data otherData(other);
+  CollisionData cdata(s.collision, s.model);
+  EXPECT_THROW(evaluateCollisions(s.collision, s.model, otherData, cdata), std::invalid_argument);
+  EXPECT_GE(evaluateCollisions(s.collision, s.model, data, cdata), 0);  // the right ones pass
+  DistanceResult result;
+  Eigen::RowVectorXd row(s.model.nv + 2);
+  try {
+    setDistanceJacobian(s.model, cdata.jointMotions, 1, kin::kNoIndex, result, row);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "setDistanceJacobian: row has size " + std::to_string(s.model.nv + 2) +
+                                         ", expected " + std::to_string(s.model.nv));
+  }
+  row.resize(s.model.nv);
+  EXPECT_THROW(setDistanceJacobian(s.model, cdata.jointMotions, s.model.bodyCount(), 1, result, row),
+               std::invalid_argument);
+  EXPECT_NO_THROW(setDistanceJacobian(s.model, cdata.jointMotions, 1, kin::kNoIndex, result, row));
+}
+
 TEST(CollisionModel, LoadsTheHrp2Sidecar) {
   const std::string dir = std::string(STANCE_SOURCE_DIR) + "/robots/hrp2c/";
   const kin::Model model = kin::loadUrdfFile(dir + "hrp2c.urdf");

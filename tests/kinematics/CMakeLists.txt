@@ -12,4 +12,5 @@ stance_add_test(kinematics_tests LABEL kinematics
     reach_test.cpp
     urdf_loader_test.cpp
     allocation_test.cpp
+    argument_check_test.cpp
   DEPS stance::kinematics urdfdom::urdfdom_model)
