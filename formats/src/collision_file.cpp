@@ -2,6 +2,13 @@
 // (robots/README.md). Every error names the file, the line and column (from
 // yaml-cpp's marks), the element and what was expected.
 #include "collision_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+
 #include "stance/formats/robot_file.hpp"
 
 namespace stance::formats {
@@ -84,15 +91,50 @@ void readLinkPairs(const YamlReader& in, const kinematics::Model& model, const Y
   }
 }
 
+// A URDF <collision> element as a robot shape: a box or a sphere as itself, a cylinder
+// as the prism whose polygon circumscribes it (kCylinderSides).
+void addUrdfShape(const kinematics::Model& model, const kinematics::UrdfCollision& c, const std::string& urdfPath,
+                  CollisionModel& out) {
+  using Geometry = kinematics::UrdfCollision::Geometry;
+  switch (c.geometry) {
+    case Geometry::Box: out.addRobotShape(model, c.link, c.linkFromGeometry, Shape::box(c.size)); break;
+    case Geometry::Sphere: out.addRobotShape(model, c.link, c.linkFromGeometry, Shape::sphere(c.radius)); break;
+    case Geometry::Cylinder: {
+      std::vector<Vector3> points;
+      const double outer = c.radius / std::cos(std::numbers::pi / kCylinderSides);
+      for (int k = 0; k < kCylinderSides; ++k) {
+        const double angle = 2.0 * std::numbers::pi * k / kCylinderSides;
+        for (const double z : {-0.5 * c.length, 0.5 * c.length})
+          points.emplace_back(outer * std::cos(angle), outer * std::sin(angle), z);
+      }
+      out.addRobotConvexHull(model, c.link, c.linkFromGeometry, std::move(points));
+      break;
+    }
+    case Geometry::Mesh:
+      throw std::runtime_error(urdfPath + ": link '" + c.link + "' <collision> mesh '" + c.meshFilename +
+                               "': expected a box, sphere or cylinder (meshes are not read yet; give the link's "
+                               "shapes in the sidecar's collision list)");
+  }
+}
+
 }  // namespace
 
-CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::Node& root, const YamlReader& in) {
-  if (!root.IsMap()) in.fail(root, "document", "a map with a 'collision' list");
+CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::Node& root, const YamlReader& in,
+                                  const std::vector<kinematics::UrdfCollision>& urdfShapes,
+                                  const std::string& urdfPath) {
+  if (!root.IsMap()) in.fail(root, "document", "a map");
   CollisionModel out;
-  const YAML::Node shapes = in.child(root, "collision", "document");
-  if (!shapes.IsSequence()) in.fail(shapes, "collision", "a list of shapes");
-  for (std::size_t i = 0; i < shapes.size(); ++i)
-    readShape(in, model, shapes[i], "collision[" + std::to_string(i) + "]", out);
+  std::set<std::string> given;  // links the sidecar's list names
+  if (const YAML::Node shapes = root["collision"]) {
+    if (!shapes.IsSequence()) in.fail(shapes, "collision", "a list of shapes");
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      readShape(in, model, shapes[i], "collision[" + std::to_string(i) + "]", out);
+      given.insert(shapes[i]["link"].Scalar());
+    }
+  }
+  for (const kinematics::UrdfCollision& c : urdfShapes) {
+    if (!given.count(c.link)) addUrdfShape(model, c, urdfPath, out);
+  }
   if (const YAML::Node self = root["self_collision"]) {
     if (!self.IsMap()) in.fail(self, "self_collision", "a map");
     if (const YAML::Node adjacent = self["exclude_adjacent"])
@@ -100,18 +142,32 @@ CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::No
     if (self["exclude"]) readLinkPairs(in, model, self["exclude"], "self_collision.exclude", out, false);
     if (self["include"]) readLinkPairs(in, model, self["include"], "self_collision.include", out, true);
   }
+  // No shapes by accident is an error; `collision: []` says none on purpose.
+  if (!root["collision"] && out.robotShapes().empty()) {
+    in.fail(root, "collision", "collision shapes: a 'collision' list here, or <collision> elements in " +
+                                   (urdfPath.empty() ? std::string("the URDF") : urdfPath));
+  }
   return out;
 }
 
 CollisionModel loadCollisionModelFromString(const kinematics::Model& model, const std::string& yaml,
                                             const std::string& sourceName) {
   const YamlReader in(sourceName);
-  return readCollisionModel(model, in.loadString(yaml), in);
+  return readCollisionModel(model, in.loadString(yaml), in, {}, "");
 }
 
 CollisionModel loadCollisionModel(const kinematics::Model& model, const std::string& sidecarPath) {
   const YamlReader in(sidecarPath);
-  return readCollisionModel(model, in.loadFile(sidecarPath), in);
+  const YAML::Node root = in.loadFile(sidecarPath);
+  std::vector<kinematics::UrdfCollision> urdfShapes;
+  std::string urdfPath;
+  if (root.IsMap() && root["urdf"]) {
+    urdfPath = (std::filesystem::path(sidecarPath).parent_path() / in.text(root["urdf"], "urdf")).string();
+    kinematics::UrdfOptions options;
+    options.collisions = &urdfShapes;
+    (void)kinematics::loadUrdfFile(urdfPath, options);
+  }
+  return readCollisionModel(model, root, in, urdfShapes, urdfPath);
 }
 
 }  // namespace stance::formats

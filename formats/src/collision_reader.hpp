@@ -1,12 +1,25 @@
 #pragma once
 // The collision part of a robot sidecar, read from its parsed document: shared by
 // loadRobot (which parses the file once) and loadCollisionModel.
+#include <string>
+#include <vector>
+
 #include "stance/collision/collision_model.hpp"
+#include "stance/kinematics/urdf_loader.hpp"
 #include "yaml_reader.hpp"
 
 namespace stance::formats {
 
+/// The sidecar's `collision` list and self-collision filters, and the URDF's own
+/// <collision> elements (`urdfShapes`, read from `urdfPath`) for every link the list
+/// does not name: the list overrides the URDF link by link.
 collision::CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::Node& root,
-                                             const detail::YamlReader& in);
+                                             const detail::YamlReader& in,
+                                             const std::vector<kinematics::UrdfCollision>& urdfShapes,
+                                             const std::string& urdfPath);
+
+/// Sides of the prism that stands for a URDF <cylinder>: its polygon circumscribes
+/// the circle (the hull contains the cylinder, at most 1/cos(pi/16) - 1 = 2 % wider).
+inline constexpr int kCylinderSides = 16;
 
 }  // namespace stance::formats

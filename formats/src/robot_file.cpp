@@ -51,7 +51,10 @@ planner::Robot loadRobot(const std::string& sidecarPath) {
   robot.name = in.text(in.child(root, "robot", "robot"), "robot");
   const std::string urdf = in.text(in.child(root, "urdf", "urdf"), "urdf");
   robot.urdfPath = (std::filesystem::path(sidecarPath).parent_path() / urdf).string();
-  robot.model = kinematics::loadUrdfFile(robot.urdfPath);
+  std::vector<kinematics::UrdfCollision> urdfShapes;
+  kinematics::UrdfOptions urdfOptions;
+  urdfOptions.collisions = &urdfShapes;
+  robot.model = kinematics::loadUrdfFile(robot.urdfPath, urdfOptions);
   const kinematics::Model& model = robot.model;
 
   if (const YAML::Node surfaces = root["contact_surfaces"]) {
@@ -107,7 +110,7 @@ planner::Robot loadRobot(const std::string& sidecarPath) {
       robot.postures[name] = q;
     }
   }
-  robot.collision = readCollisionModel(model, root, in);
+  robot.collision = readCollisionModel(model, root, in, urdfShapes, robot.urdfPath);
   planner::computeNormalAngles(robot);
   return robot;
 }

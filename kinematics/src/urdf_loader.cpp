@@ -153,6 +153,8 @@ class TreeBuilder {
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
     if (!root) fail(source_, "robot '" + urdf_.getName() + "'", "no root link");
     builder_.emplace(options_.root, root->name, linkInertia(*root));
+    if (options_.collisions != nullptr) options_.collisions->clear();
+    collectCollisions(*root);
     addChildren(*root, 0, Transform::Identity());
     return builder_->build();
   }
@@ -211,6 +213,7 @@ class TreeBuilder {
       }
       if (joint->mimic) fail(source_, element, "mimic joints are not supported");
       const Transform bodyFromJoint = parentFromLink * toTransform(joint->parent_to_joint_origin_transform);
+      collectCollisions(*child);
       if (joint->type == urdf::Joint::FIXED) {
         builder_->addInertia(parentBody, bodyFromJoint, linkInertia(*child));
         builder_->addFrame(child->name, parentBody, bodyFromJoint);
@@ -224,6 +227,55 @@ class TreeBuilder {
       const Index childBody = builder_->addBody(parentBody, child->name, joint->name, type, axis, bodyFromJoint,
                                                 limits, linkInertia(*child));
       stack.push_back({child.get(), childBody, Transform::Identity()});
+    }
+  }
+
+  void collectCollisions(const urdf::Link& link) const {
+    if (options_.collisions == nullptr) return;
+    for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
+      const urdf::Collision& c = *link.collision_array[i];
+      const std::string element = "link '" + link.name + "' <collision> " + std::to_string(i + 1);
+      if (!finitePose(c.origin)) fail(source_, element, "<origin> must hold finite numbers");
+      if (!c.geometry) fail(source_, element, "a <geometry>");
+      UrdfCollision out;
+      out.link = link.name;
+      out.linkFromGeometry = toTransform(c.origin);
+      const auto positive = [&](double value, const char* what) {
+        if (!(value > 0.0) || !std::isfinite(value)) {
+          fail(source_, element, std::string(what) + " must be a positive finite number");
+        }
+        return value;
+      };
+      switch (c.geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& box = static_cast<const urdf::Box&>(*c.geometry);
+          out.geometry = UrdfCollision::Geometry::Box;
+          out.size = {positive(box.dim.x, "<box> size x"), positive(box.dim.y, "<box> size y"),
+                      positive(box.dim.z, "<box> size z")};
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          out.geometry = UrdfCollision::Geometry::Sphere;
+          out.radius = positive(static_cast<const urdf::Sphere&>(*c.geometry).radius, "<sphere> radius");
+          break;
+        case urdf::Geometry::CYLINDER: {
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(*c.geometry);
+          out.geometry = UrdfCollision::Geometry::Cylinder;
+          out.radius = positive(cylinder.radius, "<cylinder> radius");
+          out.length = positive(cylinder.length, "<cylinder> length");
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          const auto& mesh = static_cast<const urdf::Mesh&>(*c.geometry);
+          out.geometry = UrdfCollision::Geometry::Mesh;
+          out.meshFilename = mesh.filename;
+          out.size = {positive(mesh.scale.x, "<mesh> scale x"), positive(mesh.scale.y, "<mesh> scale y"),
+                      positive(mesh.scale.z, "<mesh> scale z")};
+          break;
+        }
+        default: fail(source_, element, "a box, sphere, cylinder or mesh geometry");
+      }
+      options_.collisions->push_back(std::move(out));
     }
   }
 

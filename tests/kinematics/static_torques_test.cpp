@@ -94,7 +94,9 @@ TEST_P(StaticTorquesTest, JointTorqueGradientsMatchFiniteDifferences) {
       EXPECT_LE((row - expected).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + expected.cwiseAbs().maxCoeff()))
           << "joint " << model.jointNames[b] << ", trial " << trial;
       // Not a vacuous comparison: the torque does move with the posture.
-      if (trial == 0 && b == 1) EXPECT_GT(expected.cwiseAbs().maxCoeff(), 1e-3);
+      if (trial == 0 && b == 1) {
+        EXPECT_GT(expected.cwiseAbs().maxCoeff(), 1e-3);
+      }
     }
   }
 }
@@ -124,7 +126,9 @@ TEST_P(StaticTorquesTest, SubtreesAreContiguousRanges) {
   EXPECT_EQ(torques.subtreeEnd(0), model.bodyCount());
   for (Index b = 1; b < model.bodyCount(); ++b) {
     for (Index d = b; d < torques.subtreeEnd(b); ++d) EXPECT_TRUE(model.isAncestor(b, d));
-    if (torques.subtreeEnd(b) < model.bodyCount()) EXPECT_FALSE(model.isAncestor(b, torques.subtreeEnd(b)));
+    if (torques.subtreeEnd(b) < model.bodyCount()) {
+      EXPECT_FALSE(model.isAncestor(b, torques.subtreeEnd(b)));
+    }
   }
 }
 

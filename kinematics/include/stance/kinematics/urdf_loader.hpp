@@ -10,6 +10,7 @@
 /// joints inside the tree and mimic joints are rejected.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "stance/kinematics/model.hpp"
 
@@ -22,11 +23,28 @@ class ModelError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A `<collision>` element of a URDF link, as the file gives it (the collision
+/// library turns it into a shape: formats::loadRobot).
+struct UrdfCollision {
+  enum class Geometry { Box, Sphere, Cylinder, Mesh };
+  std::string link;
+  Transform linkFromGeometry;  ///< the element's <origin>
+  Geometry geometry = Geometry::Box;
+  Vector3 size = Vector3::Zero();  ///< box: full edge lengths; mesh: scale
+  double radius = 0.0;             ///< sphere, cylinder
+  double length = 0.0;             ///< cylinder, along the geometry's z axis
+  std::string meshFilename;        ///< as written (a path or a package:// URI)
+};
+
 struct UrdfOptions {
   RootJoint root = RootJoint::FreeFlyer;
   /// A joint axis whose norm differs from 1 by more than this is an error rather
   /// than silently normalised (URDF requires unit axes; small rounding is accepted).
   double axisNormTolerance = 1e-3;
+  /// When given, cleared and filled with every link's <collision> elements, root first, then the
+  /// links in the order of the bodies (each link's in the file's order). A box or
+  /// cylinder without a positive finite size, or a non-finite origin, is an error.
+  std::vector<UrdfCollision>* collisions = nullptr;
 };
 
 Model loadUrdfFile(const std::string& path, const UrdfOptions& options = {});

@@ -1,0 +1,3 @@
+# A robot whose URDF gives a mesh collision: an error until meshes are read.
+robot: urdf_shapes
+urdf: urdf_mesh.urdf
