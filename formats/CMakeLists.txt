@@ -1,7 +1,9 @@
 # The files stance reads and writes, in one place: robot sidecars (with the URDF
-# they name), scenarios and plans, and text escaped for the HTML and XML it writes. yaml-cpp and nlohmann::json stay private to it.
+# they name, and mc_rtc's RSDF surfaces), scenarios and plans, and text escaped for
+# the HTML and XML it writes. yaml-cpp, nlohmann::json and tinyxml2 stay private to it.
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 stance_add_module(formats
   SOURCES
@@ -13,5 +15,6 @@ stance_add_module(formats
     src/markup.cpp
     src/plan_reader.cpp
     src/plan_writer.cpp
+    src/rsdf_file.cpp
   PUBLIC_DEPS stance::planner
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

@@ -40,12 +40,13 @@ fi
 # The sysroot: the arm64 packages stance builds and links against (those of
 # scripts/install-deps.sh --planning, GoogleTest, the C and C++ libraries), with every
 # dependency, as apt resolves them for an empty arm64 system.
-if [[ ! -f $sysroot/.complete ]]; then
+# Made again when the list of packages changes (the stamp holds the list it was made of).
+wanted=(libsuitesparse-dev libccd-dev liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libtinyxml2-dev
+        libcli11-dev libeigen3-dev libgtest-dev libc6-dev libstdc++-12-dev)
+if [[ ! -f $sysroot/.complete || $(cat "$sysroot/.complete") != "${wanted[*]}" ]]; then
   rm -rf "$sysroot" "$sysroot.debs"
   mkdir -p "$sysroot" "$sysroot.debs"
   status=$(mktemp)
-  wanted=(libsuitesparse-dev libccd-dev liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-          libeigen3-dev libgtest-dev libc6-dev libstdc++-12-dev)
   mapfile -t closure < <(apt-get -o Dir::State::status="$status" -o APT::Architecture=arm64 install -s \
                            --no-install-recommends "${wanted[@]}" | awk '/^Inst /{print $2}')
   rm -f "$status"
@@ -57,7 +58,7 @@ if [[ ! -f $sysroot/.complete ]]; then
   # Symbolic links to absolute paths (libm.so -> /lib/aarch64-linux-gnu/libm.so.6) too.
   find "$sysroot" -type l -lname '/*' | while read -r link; do ln -sfn "$sysroot$(readlink "$link")" "$link"; done
   rm -rf "$sysroot.debs"
-  touch "$sysroot/.complete"
+  echo "${wanted[*]}" > "$sysroot/.complete"
   echo "arm64 sysroot: ${#closure[@]} packages in $sysroot"
 fi
 

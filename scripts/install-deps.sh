@@ -15,6 +15,7 @@ packages=(
   liburdfdom-dev           # URDF parsing (kinematics/)
   libyaml-cpp-dev          # scenario and robot files (formats/)
   nlohmann-json3-dev       # plan files, read and written (formats/)
+  libtinyxml2-dev          # mc_rtc's RSDF surface files (formats/)
   libcli11-dev             # the stance command's options (app/)
 )
 everything=1

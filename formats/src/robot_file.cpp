@@ -2,6 +2,7 @@
 // model, the collision shapes, contact surfaces, tools and named postures. Every
 // error names the file, the line and column, the element and what was expected.
 #include "stance/formats/robot_file.hpp"
+#include "stance/formats/rsdf_file.hpp"
 
 #include <filesystem>
 
@@ -69,6 +70,24 @@ planner::Robot loadRobot(const std::string& sidecarPath) {
       surface.polygon = readPolygon(in.child(s, "polygon", element), in, element + ".polygon");
       surface.centre = planner::detail::polygonCentroid(surface.polygon);
       robot.surfaces.push_back(std::move(surface));
+    }
+  }
+  // mc_rtc's RSDF files: a path (file or directory) or a list of them, relative to the
+  // sidecar.
+  if (const YAML::Node rsdf = root["rsdf"]) {
+    std::vector<std::pair<YAML::Node, std::string>> paths;
+    if (rsdf.IsSequence()) {
+      for (std::size_t i = 0; i < rsdf.size(); ++i) paths.emplace_back(rsdf[i], "rsdf[" + std::to_string(i) + "]");
+    } else {
+      paths.emplace_back(rsdf, "rsdf");
+    }
+    for (const auto& [node, element] : paths) {
+      const std::string path = (std::filesystem::path(sidecarPath).parent_path() / in.text(node, element)).string();
+      try {
+        addRsdfSurfaces(robot, path);
+      } catch (const std::runtime_error& e) {
+        in.fail(node, element, "readable RSDF surfaces: " + std::string(e.what()));
+      }
     }
   }
   if (const YAML::Node tools = root["tools"]) {

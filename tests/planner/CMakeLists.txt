@@ -12,6 +12,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.cpp AND EXISTS ${CMAKE_CURRE
   stance_add_test(planner_io_tests LABEL planner
     SOURCES
       scenario_test.cpp
+      rsdf_test.cpp
       plan_writer_test.cpp
     DEPS stance::formats yaml-cpp)
 endif()
