@@ -16,5 +16,6 @@ stance_add_module(formats
     src/plan_reader.cpp
     src/plan_writer.cpp
     src/rsdf_file.cpp
+    src/srdf_file.cpp
   PUBLIC_DEPS stance::planner
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

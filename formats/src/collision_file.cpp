@@ -121,7 +121,8 @@ void addUrdfShape(const kinematics::Model& model, const kinematics::UrdfCollisio
 
 CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::Node& root, const YamlReader& in,
                                   const std::vector<kinematics::UrdfCollision>& urdfShapes,
-                                  const std::string& urdfPath) {
+                                  const std::string& urdfPath,
+                                  const std::vector<std::pair<std::string, std::string>>& excluded) {
   if (!root.IsMap()) in.fail(root, "document", "a map");
   CollisionModel out;
   std::set<std::string> given;  // links the sidecar's list names
@@ -135,6 +136,7 @@ CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::No
   for (const kinematics::UrdfCollision& c : urdfShapes) {
     if (!given.count(c.link)) addUrdfShape(model, c, urdfPath, out);
   }
+  for (const auto& [a, b] : excluded) out.excludeSelfPair(model, a, b);
   if (const YAML::Node self = root["self_collision"]) {
     if (!self.IsMap()) in.fail(self, "self_collision", "a map");
     if (const YAML::Node adjacent = self["exclude_adjacent"])

@@ -2,6 +2,7 @@
 // The collision part of a robot sidecar, read from its parsed document: shared by
 // loadRobot (which parses the file once) and loadCollisionModel.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stance/collision/collision_model.hpp"
@@ -13,10 +14,13 @@ namespace stance::formats {
 /// The sidecar's `collision` list and self-collision filters, and the URDF's own
 /// <collision> elements (`urdfShapes`, read from `urdfPath`) for every link the list
 /// does not name: the list overrides the URDF link by link.
+/// `excluded` (an SRDF's disabled pairs) are excluded before the sidecar's own
+/// self-collision filters, which can include them again.
 collision::CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::Node& root,
                                              const detail::YamlReader& in,
                                              const std::vector<kinematics::UrdfCollision>& urdfShapes,
-                                             const std::string& urdfPath);
+                                             const std::string& urdfPath,
+                                             const std::vector<std::pair<std::string, std::string>>& excluded = {});
 
 /// Sides of the prism that stands for a URDF <cylinder>: its polygon circumscribes
 /// the circle (the hull contains the cylinder, at most 1/cos(pi/16) - 1 = 2 % wider).

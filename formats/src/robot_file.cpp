@@ -3,6 +3,7 @@
 // error names the file, the line and column, the element and what was expected.
 #include "stance/formats/robot_file.hpp"
 #include "stance/formats/rsdf_file.hpp"
+#include "stance/formats/srdf_file.hpp"
 
 #include <filesystem>
 
@@ -129,7 +130,23 @@ planner::Robot loadRobot(const std::string& sidecarPath) {
       robot.postures[name] = q;
     }
   }
-  robot.collision = readCollisionModel(model, root, in, urdfShapes, robot.urdfPath);
+  // A semantic description (SRDF): exclusions before the sidecar's filters, postures
+  // the sidecar does not name.
+  Srdf srdf;
+  if (const YAML::Node srdfNode = root["srdf"]) {
+    const std::string path = (std::filesystem::path(sidecarPath).parent_path() / in.text(srdfNode, "srdf")).string();
+    const YAML::Node postures = root["postures"];
+    const double rootHeight = postures && postures.IsMap() && postures["root_height"]
+                                  ? in.number(postures["root_height"], "postures.root_height")
+                                  : 0.0;
+    try {
+      srdf = readSrdf(model, path, rootHeight);
+    } catch (const std::runtime_error& e) {
+      in.fail(srdfNode, "srdf", "a readable SRDF: " + std::string(e.what()));
+    }
+    for (auto& [name, q] : srdf.postures) robot.postures.emplace(name, std::move(q));  // the sidecar's stay
+  }
+  robot.collision = readCollisionModel(model, root, in, urdfShapes, robot.urdfPath, srdf.disabledCollisions);
   planner::computeNormalAngles(robot);
   return robot;
 }

@@ -13,6 +13,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.cpp AND EXISTS ${CMAKE_CURRE
     SOURCES
       scenario_test.cpp
       rsdf_test.cpp
+      srdf_test.cpp
       plan_writer_test.cpp
     DEPS stance::formats yaml-cpp)
 endif()
