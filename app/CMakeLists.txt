@@ -2,8 +2,8 @@
 # view and figures come with the viewer (STANCE_BUILD_VIEWER), simulate with
 # the physics check (STANCE_BUILD_PHYSICS).
 find_package(CLI11 2.1 REQUIRED CONFIG)
-add_executable(stance main.cpp plan_command.cpp export_command.cpp reproduce_command.cpp signal_stop.cpp
-                      data_directory.cpp)
+add_executable(stance main.cpp plan_command.cpp export_command.cpp robot_command.cpp reproduce_command.cpp
+                      signal_stop.cpp data_directory.cpp)
 target_link_libraries(stance PRIVATE stance::formats CLI11::CLI11)
 if(TARGET stance_viewer)
   target_sources(stance PRIVATE view_commands.cpp reproduce_figures.cpp)

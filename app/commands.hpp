@@ -12,6 +12,7 @@ namespace stance::app {
 void addPlanCommand(CLI::App& app, int& status);
 void addReproduceCommand(CLI::App& app, int& status);  // --figures with the viewer
 void addExportCommand(CLI::App& app, int& status);
+void addRobotCommand(CLI::App& app, int& status);
 void addViewCommand(CLI::App& app, int& status);       // with the viewer (STANCE_WITH_VIEWER)
 void addFiguresCommand(CLI::App& app, int& status);    // with the viewer
 void addSimulateCommand(CLI::App& app, int& status);   // with the physics check (STANCE_WITH_PHYSICS)

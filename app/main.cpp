@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   int status = 0;
   stance::app::addPlanCommand(app, status);
   stance::app::addExportCommand(app, status);
+  stance::app::addRobotCommand(app, status);
 #ifdef STANCE_WITH_VIEWER
   stance::app::addViewCommand(app, status);
   stance::app::addFiguresCommand(app, status);

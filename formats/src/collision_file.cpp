@@ -3,6 +3,7 @@
 // yaml-cpp's marks), the element and what was expected.
 #include "collision_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -119,6 +120,19 @@ void addUrdfShape(const kinematics::Model& model, const kinematics::UrdfCollisio
 
 }  // namespace
 
+void addUrdfShapes(const kinematics::Model& model, const std::vector<kinematics::UrdfCollision>& urdfShapes,
+                   const std::string& urdfPath, const std::set<std::string>& given, CollisionModel& out,
+                   std::vector<std::string>* meshLinks) {
+  for (const kinematics::UrdfCollision& c : urdfShapes) {
+    if (given.count(c.link)) continue;
+    if (c.geometry == kinematics::UrdfCollision::Geometry::Mesh && meshLinks != nullptr) {
+      if (std::find(meshLinks->begin(), meshLinks->end(), c.link) == meshLinks->end()) meshLinks->push_back(c.link);
+      continue;
+    }
+    addUrdfShape(model, c, urdfPath, out);
+  }
+}
+
 CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::Node& root, const YamlReader& in,
                                   const std::vector<kinematics::UrdfCollision>& urdfShapes,
                                   const std::string& urdfPath,
@@ -133,9 +147,7 @@ CollisionModel readCollisionModel(const kinematics::Model& model, const YAML::No
       given.insert(shapes[i]["link"].Scalar());
     }
   }
-  for (const kinematics::UrdfCollision& c : urdfShapes) {
-    if (!given.count(c.link)) addUrdfShape(model, c, urdfPath, out);
-  }
+  addUrdfShapes(model, urdfShapes, urdfPath, given, out);
   for (const auto& [a, b] : excluded) out.excludeSelfPair(model, a, b);
   if (const YAML::Node self = root["self_collision"]) {
     if (!self.IsMap()) in.fail(self, "self_collision", "a map");

@@ -1,6 +1,7 @@
 #pragma once
 // The collision part of a robot sidecar, read from its parsed document: shared by
 // loadRobot (which parses the file once) and loadCollisionModel.
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,13 @@ collision::CollisionModel readCollisionModel(const kinematics::Model& model, con
                                              const std::vector<kinematics::UrdfCollision>& urdfShapes,
                                              const std::string& urdfPath,
                                              const std::vector<std::pair<std::string, std::string>>& excluded = {});
+
+/// The URDF's shapes (`urdfShapes`, read from `urdfPath`) of the links not in `given`.
+/// A mesh is an error naming the file, link and mesh; with `meshLinks`, it is skipped
+/// and its link recorded there instead.
+void addUrdfShapes(const kinematics::Model& model, const std::vector<kinematics::UrdfCollision>& urdfShapes,
+                   const std::string& urdfPath, const std::set<std::string>& given, collision::CollisionModel& out,
+                   std::vector<std::string>* meshLinks = nullptr);
 
 /// Sides of the prism that stands for a URDF <cylinder>: its polygon circumscribes
 /// the circle (the hull contains the cylinder, at most 1/cos(pi/16) - 1 = 2 % wider).

@@ -151,6 +151,20 @@ planner::Robot loadRobot(const std::string& sidecarPath) {
   return robot;
 }
 
+planner::Robot loadRobotFromUrdf(const std::string& urdfPath, std::vector<std::string>& meshLinks) {
+  planner::Robot robot;
+  robot.urdfPath = urdfPath;
+  robot.name = std::filesystem::path(urdfPath).stem().string();
+  std::vector<kinematics::UrdfCollision> urdfShapes;
+  kinematics::UrdfOptions options;
+  options.collisions = &urdfShapes;
+  robot.model = kinematics::loadUrdfFile(urdfPath, options);
+  meshLinks.clear();
+  addUrdfShapes(robot.model, urdfShapes, urdfPath, {}, robot.collision, &meshLinks);
+  planner::computeNormalAngles(robot);
+  return robot;
+}
+
 std::string robotSidecarPath(const std::string& robotsDirectory, const std::string& name,
                              const std::string& fileNaming) {
   if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {

@@ -35,6 +35,12 @@ Eigen::Vector2d polygonCentroid(const std::vector<Eigen::Vector2d>& polygon) {
   return centroid / (3.0 * area);
 }
 
+double polygonArea(const std::vector<Eigen::Vector2d>& polygon) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) twice += cross(polygon[i], polygon[(i + 1) % polygon.size()]);
+  return 0.5 * twice;
+}
+
 double signedDistanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
   double worst = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < polygon.size(); ++i) {

@@ -1,5 +1,5 @@
 # The stance command line (app/), with the commands this build has.
-set(commands plan export reproduce)
+set(commands plan export robot reproduce)
 if(TARGET stance_viewer)
   list(APPEND commands view figures)
 endif()

@@ -63,6 +63,26 @@ if has view; then
   [[ -s $work/p.html ]] || { echo "no page written"; exit 1; }
 fi
 
+# stance robot: a sidecar; a URDF alone, with a starter sidecar that then loads; a URDF
+# with a mesh collision (reported; its starter says what is missing); a broken URDF.
+expect_status 0 "$stance" robot "$source_dir/robots/hrp2c/hrp2c.stance.yaml"
+expect_output "robot 'hrp2c' from"
+expect_output "30 moving joints (30 revolute)"
+cp "$source_dir/tests/collision/data/urdf_shapes.urdf" "$source_dir/tests/collision/data/urdf_mesh.urdf" "$work/"
+expect_status 0 "$stance" robot "$work/urdf_shapes.urdf" --sidecar "$work/urdf_shapes.stance.yaml"
+expect_output "collision: 4 shapes (2 box, 1 convex, 1 sphere)"
+expect_output "no contact surface"
+expect_status 0 "$stance" robot "$work/urdf_shapes.stance.yaml"
+expect_output "collision: 4 shapes"
+expect_status 0 "$stance" robot "$work/urdf_mesh.urdf" --sidecar "$work/urdf_mesh.stance.yaml"
+expect_output "link 'arm': its <collision> is a mesh"
+expect_status 1 "$stance" robot "$work/urdf_mesh.stance.yaml"
+expect_output "$work/urdf_mesh.urdf: link 'arm' <collision> mesh 'package://urdf_shapes/meshes/arm.stl'"
+printf '<robot name="r"><link name="a"><collision><geometry><box size="0 1 1"/></geometry></collision></link></robot>' \
+  > "$work/broken.urdf"
+expect_status 1 "$stance" robot "$work/broken.urdf"
+expect_output "$work/broken.urdf: link 'a' <collision> 1: <box> size x must be a positive finite number"
+
 # Where the plan cannot go: an error naming the path, and an existing plan untouched.
 expect_status 1 "$stance" plan "$source_dir/scenarios/default.yaml" -o "$work/p.json/inside.json" --quiet
 expect_output "$work/p.json/inside.json: cannot create a file in $work/p.json"

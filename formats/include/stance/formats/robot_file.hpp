@@ -4,6 +4,7 @@
 /// alone is read by kinematics::loadUrdfFile, so that a kinematics user needs
 /// nothing beyond Eigen and urdfdom; everything else a robot file holds is read here.
 #include <string>
+#include <vector>
 
 #include "stance/collision/collision_model.hpp"
 #include "stance/planner/robot.hpp"
@@ -14,6 +15,13 @@ namespace stance::formats {
 /// and self-collision filters, the contact surfaces, tools and named postures. Throws
 /// std::runtime_error "<file>:<line>:<column>: <element>: expected ...".
 planner::Robot loadRobot(const std::string& sidecarPath);
+
+/// A robot from its URDF alone, as `stance robot` reports it before a sidecar exists:
+/// the model, and the URDF's <collision> boxes, spheres and cylinders as its shapes
+/// (adjacent bodies excluded from self-collision). Links whose <collision> is a mesh,
+/// which is not read yet, get no shape and are listed in `meshLinks`. No contact
+/// surface, tool or posture: those are the sidecar's. Throws as loadRobot.
+planner::Robot loadRobotFromUrdf(const std::string& urdfPath, std::vector<std::string>& meshLinks);
 
 /// Where the sidecar of robot `name` (as a plan names it) lives under robotsDirectory:
 /// `<name>/<name>.stance.yaml`. Throws naming `fileNaming` (the plan) and the robot

@@ -9,6 +9,8 @@ namespace stance::planner::detail {
 bool isConvexCounterClockwise(const std::vector<Eigen::Vector2d>& polygon);
 // Area centroid of a simple polygon.
 Eigen::Vector2d polygonCentroid(const std::vector<Eigen::Vector2d>& polygon);
+/// Area enclosed (positive for counter-clockwise vertices).
+double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
 // Signed distance from a point to the boundary of a convex CCW polygon, negative
 // inside (the largest of the edge-line distances).
 double signedDistanceToConvexPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);

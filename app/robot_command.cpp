@@ -1,0 +1,167 @@
+// stance robot ROBOT: what stance makes of a robot's files (a URDF alone, or a sidecar
+// with the URDF and the files it names): links, joints and their limits, mass,
+// collision shapes and self-collision pairs, contact surfaces, tools, postures, and
+// the problems that would stop or weaken a plan. `--sidecar OUT` writes a starter
+// sidecar for a URDF, to be completed by hand.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "stance/formats/atomic_file.hpp"
+#include "stance/formats/robot_file.hpp"
+#include "stance/planner/detail/polygon.hpp"
+
+namespace stance::app {
+namespace {
+
+struct RobotOptions {
+  std::string robot, sidecar;
+};
+
+const char* shapeKind(const collision::Shape& shape) {
+  switch (shape.core) {
+    case collision::CoreType::Point: return "sphere";
+    case collision::CoreType::Segment: return "capsule";
+    case collision::CoreType::Box: return "box";
+    case collision::CoreType::Hull: return "convex";
+    case collision::CoreType::HalfSpace: return "half-space";
+  }
+  return "?";
+}
+
+std::string report(const planner::Robot& robot, const std::string& source, const std::vector<std::string>& meshLinks) {
+  const kinematics::Model& m = robot.model;
+  std::ostringstream out;
+  std::vector<std::string> problems;
+  std::map<std::string, int> jointTypes;
+  for (kinematics::Index b = 1; b < m.bodyCount(); ++b) {
+    const kinematics::JointType type = m.jointType[b];
+    ++jointTypes[type == kinematics::JointType::Revolute     ? "revolute"
+                 : type == kinematics::JointType::Continuous ? "continuous"
+                                                             : "prismatic"];
+  }
+  out << "robot '" << robot.name << "' from " << source << "\n";
+  out << "  " << m.frames.size() << " links and frames on " << m.bodyCount() << " bodies; " << m.bodyCount() - 1
+      << " moving joints (";
+  bool first = true;
+  for (const auto& [type, count] : jointTypes) {
+    out << (first ? "" : ", ") << count << " " << type;
+    first = false;
+  }
+  out << "); root '" << m.bodyNames[0] << "' " << (m.hasFreeFlyer() ? "on a free flyer" : "fixed") << "; mass "
+      << m.totalMass << " kg\n";
+  out << "  joints (limits, effort, velocity):\n";
+  for (kinematics::Index b = 1; b < m.bodyCount(); ++b) {
+    const kinematics::Index qi = m.qIndex[b], vi = m.vIndex[b];
+    out << "    " << m.jointNames[b] << " [" << m.lowerLimit[qi] << ", " << m.upperLimit[qi] << "] "
+        << m.effortLimit[vi] << " " << m.velocityLimit[vi] << "\n";
+    if (!std::isfinite(m.effortLimit[vi])) {
+      problems.push_back("joint '" + m.jointNames[b] + "' has no effort limit: its static torque cannot be bounded");
+    }
+  }
+  const auto& shapes = robot.collision.robotShapes();
+  std::map<std::string, int> kinds;
+  std::vector<int> shapesOfBody(m.bodyCount(), 0);
+  for (const collision::RobotShape& s : shapes) {
+    ++kinds[shapeKind(s.shape)];
+    ++shapesOfBody[s.body];
+  }
+  int selfPairs = 0;
+  for (const collision::CollisionPair& p : robot.collision.pairs()) selfPairs += !p.environment;
+  out << "  collision: " << shapes.size() << " shapes (";
+  first = true;
+  for (const auto& [kind, count] : kinds) {
+    out << (first ? "" : ", ") << count << " " << kind;
+    first = false;
+  }
+  out << "), " << selfPairs << " self-collision pairs checked\n";
+  for (const std::string& link : meshLinks) {
+    problems.push_back("link '" + link + "': its <collision> is a mesh, which stance does not read yet; give its "
+                       "shapes in the sidecar's collision list");
+  }
+  for (kinematics::Index b = 0; b < m.bodyCount(); ++b) {
+    if (shapesOfBody[b] == 0 && m.inertia[b].mass > 0.0) {
+      std::ostringstream mass;
+      mass << m.inertia[b].mass;
+      problems.push_back("body '" + m.bodyNames[b] + "' (" + mass.str() +
+                         " kg) has no collision shape: it can pass through the scene");
+    }
+  }
+  out << "  contact surfaces: " << robot.surfaces.size() << "\n";
+  for (const planner::RobotSurface& s : robot.surfaces) {
+    out << "    " << s.name << " on " << m.frames[s.frame].name << ", " << s.polygon.size() << " vertices, "
+        << planner::detail::polygonArea(s.polygon) * 1e4 << " cm2\n";
+  }
+  if (robot.surfaces.empty()) {
+    problems.push_back("no contact surface: a plan needs them (the sidecar's contact_surfaces, or rsdf files)");
+  }
+  out << "  tools: " << robot.tools.size() << "; postures: " << robot.postures.size();
+  for (const auto& [name, q] : robot.postures) out << " " << name;
+  out << "\n";
+  out << (problems.empty() ? "nothing to check\n" : "to check:\n");
+  for (const std::string& p : problems) out << "  - " << p << "\n";
+  return out.str();
+}
+
+// A sidecar to start from: what the URDF gives is not repeated; what it lacks is
+// marked for the user to fill in.
+std::string starterSidecar(const planner::Robot& robot, const std::string& sidecarPath,
+                           const std::vector<std::string>& meshLinks) {
+  namespace fs = std::filesystem;
+  const fs::path urdf = fs::relative(fs::absolute(robot.urdfPath), fs::absolute(sidecarPath).parent_path());
+  std::ostringstream out;
+  out << "# Starter sidecar for " << robot.urdfPath << ", written by `stance robot`; format in\n"
+      << "# robots/README.md. The URDF's <collision> boxes, spheres and cylinders are the\n"
+      << "# robot's shapes unless a collision list below names their link.\n"
+      << "robot: " << robot.name << "\n"
+      << "urdf: " << urdf.string() << "\n";
+  if (!meshLinks.empty()) {
+    // Left commented: until these links have shapes, loading says which are missing.
+    out << "# These links' <collision> are meshes, which stance does not read yet: give each\n"
+        << "# its shapes (capsule, box, sphere or convex points; all of the link's shapes, the\n"
+        << "# list replaces the URDF's for the links it names), then uncomment.\n"
+        << "# collision:\n";
+    for (const std::string& link : meshLinks) {
+      out << "#   - link: " << link << "\n#     capsule: {a: [0, 0, 0], b: [0, 0, -0.3], radius: 0.05}\n";
+    }
+  }
+  out << "self_collision:\n  exclude_adjacent: true\n"
+      << "# The surfaces the robot may touch the scene with (+z out of the robot), or rsdf: <files>:\n"
+      << "contact_surfaces: []\n"
+      << "postures:\n  zero: {}\n";
+  return out.str();
+}
+
+int describeRobot(const RobotOptions& o) {
+  const bool urdf = std::filesystem::path(o.robot).extension() == ".urdf";
+  std::vector<std::string> meshLinks;
+  const planner::Robot robot = urdf ? formats::loadRobotFromUrdf(o.robot, meshLinks) : formats::loadRobot(o.robot);
+  std::cout << report(robot, o.robot, meshLinks);
+  if (!o.sidecar.empty()) {
+    if (!urdf) {
+      std::cerr << "stance: --sidecar: expected a URDF to start a sidecar from, got the sidecar " << o.robot << "\n";
+      return 1;
+    }
+    formats::writeFileAtomically(o.sidecar, starterSidecar(robot, o.sidecar, meshLinks));
+    std::cerr << "starter sidecar written to " << o.sidecar << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addRobotCommand(CLI::App& app, int& status) {
+  auto o = std::make_shared<RobotOptions>();
+  CLI::App* c = app.add_subcommand("robot", "Report what stance makes of a robot (a URDF, or a sidecar and the files "
+                                            "it names): joints, mass, collision shapes, contact surfaces, problems");
+  c->add_option("robot", o->robot, "ROBOT.urdf or ROBOT.stance.yaml")->required()->check(CLI::ExistingFile);
+  c->add_option("--sidecar", o->sidecar, "with a URDF: write a starter sidecar here");
+  c->callback([o, &status] { status = describeRobot(*o); });
+}
+
+}  // namespace stance::app
