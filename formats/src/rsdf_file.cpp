@@ -25,7 +25,8 @@ using Vector2 = Eigen::Vector2d;
 }
 
 // Whitespace-separated finite numbers, exactly `count` of them.
-std::vector<double> numbers(const char* text, int count, const std::string& path, int line, const std::string& element) {
+std::vector<double> numbers(const char* text, int count, const std::string& path, int line,
+                            const std::string& element) {
   std::vector<double> out;
   if (text != nullptr) {
     std::istringstream in(text);
@@ -75,7 +76,9 @@ void readFile(planner::Robot& robot, const std::string& path) {
     const std::string element = std::string("<planar_surface name=\"") + name + "\">";
     if (link == nullptr) fail(path, line, element, "a link");
     const kinematics::Index linkFrame = model.frameIndex(link);
-    if (linkFrame == kinematics::kNoIndex) fail(path, line, element + " link", std::string("a link of the URDF, not '") + link + "'");
+    if (linkFrame == kinematics::kNoIndex) {
+      fail(path, line, element + " link", std::string("a link of the URDF, not '") + link + "'");
+    }
     if (model.frameIndex(name) != kinematics::kNoIndex || robot.surfaceIndex(name) >= 0) {
       fail(path, line, element, "a name no frame or surface of the robot has already");
     }
@@ -111,7 +114,9 @@ void addRsdfSurfaces(planner::Robot& robot, const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code error;
   if (!fs::is_directory(path, error)) {
-    if (!fs::is_regular_file(path, error)) throw std::runtime_error(path + ": expected an RSDF file or a directory of them");
+    if (!fs::is_regular_file(path, error)) {
+      throw std::runtime_error(path + ": expected an RSDF file or a directory of them");
+    }
     readFile(robot, path);
     return;
   }

@@ -13,12 +13,12 @@ namespace stance::formats {
 
 /// Reads the sidecar and the URDF it names: the kinematic model, the collision shapes
 /// and self-collision filters, the contact surfaces, tools and named postures. Throws
-/// std::runtime_error "<file>:<line>:<column>: <element>: expected ...".
+/// std::runtime_error "`<file>`:`<line>`:`<column>`: `<element>`: expected ...".
 planner::Robot loadRobot(const std::string& sidecarPath);
 
 /// A robot from its URDF alone, as `stance robot` reports it before a sidecar exists:
-/// the model, and the URDF's <collision> boxes, spheres and cylinders as its shapes
-/// (adjacent bodies excluded from self-collision). Links whose <collision> is a mesh,
+/// the model, and the URDF's `<collision>` boxes, spheres and cylinders as its shapes
+/// (adjacent bodies excluded from self-collision). Links whose `<collision>` is a mesh,
 /// which is not read yet, get no shape and are listed in `meshLinks`. No contact
 /// surface, tool or posture: those are the sidecar's. Throws as loadRobot.
 planner::Robot loadRobotFromUrdf(const std::string& urdfPath, std::vector<std::string>& meshLinks);

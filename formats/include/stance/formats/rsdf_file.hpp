@@ -17,7 +17,7 @@ namespace stance::formats {
 
 /// Reads the planar surfaces of one RSDF file (or of every *.rsdf file of a directory,
 /// by name) onto `robot`: a frame per surface on its link, a contact surface per frame.
-/// Throws std::runtime_error "<file>:<line>: <element>: expected ..." for XML that does
+/// Throws std::runtime_error "`<file>`:`<line>`: `<element>`: expected ..." for XML that does
 /// not parse, an unknown link, a surface name already used by a frame or surface, or a
 /// polygon that is not convex with at least 3 vertices.
 void addRsdfSurfaces(planner::Robot& robot, const std::string& path);

@@ -24,7 +24,7 @@ struct Srdf {
 };
 
 /// Reads the SRDF at `path` for `model`. Throws std::runtime_error
-/// "<file>:<line>: <element>: expected ..." for XML that does not parse, an unknown
+/// "`<file>`:`<line>`: `<element>`: expected ..." for XML that does not parse, an unknown
 /// link or joint, or a joint value outside its limits. In a robot sidecar (`srdf:`),
 /// its exclusions come before the sidecar's own `self_collision` filters and its
 /// postures after the sidecar's (which win for a name both give).

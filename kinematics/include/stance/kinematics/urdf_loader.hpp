@@ -28,7 +28,7 @@ class ModelError : public std::runtime_error {
 struct UrdfCollision {
   enum class Geometry { Box, Sphere, Cylinder, Mesh };
   std::string link;
-  Transform linkFromGeometry;  ///< the element's <origin>
+  Transform linkFromGeometry;  ///< the element's `<origin>`
   Geometry geometry = Geometry::Box;
   Vector3 size = Vector3::Zero();  ///< box: full edge lengths; mesh: scale
   double radius = 0.0;             ///< sphere, cylinder
@@ -41,9 +41,10 @@ struct UrdfOptions {
   /// A joint axis whose norm differs from 1 by more than this is an error rather
   /// than silently normalised (URDF requires unit axes; small rounding is accepted).
   double axisNormTolerance = 1e-3;
-  /// When given, cleared and filled with every link's <collision> elements, root first, then the
-  /// links in the order of the bodies (each link's in the file's order). A box or
-  /// cylinder without a positive finite size, or a non-finite origin, is an error.
+  /// When given, cleared and filled with every link's `<collision>` elements, root
+  /// first, then the links in the order of the bodies (each link's in the file's
+  /// order). A box or cylinder without a positive finite size, or a non-finite origin,
+  /// is an error.
   std::vector<UrdfCollision>* collisions = nullptr;
 };
 
