@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <system_error>
 
@@ -33,11 +34,24 @@ T scalarAs(const YamlReader& in, const YAML::Node& node, const std::string& elem
 
 namespace {
 
+// An alias that would make the document a cycle, or expand it past kMaxExpandedNodes.
+struct AliasError {
+  YAML::Mark mark;
+  std::string message;
+};
+
+// Lists, maps and scalars a document may hold once its aliases are expanded: a
+// robot or scenario holds a few thousand; a handful of nested aliases can otherwise
+// make billions of nodes out of a few lines, for every reader that walks them.
+constexpr std::size_t kMaxExpandedNodes = 100000;
+
 // Walks a stream's documents without building them: whether one after the first has
-// content, and where it starts. (YAML::LoadAll cannot serve: yaml-cpp 0.7 loops
+// content, and where it starts (YAML::LoadAll cannot serve: yaml-cpp 0.7 loops
 // forever on a stray ',' at the top level, handing out empty documents without
 // consuming it, jbeder/yaml-cpp#1040; the walk stops at the first empty one after the
-// first, as the upstream fix does.)
+// first, as the upstream fix does). It also sizes each anchored node with its aliases
+// expanded: an alias to a node still open (inside itself, which yaml-cpp accepts and
+// makes a cyclic graph of) and a document past kMaxExpandedNodes are AliasErrors.
 class DocumentProbe : public YAML::EventHandler {
  public:
   bool content = false;
@@ -45,19 +59,61 @@ class DocumentProbe : public YAML::EventHandler {
   void OnDocumentStart(const YAML::Mark& mark) override {
     content = false;
     start = mark;
+    open_.clear();
+    sizes_.clear();
+    total_ = 0;
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { content = true; }
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { content = true; }
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, 1); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     content = true;
+    const auto found = sizes_.find(anchor);
+    if (found == sizes_.end()) throw AliasError{mark, "an alias to a node defined before it, got one to a node it is inside (a cycle)"};
+    leaf(mark, YAML::NullAnchor, found->second);
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override {
     content = true;
+    leaf(mark, anchor, 1);
   }
-  void OnMapEnd() override {}
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    content = true;
+    open_.push_back({anchor, 1, mark});
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    content = true;
+    open_.push_back({anchor, 1, mark});
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Open {
+    YAML::anchor_t anchor;
+    std::size_t size;  // nodes below it so far, itself included, aliases expanded
+    YAML::Mark mark;
+  };
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, std::size_t size) {
+    if (anchor != YAML::NullAnchor) sizes_[anchor] = size;
+    add(mark, size);
+  }
+  void add(const YAML::Mark& mark, std::size_t size) {
+    total_ += size;
+    if (total_ > kMaxExpandedNodes || size > kMaxExpandedNodes) {
+      throw AliasError{mark, "aliases that keep the document under " + std::to_string(kMaxExpandedNodes) + " nodes"};
+    }
+    if (!open_.empty()) open_.back().size += size;
+  }
+  void close() {
+    if (open_.empty()) return;
+    const Open done = open_.back();
+    open_.pop_back();
+    if (done.anchor != YAML::NullAnchor) sizes_[done.anchor] = done.size;
+    if (!open_.empty()) open_.back().size += done.size;  // counted in total_ as its parts came
+  }
+  std::vector<Open> open_;
+  std::map<YAML::anchor_t, std::size_t> sizes_;
+  std::size_t total_ = 0;  // nodes of the document, aliases expanded
 };
 
 }  // namespace
@@ -81,6 +137,10 @@ YAML::Node YamlReader::parsed(const std::string& text, const std::string& source
       throw std::runtime_error(message.str());
     }
     root = YAML::Load(text);
+  } catch (const AliasError& e) {
+    std::ostringstream message;
+    message << source << ':' << e.mark.line + 1 << ':' << e.mark.column + 1 << ": YAML alias: expected " << e.message;
+    throw std::runtime_error(message.str());
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's parser recurses once per level and guards its depth (it stops near
     // 500 levels, far below a stack's end); its own message is "bad file".

@@ -253,6 +253,37 @@ TEST(CollisionModel, EvaluationDoesNotAllocate) {
   EXPECT_EQ(scope.mallocs(), 0u);
 }
 
+// Found by fuzzing: an anchor whose node holds an alias to itself makes yaml-cpp build
+// a cycle, which every walk over the document followed until memory ran out; nested
+// aliases ("billion laughs") expand a few lines past any size. Both are named errors.
+TEST(CollisionModel, CyclicAndExplodingAliasesAreClearErrors) {
+  const kin::Model model = kin::loadUrdfFile(kData + "twoarm.urdf");
+  const auto message = [&](const std::string& yaml) {
+    try {
+      formats::loadCollisionModelFromString(model, yaml, "alias.stance.yaml");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("collision: &loop {a: 1, b: *loop}\n"),
+            "alias.stance.yaml:1:28: YAML alias: expected an alias to a node defined before it, got one to a node it "
+            "is inside (a cycle)");
+  std::string laughs = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'h'; ++c) {
+    laughs += std::string(1, c) + ": &" + c + " [";
+    for (int i = 0; i < 10; ++i) laughs += std::string(i ? ", *" : "*") + static_cast<char>(c - 1);
+    laughs += "]\n";
+  }
+  const std::string exploded = message(laughs + "collision: []\n");
+  EXPECT_NE(exploded.find("YAML alias: expected aliases that keep the document under 100000 nodes"),
+            std::string::npos)
+      << exploded;
+  // Aliases that stay small are YAML as usual.
+  EXPECT_EQ(message("shape: &s {center: [0, 0, 0], radius: 0.1}\ncollision:\n  - {link: base, sphere: *s}\n"),
+            "no error");
+}
+
 // A workspace made for another collision model, or a Data of another robot, is refused
 // naming the argument (its sizes would index out of bounds); so are a distance
 // Jacobian's row of the wrong size and a body out of range.
