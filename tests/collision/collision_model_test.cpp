@@ -33,6 +33,16 @@ struct Scene {
   }
 };
 
+// What reading `yaml` as the sidecar `source` says: its error, or "no error".
+std::string sidecarError(const kin::Model& model, const std::string& yaml, const std::string& source) {
+  try {
+    formats::loadCollisionModelFromString(model, yaml, source);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(CollisionModel, LoadsSidecarAndFiltersPairs) {
   Scene s;
   ASSERT_EQ(s.collision.robotShapes().size(), 6u);
@@ -63,14 +73,7 @@ TEST(CollisionModel, LoadsSidecarAndFiltersPairs) {
 
 TEST(CollisionModel, SidecarErrorsNameFileLineElementAndExpectation) {
   const kin::Model model = kin::loadUrdfFile(kData + "twoarm.urdf");
-  const auto message = [&](const std::string& yaml) {
-    try {
-      formats::loadCollisionModelFromString(model, yaml, "bad.stance.yaml");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = [&](const std::string& yaml) { return sidecarError(model, yaml, "bad.stance.yaml"); };
   EXPECT_EQ(message("collision:\n  - link: base\n    sphere: {center: [0, 0], radius: 0.1}\n"),
             "bad.stance.yaml:3:22: collision[0].sphere.center: expected a list of 3 numbers");
   EXPECT_EQ(message("collision:\n  - link: nose\n    sphere: {center: [0, 0, 0], radius: 0.1}\n"),
@@ -89,14 +92,7 @@ TEST(CollisionModel, SidecarErrorsNameFileLineElementAndExpectation) {
 // alike; a few hundred levels still parse (and are then refused by field).
 TEST(CollisionModel, DeepYamlNestingIsAClearError) {
   const kin::Model model = kin::loadUrdfFile(kData + "twoarm.urdf");
-  const auto message = [&](const std::string& yaml) {
-    try {
-      formats::loadCollisionModelFromString(model, yaml, "deep.stance.yaml");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = [&](const std::string& yaml) { return sidecarError(model, yaml, "deep.stance.yaml"); };
   const auto repeated = [](const std::string& piece, int count) {
     std::string out;
     for (int i = 0; i < count; ++i) out += piece;
@@ -258,14 +254,7 @@ TEST(CollisionModel, EvaluationDoesNotAllocate) {
 // aliases ("billion laughs") expand a few lines past any size. Both are named errors.
 TEST(CollisionModel, CyclicAndExplodingAliasesAreClearErrors) {
   const kin::Model model = kin::loadUrdfFile(kData + "twoarm.urdf");
-  const auto message = [&](const std::string& yaml) {
-    try {
-      formats::loadCollisionModelFromString(model, yaml, "alias.stance.yaml");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = [&](const std::string& yaml) { return sidecarError(model, yaml, "alias.stance.yaml"); };
   EXPECT_EQ(message("collision: &loop {a: 1, b: *loop}\n"),
             "alias.stance.yaml:1:28: YAML alias: expected an alias to a node defined before it, got one to a node it "
             "is inside (a cycle)");
