@@ -2,15 +2,12 @@
 // robot of the tests. Any input ends in the robot's new contact surfaces or a
 // std::runtime_error naming the file, line and element; a surface that is added is
 // convex and counter-clockwise, on a frame of the model.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
+#include "input_file.hpp"
 #include "stance/formats/robot_file.hpp"
 #include "stance/formats/rsdf_file.hpp"
 #include "stance/planner/detail/polygon.hpp"
@@ -18,12 +15,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const stance::planner::Robot robot =
       stance::formats::loadRobot(std::string(STANCE_SOURCE_DIR) + "/tests/planner/data/urdf_shapes_rsdf.stance.yaml");
-  static const std::string path =
-      (std::filesystem::temp_directory_path() / ("stance_fuzz_" + std::to_string(::getpid()) + ".rsdf")).string();
-  {
-    std::ofstream file(path, std::ios::binary | std::ios::trunc);
-    file.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
+  const std::string path = stance::fuzz::writeInputFile(data, size, "input.rsdf");
   stance::planner::Robot copy = robot;
   try {
     stance::formats::addRsdfSurfaces(copy, path);
